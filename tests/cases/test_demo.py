@@ -1,0 +1,24 @@
+"""The default demo deck (cases/demo/in.demo), shortened to 0.6 s, run from the repository root
+as the README does; its three spheres decelerate at 5/7 mu_r g within 0.5 %."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import plot_rolling_demo as demo  # noqa: E402
+
+
+def test_demo_deck(tmp_path):
+    exe = os.environ.get("LMP_AUTO", "lmp_auto")
+    proc = subprocess.run([exe, "-in", "cases/demo/in.demo", "-var", "out", str(tmp_path),
+                           "-var", "tend", "0.6", "-log", str(tmp_path / "log.lammps")],
+                          cwd=ROOT, capture_output=True, text=True, errors="replace", timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    summary = demo.summarise(pd.read_csv(tmp_path / "rolling.csv"), [0.02, 0.05, 0.1], 0.2)
+    print(summary)
+    assert summary["rel_error"].abs().max() < 5e-3

@@ -1,0 +1,81 @@
+"""Helpers shared by the verification tests: run a deck through lmp_auto (or stock liggghts)
+and parse its thermo output. The decks live in decks/; every run gets its own folder."""
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+DECKS = HERE / "decks"
+
+
+def lmp_auto_path():
+    """The lmp_auto under test: $LMP_AUTO (set by ctest), else the one on PATH."""
+    exe = os.environ.get("LMP_AUTO") or shutil.which("lmp_auto")
+    if not exe:
+        pytest.fail("lmp_auto not found: build it (bash tests/run.sh) or set LMP_AUTO")
+    return exe
+
+
+def mpirun_prefix(nprocs):
+    if nprocs == 1:
+        return []
+    cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd
+
+
+class Run:
+    """Result of one LIGGGHTS run: return code, screen text and thermo blocks."""
+
+    def __init__(self, proc, log_text):
+        self.returncode = proc.returncode
+        self.output = proc.stdout + proc.stderr
+        self.log = log_text
+        self.blocks = parse_thermo(log_text)
+
+    def column(self, name, block=-1):
+        return [row[name] for row in self.blocks[block]]
+
+
+def parse_thermo(text):
+    """Thermo blocks of a LIGGGHTS log: a list (one per run) of lists of {column: float}."""
+    blocks, header = [], None
+    for line in text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            header, rows = words, []
+            blocks.append(rows)
+            continue
+        if header is None:
+            continue
+        if line.startswith("Loop time") or len(words) != len(header):
+            header = None
+            continue
+        try:
+            rows.append(dict(zip(header, (float(w) for w in words))))
+        except ValueError:
+            header = None
+    return blocks
+
+
+def run_deck(deck, tmp_path, variables=None, nprocs=1, exe=None, expect_ok=True, edit=None):
+    """Run decks/<deck> in tmp_path with -var settings; returns a Run.
+    edit: optional function applied to the deck's text before the run."""
+    src = DECKS / deck
+    text = src.read_text()
+    (tmp_path / src.name).write_text(edit(text) if edit else text)
+    cmd = mpirun_prefix(nprocs) + [exe or lmp_auto_path(), "-in", src.name, "-log", "log.lammps"]
+    for key, value in (variables or {}).items():
+        cmd += ["-var", key, str(value)]
+    # LIGGGHTS can print stray non-UTF-8 bytes after an error message
+    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, errors="replace",
+                          timeout=900)
+    log = tmp_path / "log.lammps"
+    run = Run(proc, log.read_text(errors="replace") if log.exists() else "")
+    if expect_ok and run.returncode != 0:
+        pytest.fail(f"{' '.join(cmd)} failed ({run.returncode}):\n{run.output[-3000:]}")
+    return run
