@@ -1,7 +1,8 @@
 # Tests: GoogleTest unit tests of the pure physics functions, and the verification and
 # regression decks run through lmp_auto by pytest (Debian's python3-pytest).
 find_package(GTest REQUIRED)
-add_executable(flexnet_unit_tests unit/test_rolling_torque.cpp)
+add_executable(flexnet_unit_tests unit/test_rolling_torque.cpp unit/test_parallel_bond.cpp
+               unit/test_rhombic_net.cpp "${CMAKE_SOURCE_DIR}/src_plugin/rhombic_net.cpp")
 target_link_libraries(flexnet_unit_tests PRIVATE flexnet_physics GTest::gtest_main)
 gtest_discover_tests(flexnet_unit_tests PROPERTIES LABELS unit)
 
