@@ -3,10 +3,23 @@
 ------------------------------------------------------------------------- */
 
 #include "flexnet_styles.h"
+#include "lammps.h"
+#include "fix_wirenet.h"
+#include "private_access.h"
 #include "rolling_model_cdt_own.h"
 
-void flexnet::register_styles(LAMMPS_NS::LAMMPS *)
+namespace {
+template<typename T>
+LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+}  // namespace
+
+void flexnet::register_styles(LAMMPS_NS::LAMMPS *lmp)
 {
   // Contact sub-models live in process-wide factories, so they survive LIGGGHTS's `clear`.
   register_rolling_model_cdt_own();
+  // Fix styles live in the Modify instance, which `clear` recreates: see README (restrictions).
+  fix_map(lmp->modify)["wirenet"] = &create_fix<LAMMPS_NS::FixWirenet>;
 }

@@ -1,0 +1,24 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: fix wirenet, creates the particles of a rhombic wire
+   mesh (rhombic_net.h) in a plane of the box. Doc: doc/fix_wirenet.md
+------------------------------------------------------------------------- */
+
+#ifndef FLEXNET_FIX_WIRENET_H
+#define FLEXNET_FIX_WIRENET_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixWirenet : public Fix {
+public:
+  FixWirenet(class LAMMPS *, int, char **);
+  int setmask() { return 0; }
+
+private:
+  double read_number(int narg, char **arg, int &iarg, const char *what);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
