@@ -37,9 +37,6 @@ class Run:
         self.log = log_text
         self.blocks = parse_thermo(log_text)
 
-    def column(self, name, block=-1):
-        return [row[name] for row in self.blocks[block]]
-
 
 def parse_thermo(text):
     """Thermo blocks of a LIGGGHTS log: a list (one per run) of lists of {column: float}."""
