@@ -93,14 +93,12 @@ TEST(ParallelBond, BreaksExactlyAtStrength)
   ParallelBondState s = fresh();
   const double dx[3] = {kL0 * 1.001, 0.0, 0.0};
   const double sigma = kE * 0.001;  // E * strain
-  ParallelBondState s2 = s;
   const ParallelBondResult r = flexnet::parallel_bond_step(steel(), s, dx, kZero, kZero, kZero, kR, kR, kDt);
   EXPECT_TRUE(flexnet::parallel_bond_breaks(steel(r.sigma_max), r));
   EXPECT_FALSE(flexnet::parallel_bond_breaks(steel(r.sigma_max * (1.0 + 1e-12)), r));
   EXPECT_FALSE(flexnet::parallel_bond_breaks(steel(0.0, 0.0), r));  // unbreakable
   EXPECT_NEAR(r.sigma_max, sigma, 1e-9 * sigma);
-  const ParallelBondResult rs = flexnet::parallel_bond_step(steel(), s2, dx, kZero, kZero, kZero, kR, kR, kDt);
-  EXPECT_FALSE(flexnet::parallel_bond_breaks(steel(0.0, rs.tau_max + 1.0), rs));
+  EXPECT_FALSE(flexnet::parallel_bond_breaks(steel(0.0, r.tau_max + 1.0), r));
 }
 
 TEST(ParallelBond, ShearForceFollowsRotatingBond)
