@@ -8,27 +8,18 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "group.h"
 #include "modify.h"
 #include "rhombic_net.h"
+#include "vec3.h"
 
 using namespace LAMMPS_NS;
-
-namespace {
-
-void normalise(double v[3])
-{
-  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  v[0] /= len;
-  v[1] /= len;
-  v[2] /= len;
-}
-
-}  // namespace
 
 double FixWirenet::read_number(int narg, char **arg, int &iarg, const char *what)
 {
@@ -54,8 +45,9 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   flexnet::RhombicNetSpec spec = {-1.0, -1.0, -1.0, -1.0, 45.0};
   double origin[3] = {0.0, 0.0, 0.0}, normal[3] = {1.0, 0.0, 0.0}, up[3] = {0.0, 0.0, 1.0};
   double diameter = -1.0, density = -1.0;
-  int type = 0;
-  bool have_origin = false, have_normal = false;
+  double gap = 0.0;
+  int type = 0, anchor_mask = 0;
+  bool have_origin = false, have_normal = false, anchor_all = false;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -68,6 +60,28 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     else if (key == "angle") spec.alpha_deg = read_number(narg, arg, iarg, "angle");
     else if (key == "diameter") diameter = read_number(narg, arg, iarg, "diameter");
     else if (key == "density") density = read_number(narg, arg, iarg, "density");
+    else if (key == "gap") gap = read_number(narg, arg, iarg, "gap");
+    else if (key == "anchor") {
+      // anchor none | all | one or more of left right bottom top
+      int words = 0;
+      for (; iarg < narg; ++iarg, ++words) {
+        const std::string edge = arg[iarg];
+        if (edge == "left") anchor_mask |= flexnet::EDGE_LEFT;
+        else if (edge == "right") anchor_mask |= flexnet::EDGE_RIGHT;
+        else if (edge == "bottom") anchor_mask |= flexnet::EDGE_BOTTOM;
+        else if (edge == "top") anchor_mask |= flexnet::EDGE_TOP;
+        else if (edge == "all" && words == 0) anchor_all = true;
+        else if (edge == "none" && words == 0) anchor_mask = 0;
+        else break;
+        if (edge == "all" || edge == "none") {
+          ++iarg;
+          ++words;
+          break;
+        }
+      }
+      if (words == 0)
+        error->all(FLERR, "fix wirenet: 'anchor' expects none, all, or edges among left right bottom top");
+    }
     else if (key == "origin" || key == "normal" || key == "up") {
       double *target = key == "origin" ? origin : (key == "normal" ? normal : up);
       for (int k = 0; k < 3; ++k) target[k] = read_number(narg, arg, iarg, key.c_str());
@@ -83,26 +97,35 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   if (!have_origin || !have_normal) error->all(FLERR, "fix wirenet: 'origin' and 'normal' are required");
   if (!(diameter > 0.0)) error->all(FLERR, "fix wirenet: 'diameter' must be given and > 0");
   if (!(density > 0.0)) error->all(FLERR, "fix wirenet: 'density' must be given and > 0");
+  if (!(gap >= 0.0)) error->all(FLERR, "fix wirenet: 'gap' must be >= 0");
   const std::string problem = flexnet::check_rhombic_net(spec);
   if (!problem.empty()) error->all(FLERR, ("fix wirenet: " + problem).c_str());
 
   // Net plane: e_v is 'up' projected on the plane, e_u = e_v x n completes a right-handed frame.
-  normalise(normal);
+  flexnet::normalise3(normal);
   const double up_n = up[0] * normal[0] + up[1] * normal[1] + up[2] * normal[2];
   double ev[3] = {up[0] - up_n * normal[0], up[1] - up_n * normal[1], up[2] - up_n * normal[2]};
   if (ev[0] * ev[0] + ev[1] * ev[1] + ev[2] * ev[2] < 1e-12)
     error->all(FLERR, "fix wirenet: 'up' must not be parallel to 'normal'");
-  normalise(ev);
+  flexnet::normalise3(ev);
   const double eu[3] = {ev[1] * normal[2] - ev[2] * normal[1], ev[2] * normal[0] - ev[0] * normal[2],
                         ev[0] * normal[1] - ev[1] * normal[0]};
 
   const flexnet::RhombicNet net = flexnet::build_rhombic_net(spec);
   const double radius = 0.5 * diameter;
   const double mass = density * 4.0 * M_PI / 3.0 * radius * radius * radius;
+
+  // The net's atom IDs follow its topology (first ID + index), whatever the rank count, so
+  // that runs on different numbers of ranks can be compared atom by atom.
+  int maxtag = 0;
+  for (int i = 0; i < atom->nlocal; ++i) maxtag = std::max(maxtag, atom->tag[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &maxtag, 1, MPI_INT, MPI_MAX, world);
+
   const int nlocal_before = atom->nlocal;
+  std::vector<int> anchored;
   for (size_t i = 0; i < net.u.size(); ++i) {
     double x[3];
-    for (int k = 0; k < 3; ++k) x[k] = origin[k] + net.u[i] * eu[k] + net.v[i] * ev[k];
+    for (int k = 0; k < 3; ++k) x[k] = origin[k] + net.u[i] * eu[k] + (gap + net.v[i]) * ev[k];
     for (int k = 0; k < 3; ++k)
       if (x[k] < domain->boxlo[k] || x[k] >= domain->boxhi[k])
         error->all(FLERR, "fix wirenet: the net does not fit in the simulation box");
@@ -112,9 +135,11 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
       continue;
     atom->avec->create_atom(type, x);
     const int j = atom->nlocal - 1;
+    atom->tag[j] = maxtag + 1 + static_cast<int>(i);
     atom->radius[j] = radius;
     atom->rmass[j] = mass;
     atom->mask[j] |= groupbit;
+    anchored.push_back(anchor_all || (net.edges[i] & anchor_mask) ? 1 : 0);
   }
 
   for (int m = 0; m < modify->nfix; ++m)
@@ -123,7 +148,6 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 
   bigint nlocal = atom->nlocal;
   MPI_Allreduce(&nlocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (atom->tag_enable) atom->tag_extend();
   if (atom->map_style) {
     atom->nghost = 0;
     atom->map_init();
@@ -134,12 +158,31 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   MPI_Allreduce(&created_local, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (created != static_cast<bigint>(net.u.size()))
     error->all(FLERR, "fix wirenet: lost net particles at subdomain boundaries");
+
+  // Groups ID_anchored (held by the supporting structure) and ID_free (to be integrated).
+  std::vector<int> flag_anchored(atom->nlocal, 0), flag_free(atom->nlocal, 0);
+  for (size_t k = 0; k < anchored.size(); ++k) {
+    flag_anchored[nlocal_before + k] = anchored[k];
+    flag_free[nlocal_before + k] = 1 - anchored[k];
+  }
+  group->create((std::string(id) + "_anchored").c_str(), flag_anchored.empty() ? NULL : &flag_anchored[0]);
+  group->create((std::string(id) + "_free").c_str(), flag_free.empty() ? NULL : &flag_free[0]);
+  int anchored_local = static_cast<int>(std::count(anchored.begin(), anchored.end(), 1)), anchored_total = 0;
+  MPI_Allreduce(&anchored_local, &anchored_total, 1, MPI_INT, MPI_SUM, world);
+
+  for (size_t b = 0; b < net.bond_i.size(); ++b) {
+    bonds.push_back(maxtag + 1 + net.bond_i[b]);
+    bonds.push_back(maxtag + 1 + net.bond_j[b]);
+  }
+
   if (comm->me == 0) {
-    char line[256];
+    char line[320];
     snprintf(line, sizeof(line),
-             "fix wirenet: created %d particles (%d knots), %d wire segments between neighbours\n",
+             "fix wirenet: created %d particles (%d knots, %d anchored in group %s_anchored), "
+             "%d wire segments between neighbours, atom IDs %d-%d\n",
              static_cast<int>(net.u.size()), static_cast<int>(std::count(net.knot.begin(), net.knot.end(), 1)),
-             static_cast<int>(net.bond_i.size()));
+             anchored_total, id, static_cast<int>(net.bond_i.size()), maxtag + 1,
+             maxtag + static_cast<int>(net.u.size()));
     if (screen) fputs(line, screen);
     if (logfile) fputs(line, logfile);
   }

@@ -6,6 +6,7 @@
 #ifndef FLEXNET_FIX_WIRENET_H
 #define FLEXNET_FIX_WIRENET_H
 
+#include <vector>
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -14,8 +15,11 @@ class FixWirenet : public Fix {
 public:
   FixWirenet(class LAMMPS *, int, char **);
   int setmask() { return 0; }
+  // The wire segments between neighbours as atom-ID pairs (a1 b1 a2 b2 ...), for fix bond/parallel.
+  const std::vector<int> &bond_tags() const { return bonds; }
 
 private:
+  std::vector<int> bonds;
   double read_number(int narg, char **arg, int &iarg, const char *what);
 };
 

@@ -4,6 +4,7 @@
 
 #include "flexnet_styles.h"
 #include "lammps.h"
+#include "fix_bond_parallel.h"
 #include "fix_wirenet.h"
 #include "private_access.h"
 #include "rolling_model_cdt_own.h"
@@ -22,4 +23,5 @@ void flexnet::register_styles(LAMMPS_NS::LAMMPS *lmp)
   register_rolling_model_cdt_own();
   // Fix styles live in the Modify instance, which `clear` recreates: see README (restrictions).
   fix_map(lmp->modify)["wirenet"] = &create_fix<LAMMPS_NS::FixWirenet>;
+  fix_map(lmp->modify)["bond/parallel"] = &create_fix<LAMMPS_NS::FixBondParallel>;
 }

@@ -19,12 +19,16 @@
    the bond each step, so they stay normal to n (the bond's rotating frame).
    Maximum stresses at the bond's periphery (P&C 2004, Eq. 15):
      sigma_max = F_n / A + |M_b| R / I     tau_max = |F_s| / A + |M_t| R / J
+   Optional viscous damping acts on the relative velocity at the bond centre
+   (normal and tangential parts) and on the relative angular velocity.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_PARALLEL_BOND_H
 #define FLEXNET_PARALLEL_BOND_H
 
+#include <algorithm>
 #include <cmath>
+#include "vec3.h"
 
 namespace flexnet {
 
@@ -36,6 +40,7 @@ struct ParallelBondParams {
   double tau_c;      // shear strength (Pa); <= 0: unbreakable in shear
   double damp_n;     // viscous damping of the relative normal velocity (N s/m)
   double damp_t;     // viscous damping of the relative tangential velocity (N s/m)
+  double damp_r;     // viscous damping of the relative angular velocity (N m s)
 };
 
 // What a bond remembers between steps (all in the global frame, kept normal to n where noted).
@@ -65,50 +70,54 @@ inline ParallelBondSection bond_section(double lambda, double ri, double rj)
 struct ParallelBondResult {
   double fi[3];          // force on i (N); force on j is -fi
   double ti[3], tj[3];   // torques on i and j (N m)
-  double fn;             // normal force (N), tension positive
+  double fn;             // elastic normal force (N), tension positive
   double sigma_max;      // maximum tensile stress (Pa)
   double tau_max;        // maximum shear stress (Pa)
 };
 
-inline double dot3(const double a[3], const double b[3])
+// Elastic normal force and the peripheral stresses of Eq. 15 (P&C 2004) for a bond of the
+// current length; also what the outputs report between steps.
+inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBondState &s,
+                                   const ParallelBondSection &sec, double length, double &fn,
+                                   double &sigma_max, double &tau_max)
 {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-inline void cross3(const double a[3], const double b[3], double c[3])
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
+  fn = p.kn * sec.area * (length - s.length0);
+  sigma_max = fn / sec.area + std::sqrt(dot3(s.mb, s.mb)) * sec.radius / sec.inertia;
+  tau_max = std::sqrt(dot3(s.fs, s.fs)) / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
 }
 
 // Turns a vector that was normal to the old bond axis so that it is normal to the new axis n,
 // keeping its length: the rotating frame of the bond.
 inline void keep_normal_to(double vec[3], const double n[3])
 {
-  const double before = std::sqrt(dot3(vec, vec));
-  if (before == 0.0) return;
+  const double before2 = dot3(vec, vec);
+  if (before2 == 0.0) return;
   const double along = dot3(vec, n);
-  for (int k = 0; k < 3; ++k) vec[k] -= along * n[k];
-  const double after = std::sqrt(dot3(vec, vec));
-  if (after > 0.0)
-    for (int k = 0; k < 3; ++k) vec[k] *= before / after;
+  const double after2 = before2 - along * along;
+  if (!(after2 > 0.0)) return;
+  const double scale = std::sqrt(before2 / after2);
+  for (int k = 0; k < 3; ++k) vec[k] = (vec[k] - along * n[k]) * scale;
 }
 
 /* Advances one bond by one step of length dt and returns its action on i and j.
    dx = x_j - x_i (m), dv = v_j - v_i (m/s), wi, wj the angular velocities (rad/s),
-   ri, rj the particle radii (m). */
-inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
+   ri, rj the particle radii (m). dt = 0 evaluates the forces without advancing the state
+   (a run's setup, where no step has been taken). The stresses (sigma_max, tau_max) cost two
+   square roots and four divisions, so they are computed only when asked for (with_stresses);
+   otherwise they are returned as 0. */
+__attribute__((always_inline)) inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
                                              const double dx[3], const double dv[3],
                                              const double wi[3], const double wj[3],
-                                             double ri, double rj, double dt)
+                                             double ri, double rj, double dt,
+                                             bool with_stresses = true)
 {
   ParallelBondResult out;
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
   const double length = std::sqrt(dot3(dx, dx));
-  const double n[3] = {dx[0] / length, dx[1] / length, dx[2] / length};
+  const double inv_length = 1.0 / length;
+  const double n[3] = {dx[0] * inv_length, dx[1] * inv_length, dx[2] * inv_length};
   // The bond's centre splits the centre line in proportion to the radii.
-  const double arm_i = length * ri / (ri + rj), arm_j = length - arm_i;
+  const double arm_i = ri == rj ? 0.5 * length : length * ri / (ri + rj), arm_j = length - arm_i;
 
   keep_normal_to(s.fs, n);
   keep_normal_to(s.mb, n);
@@ -120,40 +129,41 @@ inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, Parall
   double vrel[3];
   for (int k = 0; k < 3; ++k) vrel[k] = dv[k] - arm_j * wj_x_n[k] - arm_i * wi_x_n[k];
   const double vn = dot3(vrel, n);
-  double vt[3];
-  for (int k = 0; k < 3; ++k) vt[k] = vrel[k] - vn * n[k];
+  double vt[3], wrel[3];
+  for (int k = 0; k < 3; ++k) {
+    vt[k] = vrel[k] - vn * n[k];
+    wrel[k] = wj[k] - wi[k];
+  }
 
   // Eq. 12 (shear) and Eq. 13 (moments) of P&C 2004, increments on particle i.
-  double dtheta[3];
-  for (int k = 0; k < 3; ++k) dtheta[k] = (wj[k] - wi[k]) * dt;
-  const double dtheta_n = dot3(dtheta, n);
+  const double wrel_n = dot3(wrel, n);
+  const double ks_a_dt = p.ks * sec.area * dt, kn_i_dt = p.kn * sec.inertia * dt;
   for (int k = 0; k < 3; ++k) {
-    s.fs[k] += p.ks * sec.area * vt[k] * dt;
-    s.mb[k] += p.kn * sec.inertia * (dtheta[k] - dtheta_n * n[k]);
+    s.fs[k] += ks_a_dt * vt[k];
+    s.mb[k] += kn_i_dt * (wrel[k] - wrel_n * n[k]);
   }
-  s.mt += p.ks * sec.polar * dtheta_n;
+  s.mt += p.ks * sec.polar * dt * wrel_n;
 
-  out.fn = p.kn * sec.area * (length - s.length0);
+  if (with_stresses) {
+    parallel_bond_stresses(p, s, sec, length, out.fn, out.sigma_max, out.tau_max);
+  } else {
+    out.fn = p.kn * sec.area * (length - s.length0);
+    out.sigma_max = out.tau_max = 0.0;
+  }
   double arm_force[3];
   for (int k = 0; k < 3; ++k) {
     // i is pulled towards j in tension and dragged along with j's relative motion
-    out.fi[k] = (out.fn + p.damp_n * vn) * n[k] + s.fs[k] + p.damp_t * vt[k];
     arm_force[k] = s.fs[k] + p.damp_t * vt[k];
+    out.fi[k] = (out.fn + p.damp_n * vn) * n[k] + arm_force[k];
   }
   // The shear force acts at the bond centre: arm_i n x F on i, and (-arm_j n) x (-F) on j.
   double n_x_f[3];
   cross3(n, arm_force, n_x_f);
   for (int k = 0; k < 3; ++k) {
-    const double moment = s.mt * n[k] + s.mb[k];
+    const double moment = s.mt * n[k] + s.mb[k] + p.damp_r * wrel[k];
     out.ti[k] = arm_i * n_x_f[k] + moment;
     out.tj[k] = arm_j * n_x_f[k] - moment;
   }
-
-  // Eq. 15 of P&C 2004 (tension positive here).
-  const double mb_mag = std::sqrt(dot3(s.mb, s.mb));
-  const double fs_mag = std::sqrt(dot3(s.fs, s.fs));
-  out.sigma_max = out.fn / sec.area + mb_mag * sec.radius / sec.inertia;
-  out.tau_max = fs_mag / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
   return out;
 }
 
@@ -163,16 +173,59 @@ inline bool parallel_bond_breaks(const ParallelBondParams &p, const ParallelBond
   return (p.sigma_c > 0.0 && r.sigma_max >= p.sigma_c) || (p.tau_c > 0.0 && r.tau_max >= p.tau_c);
 }
 
-/* Critical time step of the bond for the lighter particle (mass m, moment of inertia ip):
-   sqrt(m / k) for the axial spring k = k_n A and sqrt(ip / k_rot) for the bending spring
-   k_rot = k_n I, the smaller of the two. The run's time step should stay well below it. */
-inline double parallel_bond_critical_dt(const ParallelBondParams &p, double ri, double rj,
-                                        double m, double ip)
+/* What one bond adds to each of its particles, mode by mode: translation along the bond and
+   across it, rotation by bending and by twisting, and rotation through the shear force's lever
+   arm a_i (or a_j) to the bond centre. For stiffness: k_n A, k_s A, k_n I, k_s J, k_s A a^2;
+   for damping: c_n, c_t, c_r, c_r, c_t a^2. */
+struct ParallelBondModes {
+  double axial, shear, bending, twisting, lever_i, lever_j;
+};
+
+inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj,
+                                                 double length0)
 {
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  const double axial = std::sqrt(m / (p.kn * sec.area));
-  const double bending = std::sqrt(ip / (p.kn * sec.inertia));
-  return axial < bending ? axial : bending;
+  const double arm_i = length0 * ri / (ri + rj), arm_j = length0 - arm_i;
+  ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, p.kn * sec.inertia,
+                         p.ks * sec.polar, p.ks * sec.area * arm_i * arm_i,
+                         p.ks * sec.area * arm_j * arm_j};
+  return k;
+}
+
+inline ParallelBondModes parallel_bond_damping(const ParallelBondParams &p, double ri, double rj,
+                                               double length0)
+{
+  const double arm_i = length0 * ri / (ri + rj), arm_j = length0 - arm_i;
+  ParallelBondModes c = {p.damp_n, p.damp_t, p.damp_r, p.damp_r, p.damp_t * arm_i * arm_i,
+                         p.damp_t * arm_j * arm_j};
+  return c;
+}
+
+/* Critical time step of one damped oscillator of inertia m, stiffness k and damping c under
+   velocity Verlet: dt_c = (2 / omega) (sqrt(1 + zeta^2) - zeta), omega = sqrt(k / m),
+   zeta = c / (2 m omega). */
+inline double damped_critical_dt(double m, double k, double c)
+{
+  if (!(k > 0.0)) return c > 0.0 ? 2.0 * m / c : HUGE_VAL;
+  const double omega = std::sqrt(k / m), zeta = c / (2.0 * m * omega);
+  return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+/* Critical time step of one particle of mass m and moment of inertia ip, given the sums over
+   its bonds of each stiffness (k) and damping (c), with its own lever terms in lever_i.
+   By Gershgorin's theorem the highest frequency of the bonded system is at most
+   sqrt(2 sum(k) / m) per mode (and the damping at most 2 sum(c)), so each mode is bounded by
+   the damped oscillator with 2 sum(k) and 2 sum(c); for a particle inside a chain (two equal
+   undamped bonds) this is the exact sqrt(m / k). A rotation turns a bond by bending or by
+   twisting, and bending also shears it through the lever arm. */
+inline double parallel_bond_critical_dt(double m, double ip, const ParallelBondModes &k,
+                                        const ParallelBondModes &c)
+{
+  const double dt_axial = damped_critical_dt(m, 2.0 * k.axial, 2.0 * c.axial);
+  const double dt_shear = damped_critical_dt(m, 2.0 * k.shear, 2.0 * c.shear);
+  const double dt_bend = damped_critical_dt(ip, 2.0 * (k.bending + k.lever_i), 2.0 * (c.bending + c.lever_i));
+  const double dt_twist = damped_critical_dt(ip, 2.0 * k.twisting, 2.0 * c.twisting);
+  return std::min(std::min(dt_axial, dt_shear), std::min(dt_bend, dt_twist));
 }
 
 }  // namespace flexnet

@@ -15,7 +15,7 @@ const double kE = 2e11, kG = 8e10;  // steel wire
 
 ParallelBondParams steel(double sigma_c = 0.0, double tau_c = 0.0)
 {
-  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0};
+  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0, 0.0};
   return p;
 }
 
@@ -122,15 +122,74 @@ TEST(ParallelBond, RigidRotationOfBothParticlesBuildsNoShear)
   EXPECT_NEAR(s.mb[2], 0.0, 1e-20);
 }
 
-TEST(ParallelBond, CriticalTimeStep)
+TEST(ParallelBond, SetupEvaluationLeavesTheStateAlone)
 {
+  // dt = 0 (a run's setup): forces from the stored state, no increment from the velocities.
+  ParallelBondState s = fresh();
+  s.fs[1] = 2.0;
+  const double dx[3] = {kL0, 0.0, 0.0}, dv[3] = {0.0, 1.0, 0.0}, wj[3] = {0.0, 3.0, 4.0};
+  const ParallelBondResult r = flexnet::parallel_bond_step(steel(), s, dx, dv, kZero, wj, kR, kR, 0.0);
+  EXPECT_DOUBLE_EQ(s.fs[1], 2.0);
+  EXPECT_DOUBLE_EQ(s.mb[2], 0.0);
+  EXPECT_DOUBLE_EQ(r.fi[1], 2.0);
+}
+
+TEST(ParallelBond, DampingOpposesRelativeMotion)
+{
+  ParallelBondParams p = steel();
+  p.damp_n = 3.0;
+  p.damp_t = 5.0;
+  p.damp_r = 7.0;
+  ParallelBondState s = fresh();
+  const double dx[3] = {kL0, 0.0, 0.0}, dv[3] = {0.2, 0.1, 0.0}, wj[3] = {0.5, 0.0, 0.0};
+  const ParallelBondResult r = flexnet::parallel_bond_step(p, s, dx, dv, kZero, wj, kR, kR, 0.0);
+  // j moving away along x and sideways along y drags i with it; the twist rate drags i's spin
+  EXPECT_DOUBLE_EQ(r.fi[0], 3.0 * 0.2);
+  EXPECT_DOUBLE_EQ(r.fi[1], 5.0 * 0.1);
+  EXPECT_DOUBLE_EQ(r.ti[0], 7.0 * 0.5);
+  EXPECT_DOUBLE_EQ(r.tj[0], -7.0 * 0.5);
+}
+
+TEST(ParallelBond, StressesOfTheStoredState)
+{
+  ParallelBondState s = fresh();
+  s.fs[2] = 4.0;
+  s.mt = 0.01;
+  s.mb[1] = 0.02;
+  const flexnet::ParallelBondSection sec = flexnet::bond_section(1.0, kR, kR);
+  double fn, sigma, tau;
+  flexnet::parallel_bond_stresses(steel(), s, sec, kL0 + 1e-6, fn, sigma, tau);
+  EXPECT_NEAR(fn, kE / kL0 * sec.area * 1e-6, 1e-9 * fn);
+  EXPECT_NEAR(sigma, fn / sec.area + 0.02 * kR / sec.inertia, 1e-9 * sigma);  // Eq. 15
+  EXPECT_NEAR(tau, 4.0 / sec.area + 0.01 * kR / sec.polar, 1e-9 * tau);
+}
+
+TEST(ParallelBond, CriticalTimeStepOfAChainParticle)
+{
+  // A particle inside a straight steel chain has two equal bonds: dt_c = sqrt(m / k) for the
+  // stiffest mode (Gershgorin bound sqrt(2 m / sum k) with sum k = 2 k).
   const double m = 7650.0 * 4.0 / 3.0 * M_PI * std::pow(kR, 3);
   const double ip = 0.4 * m * kR * kR;
-  const double dt = flexnet::parallel_bond_critical_dt(steel(), kR, kR, m, ip);
-  const double axial = std::sqrt(m / (kE / kL0 * M_PI * kR * kR));
-  const double bending = std::sqrt(ip / (kE / kL0 * 0.25 * M_PI * std::pow(kR, 4)));
-  EXPECT_DOUBLE_EQ(dt, std::min(axial, bending));
+  const flexnet::ParallelBondModes one = flexnet::parallel_bond_stiffness(steel(), kR, kR, kL0);
+  const flexnet::ParallelBondModes two = {2 * one.axial, 2 * one.shear, 2 * one.bending,
+                                          2 * one.twisting, 2 * one.lever_i, 2 * one.lever_j};
+  const flexnet::ParallelBondModes none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const double dt = flexnet::parallel_bond_critical_dt(m, ip, two, none);
+  const double area = M_PI * kR * kR, inertia = 0.25 * M_PI * std::pow(kR, 4);
+  const double axial = std::sqrt(m / (kE / kL0 * area));
+  const double rotation = std::sqrt(ip / (kE / kL0 * inertia + kG / kL0 * area * 0.25 * kL0 * kL0));
+  EXPECT_DOUBLE_EQ(one.lever_i, kG / kL0 * area * 0.25 * kL0 * kL0);
+  EXPECT_NEAR(dt, std::min(axial, rotation), 1e-12 * dt);
   EXPECT_LT(dt, 2e-6);  // the estimate for a steel net: well below sqrt(m/k) ~ 2e-6 s
+}
+
+TEST(ParallelBond, DampingShortensTheCriticalTimeStep)
+{
+  // velocity Verlet on m x'' + c x' + k x = 0: dt_c = 2/omega (sqrt(1 + zeta^2) - zeta)
+  EXPECT_DOUBLE_EQ(flexnet::damped_critical_dt(1.0, 4.0, 0.0), 1.0);
+  const double zeta = 0.5, omega = 2.0;
+  EXPECT_NEAR(flexnet::damped_critical_dt(1.0, 4.0, 2.0 * zeta * omega),
+              2.0 / omega * (std::sqrt(1.25) - 0.5), 1e-15);
 }
 
 }  // namespace

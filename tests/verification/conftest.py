@@ -49,13 +49,16 @@ def parse_thermo(text):
             continue
         if header is None:
             continue
-        if line.startswith("Loop time") or len(words) != len(header):
+        if line.startswith("Loop time"):
             header = None
+            continue
+        # messages printed during the run (a bond breaking, a warning) interrupt no block
+        if len(words) != len(header):
             continue
         try:
             rows.append(dict(zip(header, (float(w) for w in words))))
         except ValueError:
-            header = None
+            continue
     return blocks
 
 
@@ -75,4 +78,15 @@ def run_deck(deck, tmp_path, variables=None, nprocs=1, exe=None, expect_ok=True,
     run = Run(proc, log.read_text(errors="replace") if log.exists() else "")
     if expect_ok and run.returncode != 0:
         pytest.fail(f"{' '.join(cmd)} failed ({run.returncode}):\n{run.output[-3000:]}")
+    return run
+
+
+def expect_error(deck, tmp_path, variables, fragments, edit=None):
+    """Run a deck that must stop with a LIGGGHTS ERROR (exit code 1, no crash) whose ERROR
+    lines contain every fragment."""
+    run = run_deck(deck, tmp_path, variables, expect_ok=False, edit=edit)
+    errors = " ".join(line for line in run.output.splitlines() if line.startswith("ERROR"))
+    assert run.returncode == 1, run.output[-2000:]
+    for fragment in fragments:
+        assert fragment in errors, errors or run.output[-2000:]
     return run

@@ -2,16 +2,11 @@
 (the style or its argument), with exit code 1, never with a crash (signal exit, no ERROR)."""
 import pytest
 
-from conftest import run_deck
+import conftest
 
 
 def expect_error(tmp_path, variables, fragments, edit=None):
-    run = run_deck("in.incline", tmp_path, dict(variables, settle=10, nsteps=10),
-                   expect_ok=False, edit=edit)
-    errors = " ".join(line for line in run.output.splitlines() if line.startswith("ERROR"))
-    assert run.returncode == 1, run.output[-2000:]
-    for fragment in fragments:
-        assert fragment in errors, errors or run.output[-2000:]
+    conftest.expect_error("in.incline", tmp_path, dict(variables, settle=10, nsteps=10), fragments, edit)
 
 
 def test_missing_rolling_friction_property(tmp_path):

@@ -1,0 +1,748 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: fix bond/parallel (see fix_bond_parallel.h and
+   doc/fix_bond_parallel.md).
+------------------------------------------------------------------------- */
+
+#include "fix_bond_parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_wirenet.h"
+#include "flexnet_error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "update.h"
+#include "vec3.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using flexnet::ParallelBondParams;
+using flexnet::ParallelBondResult;
+using flexnet::ParallelBondState;
+
+namespace {
+
+const int kStateSize = 8;     // doubles per ParallelBondState
+const int kLocalColumns = 10;
+const int kBreakRecord = 8;   // step, tag lo, tag hi, x, y, z, sigma_max, tau_max
+
+void pack_state(const ParallelBondState &s, double *buf)
+{
+  buf[0] = s.length0;
+  buf[1] = s.fs[0];
+  buf[2] = s.fs[1];
+  buf[3] = s.fs[2];
+  buf[4] = s.mt;
+  buf[5] = s.mb[0];
+  buf[6] = s.mb[1];
+  buf[7] = s.mb[2];
+}
+
+void unpack_state(const double *buf, ParallelBondState &s)
+{
+  s.length0 = buf[0];
+  s.fs[0] = buf[1];
+  s.fs[1] = buf[2];
+  s.fs[2] = buf[3];
+  s.mt = buf[4];
+  s.mb[0] = buf[5];
+  s.mb[1] = buf[6];
+  s.mb[2] = buf[7];
+}
+
+double number(Error *error, int narg, char **arg, int &iarg, const char *what, bool positive)
+{
+  if (iarg >= narg) {
+    const std::string msg = std::string("fix bond/parallel: missing value for '") + what + "'";
+    error->all(FLERR, msg.c_str());
+  }
+  char *end = NULL;
+  const double value = std::strtod(arg[iarg], &end);
+  if (end == arg[iarg] || *end != '\0') {
+    const std::string msg = std::string("fix bond/parallel: '") + what + "' expects a number, got '" +
+                            arg[iarg] + "'";
+    error->all(FLERR, msg.c_str());
+  }
+  if (positive ? !(value > 0.0) : !(value >= 0.0)) {
+    const std::string msg = std::string("fix bond/parallel: '") + what + "' must be " +
+                            (positive ? "> 0" : ">= 0") + ", got " + arg[iarg];
+    error->all(FLERR, msg.c_str());
+  }
+  ++iarg;
+  return value;
+}
+
+}  // namespace
+
+FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0),
+      zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
+      nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), nlocal_rows(0),
+      maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
+      stats_step(-1)
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "fix bond/parallel: needs atom_style granular (radius, mass, omega, torque)");
+  if (!atom->tag_enable || atom->map_style == 0)
+    error->all(FLERR, "fix bond/parallel: needs atom IDs and an atom map (atom_modify map array)");
+
+  bool have_k = false, have_moduli = false;
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg++];
+    if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
+      const double value = number(error, narg, arg, iarg, key.c_str(), true);
+      if (key == "kn" || key == "youngs") kn_or_e = value;
+      else ks_or_g = value;
+      if (key == "kn" || key == "ks") have_k = true;
+      else have_moduli = true;
+    } else if (key == "radius") {
+      lambda = number(error, narg, arg, iarg, "radius", true);
+    } else if (key == "damping") {
+      zeta_n = number(error, narg, arg, iarg, "damping", false);
+      zeta_t = number(error, narg, arg, iarg, "damping", false);
+      zeta_r = number(error, narg, arg, iarg, "damping", false);
+    } else if (key == "strength") {
+      sigma_c = number(error, narg, arg, iarg, "strength", false);
+      tau_c = number(error, narg, arg, iarg, "strength", false);
+    } else if (key == "max_bonds") {
+      maxbond = static_cast<int>(number(error, narg, arg, iarg, "max_bonds", true));
+    } else if (key == "dtcheck") {
+      const std::string value = iarg < narg ? arg[iarg++] : "";
+      if (value != "error" && value != "warn")
+        error->all(FLERR, ("fix bond/parallel: 'dtcheck' expects error or warn, got '" + value + "'").c_str());
+      dt_error = value == "error";
+    } else if (key == "from" || key == "file") {
+      if (iarg >= narg) error->all(FLERR, ("fix bond/parallel: missing value for '" + key + "'").c_str());
+      (key == "from" ? source_fix : source_file) = arg[iarg++];
+    } else {
+      error->all(FLERR, ("fix bond/parallel: unknown keyword '" + key + "'").c_str());
+    }
+  }
+  if (have_k && have_moduli)
+    error->all(FLERR, "fix bond/parallel: give either 'kn' and 'ks' or 'youngs' and 'shear', not both");
+  if (kn_or_e < 0.0)
+    error->all(FLERR, have_moduli ? "fix bond/parallel: 'youngs' (Pa) is required with 'shear'"
+                                  : "fix bond/parallel: normal stiffness 'kn' (Pa/m) or 'youngs' (Pa) is required");
+  if (ks_or_g < 0.0)
+    error->all(FLERR, have_moduli ? "fix bond/parallel: 'shear' (Pa) is required with 'youngs'"
+                                  : "fix bond/parallel: shear stiffness 'ks' (Pa/m) is required with 'kn'");
+  modulus_mode = have_moduli;
+  if (!source_fix.empty() && !source_file.empty())
+    error->all(FLERR, "fix bond/parallel: give 'from' or 'file', not both");
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = 4;
+  peratom_freq = 1;
+  local_flag = 1;
+  size_local_cols = kLocalColumns;
+  local_freq = 1;
+  nevery = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixBondParallel::~FixBondParallel()
+{
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(nbond);
+  memory->destroy(partner);
+  memory->destroy(state);
+  memory->destroy(x0);
+  memory->destroy(disp);
+  memory->destroy(local_rows);
+}
+
+int FixBondParallel::setmask()
+{
+  return POST_FORCE | END_OF_STEP;
+}
+
+void FixBondParallel::set_arrays(int i)
+{
+  nbond[i] = 0;
+  for (int k = 0; k < 3; ++k) {
+    x0[i][k] = atom->x[i][k];
+    disp[i][k] = 0.0;
+  }
+  disp[i][3] = 0.0;
+}
+
+/* Bonds come from the restart file, from a fix wirenet or from a file of ID pairs; this runs
+   after the restart data (if any) has been restored. */
+void FixBondParallel::post_create()
+{
+  const bool from_restart = recent_restart != 0;
+  if (from_restart && (!source_fix.empty() || !source_file.empty()))
+    error->all(FLERR, "fix bond/parallel: the bonds were restored from the restart file; "
+                      "drop 'from'/'file' after read_restart");
+  if (!from_restart) {
+    std::vector<int> pairs;
+    if (!source_fix.empty()) {
+      const int ifix = modify->find_fix(source_fix.c_str());
+      if (ifix < 0 || std::strcmp(modify->fix[ifix]->style, "wirenet") != 0)
+        error->all(FLERR, ("fix bond/parallel: 'from " + source_fix + "' is not a fix wirenet").c_str());
+      pairs = static_cast<FixWirenet *>(modify->fix[ifix])->bond_tags();
+    } else if (!source_file.empty()) {
+      int count = 0;
+      if (comm->me == 0) {
+        std::ifstream in(source_file.c_str());
+        if (!in) count = -1;
+        std::string line;
+        while (count >= 0 && std::getline(in, line)) {
+          line = line.substr(0, line.find('#'));
+          std::istringstream words(line);
+          int a, b;
+          if (!(words >> a)) continue;
+          std::string rest;
+          if (!(words >> b) || (words >> rest)) {
+            count = -2;
+            break;
+          }
+          pairs.push_back(a);
+          pairs.push_back(b);
+        }
+        if (count == 0) count = static_cast<int>(pairs.size());
+      }
+      MPI_Bcast(&count, 1, MPI_INT, 0, world);
+      if (count == -1) error->all(FLERR, ("fix bond/parallel: cannot open bond file " + source_file).c_str());
+      if (count == -2)
+        error->all(FLERR, ("fix bond/parallel: bond file " + source_file +
+                           " must hold two atom IDs per line").c_str());
+      pairs.resize(count);
+      if (count > 0) MPI_Bcast(&pairs[0], count, MPI_INT, 0, world);
+    } else {
+      error->all(FLERR, "fix bond/parallel: no bonds: give 'from <fix wirenet ID>' or 'file <pairs>'");
+    }
+    create_bonds(pairs);
+  }
+  // LIGGGHTS calls set_arrays() for every atom at the first setup after a fix with
+  // create_attribute is created; that would erase the bonds just made. Atoms inserted later
+  // still get set_arrays().
+  just_created = 0;
+
+  bigint bonds = 0;
+  count_bonds(bonds, max_length0);
+  if (comm->me == 0) {
+    char line[256];
+    snprintf(line, sizeof(line), "fix bond/parallel: %ld bonds %s, longest %g m\n",
+             static_cast<long>(bonds), from_restart ? "restored from the restart file" : "created",
+             max_length0);
+    if (screen) fputs(line, screen);
+    if (logfile) fputs(line, logfile);
+  }
+}
+
+void FixBondParallel::create_bonds(const std::vector<int> &pairs)
+{
+  // Every rank learns the positions of the group's atoms (the net: a few thousand), so that it
+  // can give its own atoms the reference length of each bond.
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      mine.push_back(atom->tag[i]);
+      for (int k = 0; k < 3; ++k) mine.push_back(atom->x[i][k]);
+    }
+  int nmine = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all(offsets.back() + counts.back() + 1);
+  MPI_Allgatherv(mine.empty() ? NULL : &mine[0], nmine, MPI_DOUBLE, &all[0], &counts[0], &offsets[0],
+                 MPI_DOUBLE, world);
+  int maxtag = 0;
+  for (int i = 0; i < atom->nlocal; ++i) maxtag = std::max(maxtag, atom->tag[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &maxtag, 1, MPI_INT, MPI_MAX, world);
+  std::vector<int> where(maxtag + 1, -1);
+  const int ngroup = (offsets.back() + counts.back()) / 4;
+  for (int g = 0; g < ngroup; ++g) where[static_cast<int>(all[4 * g])] = g;
+
+  for (size_t b = 0; b + 1 < pairs.size(); b += 2) {
+    const int ends[2] = {pairs[b], pairs[b + 1]};
+    for (int e = 0; e < 2; ++e)
+      if (ends[e] < 1 || ends[e] > maxtag || where[ends[e]] < 0) {
+        char msg[160];
+        snprintf(msg, sizeof(msg), "fix bond/parallel: bond %d-%d: atom %d is not in group %s", ends[0],
+                 ends[1], ends[e], group->names[igroup]);
+        error->all(FLERR, msg);
+      }
+    if (ends[0] == ends[1]) {
+      char msg[128];
+      snprintf(msg, sizeof(msg), "fix bond/parallel: bond %d-%d joins an atom to itself", ends[0], ends[1]);
+      error->all(FLERR, msg);
+    }
+    const double *xa = &all[4 * where[ends[0]] + 1], *xb = &all[4 * where[ends[1]] + 1];
+    double dx[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+    domain->minimum_image(dx);
+    const double length = std::sqrt(flexnet::dot3(dx, dx));
+    for (int e = 0; e < 2; ++e) {
+      const int i = atom->map(ends[e]);
+      if (i < 0 || i >= atom->nlocal) continue;
+      const int other = ends[1 - e];
+      if (find_slot(i, other) >= 0) {
+        char msg[128];
+        snprintf(msg, sizeof(msg), "fix bond/parallel: bond %d-%d is listed twice", ends[0], ends[1]);
+        flexnet::error_one(lmp, msg);
+      }
+      if (nbond[i] == maxbond) {
+        char msg[160];
+        snprintf(msg, sizeof(msg), "fix bond/parallel: atom %d has more than %d bonds (raise max_bonds)",
+                 ends[e], maxbond);
+        flexnet::error_one(lmp, msg);
+      }
+      ParallelBondState &s = state[i][nbond[i]];
+      s.length0 = length;
+      s.mt = 0.0;
+      for (int k = 0; k < 3; ++k) s.fs[k] = s.mb[k] = 0.0;
+      partner[i][nbond[i]++] = other;
+    }
+  }
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit)
+      for (int k = 0; k < 3; ++k) x0[i][k] = atom->x[i][k];
+}
+
+void FixBondParallel::count_bonds(bigint &bonds, double &longest)
+{
+  // each bond once: on the rank that owns its lower-ID atom
+  bigint mine = 0;
+  double mylongest = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int b = 0; b < nbond[i]; ++b) {
+      if (atom->tag[i] < partner[i][b]) ++mine;
+      mylongest = std::max(mylongest, state[i][b].length0);
+    }
+  MPI_Allreduce(&mine, &bonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&mylongest, &longest, 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+void FixBondParallel::init()
+{
+  damped = zeta_n > 0.0 || zeta_t > 0.0 || zeta_r > 0.0;
+  periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "fix bond/parallel: needs ghost velocities (communicate single vel yes)");
+}
+
+// The ghost atoms must include every bond partner: the longest bond stretched by half its
+// length (comm adds the neighbor skin). A partner beyond that is an error in post_force.
+double FixBondParallel::extend_cut_ghost()
+{
+  return 1.5 * max_length0;
+}
+
+void FixBondParallel::setup(int)
+{
+  compute_critical_dt();
+  if (update->dt > dt_critical) {
+    char msg[256];
+    snprintf(msg, sizeof(msg),
+             "fix bond/parallel: time step %g s exceeds the bonds' critical time step %g s",
+             update->dt, dt_critical);
+    if (dt_error) error->all(FLERR, msg);
+    else if (comm->me == 0) error->warning(FLERR, msg);
+  }
+  // The setup step evaluates the bonds without advancing them: no time has passed.
+  stats_step = -1;
+  compute_bonds(false);
+  end_of_step();
+}
+
+void FixBondParallel::post_force(int)
+{
+  stats_step = -1;
+  compute_bonds(true);
+}
+
+flexnet::ParallelBondParams FixBondParallel::params_for(const ParallelBondState &s, int i, int j) const
+{
+  ParallelBondParams p;
+  const double per_length = modulus_mode ? 1.0 / s.length0 : 1.0;
+  p.kn = kn_or_e * per_length;
+  p.ks = ks_or_g * per_length;
+  p.lambda = lambda;
+  p.sigma_c = sigma_c;
+  p.tau_c = tau_c;
+  p.damp_n = p.damp_t = p.damp_r = 0.0;
+  if (damped) {
+    // damping ratios of the two-body oscillators: c = 2 zeta sqrt(m_eff k)
+    const double *rmass = atom->rmass, *radius = atom->radius;
+    const double m_eff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+    const double r_min = std::min(radius[i], radius[j]);
+    const double i_eff = 0.4 * m_eff * r_min * r_min;
+    const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(p, radius[i], radius[j], s.length0);
+    p.damp_n = 2.0 * zeta_n * std::sqrt(m_eff * k.axial);
+    p.damp_t = 2.0 * zeta_t * std::sqrt(m_eff * k.shear);
+    p.damp_r = 2.0 * zeta_r * std::sqrt(i_eff * k.bending);
+  }
+  return p;
+}
+
+int FixBondParallel::find_slot(int i, int partner_tag) const
+{
+  for (int b = 0; b < nbond[i]; ++b)
+    if (partner[i][b] == partner_tag) return b;
+  return -1;
+}
+
+void FixBondParallel::remove_slot(int i, int slot)
+{
+  const int last = --nbond[i];
+  partner[i][slot] = partner[i][last];
+  state[i][slot] = state[i][last];
+}
+
+int FixBondParallel::partner_index(int i, int slot) const
+{
+  int j = atom->map(partner[i][slot]);
+  if (j < 0) {
+    char msg[256];
+    snprintf(msg, sizeof(msg),
+             "fix bond/parallel: atom %d is bonded to atom %d, which is neither on this rank nor a "
+             "ghost: the partner was lost (left the box) or the bond stretched beyond the ghost "
+             "cutoff (raise it: communicate single cutoff)",
+             atom->tag[i], partner[i][slot]);
+    flexnet::error_one(lmp, msg);
+  }
+  if (periodic) j = domain->closest_image(i, j);
+  return j;
+}
+
+/* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
+   does it, so that the two copies of its state and the breakage decision stay identical. */
+void FixBondParallel::compute_bonds(bool advance)
+{
+  const int nlocal = atom->nlocal;
+  const int *tag = atom->tag;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double dt = advance ? update->dt : 0.0;
+  const bool breakable = sigma_c > 0.0 || tau_c > 0.0;
+  const bool want_rows = !advance || update->ntimestep == output->next_dump_any;
+  std::vector<double> breaks;
+
+  if (want_rows) {
+    nlocal_rows = 0;
+    int rows = 0;
+    for (int i = 0; i < nlocal; ++i) rows += nbond[i];
+    if (rows > maxlocal_rows) {
+      maxlocal_rows = rows;
+      memory->destroy(local_rows);
+      memory->create(local_rows, maxlocal_rows, kLocalColumns, "bond/parallel:local_rows");
+    }
+  }
+
+  for (int i = 0; i < nlocal; ++i) {
+    for (int b = nbond[i] - 1; b >= 0; --b) {
+      const int t = partner[i][b];
+      const int j = partner_index(i, b);
+      const bool j_local = j < nlocal;
+      if (j_local && tag[i] > t) continue;  // done from j's side
+      const int lo = tag[i] < t ? i : j, hi = tag[i] < t ? j : i;
+      ParallelBondState &s = state[i][b];
+      const ParallelBondParams p = params_for(s, lo, hi);
+      double dx[3], dv[3];
+      for (int k = 0; k < 3; ++k) {
+        dx[k] = x[hi][k] - x[lo][k];
+        dv[k] = v[hi][k] - v[lo][k];
+      }
+      const ParallelBondResult r =
+          flexnet::parallel_bond_step(p, s, dx, dv, omega[lo], omega[hi], radius[lo], radius[hi], dt,
+                                      breakable || want_rows);
+      const int jslot = j_local ? find_slot(j, tag[i]) : -1;
+
+      // A bond that breaks in this step exerts no force in it (P&C 2004: it is removed).
+      if (advance && breakable && flexnet::parallel_bond_breaks(p, r)) {
+        if (lo < nlocal) {
+          const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
+                                            static_cast<double>(tag[lo]),
+                                            static_cast<double>(tag[hi]),
+                                            0.5 * (x[lo][0] + x[hi][0]),
+                                            0.5 * (x[lo][1] + x[hi][1]),
+                                            0.5 * (x[lo][2] + x[hi][2]),
+                                            r.sigma_max,
+                                            r.tau_max};
+          breaks.insert(breaks.end(), rec, rec + kBreakRecord);
+        }
+        if (jslot >= 0) remove_slot(j, jslot);
+        remove_slot(i, b);
+        continue;
+      }
+
+      if (lo < nlocal)
+        for (int k = 0; k < 3; ++k) {
+          f[lo][k] += r.fi[k];
+          torque[lo][k] += r.ti[k];
+        }
+      if (hi < nlocal)
+        for (int k = 0; k < 3; ++k) {
+          f[hi][k] -= r.fi[k];
+          torque[hi][k] += r.tj[k];
+        }
+      if (jslot >= 0) state[j][jslot] = s;
+
+      if (want_rows && lo < nlocal) {
+        double *row = local_rows[nlocal_rows++];
+        const double len = std::sqrt(flexnet::dot3(dx, dx));
+        row[0] = tag[lo];
+        row[1] = tag[hi];
+        row[2] = len;
+        row[3] = r.fn;
+        row[4] = std::sqrt(flexnet::dot3(s.fs, s.fs));
+        row[5] = s.mt;
+        row[6] = std::sqrt(flexnet::dot3(s.mb, s.mb));
+        row[7] = r.sigma_max;
+        row[8] = r.tau_max;
+        row[9] = len - s.length0;
+      }
+    }
+  }
+  if (want_rows) {
+    size_local_rows = nlocal_rows;
+    array_local = local_rows;
+  }
+  if (breakable && advance) log_breaks(breaks);
+}
+
+/* Breaks are reported by the rank that owns the bond's lower-ID atom, gathered on rank 0 and
+   printed in ID order, so the log is the same on any number of ranks. */
+void FixBondParallel::log_breaks(const std::vector<double> &records)
+{
+  int mine = static_cast<int>(records.size()), total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total == 0) return;
+  broken_total += total / kBreakRecord;
+  stats_step = -1;
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&mine, 1, MPI_INT, &counts[0], 1, MPI_INT, 0, world);
+  std::vector<double> all(total);
+  if (comm->me == 0)
+    for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  MPI_Gatherv(mine ? const_cast<double *>(&records[0]) : NULL, mine, MPI_DOUBLE, &all[0], &counts[0],
+              &offsets[0], MPI_DOUBLE, 0, world);
+  if (comm->me != 0) return;
+  std::vector<std::pair<std::pair<int, int>, int> > order;
+  for (int r = 0; r < total / kBreakRecord; ++r)
+    order.push_back(std::make_pair(std::make_pair(static_cast<int>(all[r * kBreakRecord + 1]),
+                                                  static_cast<int>(all[r * kBreakRecord + 2])),
+                                   r));
+  std::sort(order.begin(), order.end());
+  for (size_t k = 0; k < order.size(); ++k) {
+    const double *rec = &all[order[k].second * kBreakRecord];
+    char line[320];
+    snprintf(line, sizeof(line),
+             "fix bond/parallel: bond %d-%d broke at step %ld (t = %.9g s) at (%g %g %g) m, "
+             "sigma_max %g Pa, tau_max %g Pa\n",
+             static_cast<int>(rec[1]), static_cast<int>(rec[2]), static_cast<long>(rec[0]),
+             update->atime + (rec[0] - update->atimestep) * update->dt, rec[3], rec[4], rec[5], rec[6],
+             rec[7]);
+    if (screen) fputs(line, screen);
+    if (logfile) fputs(line, logfile);
+  }
+}
+
+void FixBondParallel::compute_critical_dt()
+{
+  double mine = HUGE_VAL;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (nbond[i] == 0) continue;
+    flexnet::ParallelBondModes ksum = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, csum = ksum;
+    for (int b = 0; b < nbond[i]; ++b) {
+      const int j = partner_index(i, b);
+      const double l0 = state[i][b].length0;
+      const ParallelBondParams p = params_for(state[i][b], i, j);
+      const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(p, radius[i], radius[j], l0);
+      const flexnet::ParallelBondModes c = flexnet::parallel_bond_damping(p, radius[i], radius[j], l0);
+      ksum.axial += k.axial;
+      ksum.shear += k.shear;
+      ksum.bending += k.bending;
+      ksum.twisting += k.twisting;
+      ksum.lever_i += k.lever_i;
+      csum.axial += c.axial;
+      csum.shear += c.shear;
+      csum.bending += c.bending;
+      csum.twisting += c.twisting;
+      csum.lever_i += c.lever_i;
+    }
+    const double ip = 0.4 * rmass[i] * radius[i] * radius[i];
+    mine = std::min(mine, flexnet::parallel_bond_critical_dt(rmass[i], ip, ksum, csum));
+  }
+  MPI_Allreduce(&mine, &dt_critical, 1, MPI_DOUBLE, MPI_MIN, world);
+  stats_step = -1;
+}
+
+void FixBondParallel::end_of_step()
+{
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; ++k) disp[i][k] = x[i][k] - x0[i][k];
+    disp[i][3] = std::sqrt(flexnet::dot3(disp[i], disp[i]));
+  }
+  array_atom = disp;
+}
+
+void FixBondParallel::compute_stats()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  double sums[1] = {0.0}, maxima[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (int i = 0; i < nlocal; ++i)
+    for (int b = 0; b < nbond[i]; ++b) {
+      if (atom->tag[i] > partner[i][b]) continue;
+      const int j = partner_index(i, b);
+      const ParallelBondState &s = state[i][b];
+      double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      double fn, sigma, tau;
+      flexnet::parallel_bond_stresses(params_for(s, i, j), s,
+                                      flexnet::bond_section(lambda, radius[i], radius[j]),
+                                      std::sqrt(flexnet::dot3(dx, dx)), fn, sigma, tau);
+      sums[0] += 1.0;
+      maxima[0] = std::max(maxima[0], fn);
+      maxima[1] = std::max(maxima[1], sigma);
+      maxima[2] = std::max(maxima[2], tau);
+    }
+  double global_sums[1], global_maxima[3];
+  MPI_Allreduce(sums, global_sums, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(maxima, global_maxima, 3, MPI_DOUBLE, MPI_MAX, world);
+  stats[0] = global_sums[0];
+  stats[1] = broken_total;
+  for (int k = 0; k < 3; ++k) stats[2 + k] = global_sums[0] > 0.0 ? global_maxima[k] : 0.0;
+  stats_step = update->ntimestep;
+}
+
+// 1: intact bonds, 2: broken bonds, 3: max tension (N), 4: max sigma (Pa), 5: max tau (Pa),
+// 6: critical time step (s)
+double FixBondParallel::compute_vector(int n)
+{
+  if (n == 5) return dt_critical;
+  if (stats_step != update->ntimestep) compute_stats();
+  return stats[n];
+}
+
+void FixBondParallel::grow_arrays(int nmax)
+{
+  memory->grow(nbond, nmax, "bond/parallel:nbond");
+  memory->grow(partner, nmax, maxbond, "bond/parallel:partner");
+  memory->grow(state, nmax, maxbond, "bond/parallel:state");
+  memory->grow(x0, nmax, 3, "bond/parallel:x0");
+  memory->grow(disp, nmax, 4, "bond/parallel:disp");
+  array_atom = disp;
+}
+
+void FixBondParallel::copy_arrays(int i, int j, int)
+{
+  nbond[j] = nbond[i];
+  for (int b = 0; b < nbond[i]; ++b) {
+    partner[j][b] = partner[i][b];
+    state[j][b] = state[i][b];
+  }
+  for (int k = 0; k < 3; ++k) x0[j][k] = x0[i][k];
+  for (int k = 0; k < 4; ++k) disp[j][k] = disp[i][k];
+}
+
+// Layout shared by exchange and restart: nbond, (partner, state) per bond, x0.
+int FixBondParallel::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = nbond[i];
+  for (int b = 0; b < nbond[i]; ++b) {
+    buf[m++] = partner[i][b];
+    pack_state(state[i][b], &buf[m]);
+    m += kStateSize;
+  }
+  for (int k = 0; k < 3; ++k) buf[m++] = x0[i][k];
+  return m;
+}
+
+int FixBondParallel::unpack_exchange(int i, double *buf)
+{
+  int m = 0;
+  nbond[i] = static_cast<int>(buf[m++]);
+  for (int b = 0; b < nbond[i]; ++b) {
+    partner[i][b] = static_cast<int>(buf[m++]);
+    unpack_state(&buf[m], state[i][b]);
+    m += kStateSize;
+  }
+  for (int k = 0; k < 3; ++k) x0[i][k] = buf[m++];
+  for (int k = 0; k < 4; ++k) disp[i][k] = 0.0;
+  return m;
+}
+
+int FixBondParallel::pack_restart(int i, double *buf)
+{
+  // buf[0] is the record's length, as LIGGGHTS's restart format asks
+  const int m = pack_exchange(i, &buf[1]);
+  buf[0] = m + 1;
+  return m + 1;
+}
+
+void FixBondParallel::unpack_restart(int i, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[i][m]);
+  if (static_cast<int>(extra[i][m + 1]) > maxbond) {
+    char msg[160];
+    snprintf(msg, sizeof(msg), "fix bond/parallel: atom %d has %d bonds in the restart file; max_bonds is %d",
+             atom->tag[i], static_cast<int>(extra[i][m + 1]), maxbond);
+    flexnet::error_one(lmp, msg);
+  }
+  unpack_exchange(i, &extra[i][m + 1]);
+}
+
+int FixBondParallel::size_restart(int i)
+{
+  return 1 + 1 + nbond[i] * (1 + kStateSize) + 3;
+}
+
+int FixBondParallel::maxsize_restart()
+{
+  return 1 + 1 + maxbond * (1 + kStateSize) + 3;
+}
+
+void FixBondParallel::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[1] = {broken_total};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(list), 1, fp);
+}
+
+void FixBondParallel::restart(char *buf)
+{
+  const double *list = reinterpret_cast<double *>(buf);
+  broken_total = list[0];
+}
+
+double FixBondParallel::memory_usage()
+{
+  const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + 7 * sizeof(double);
+  return atom->nmax * per_atom + maxlocal_rows * kLocalColumns * sizeof(double);
+}

@@ -1,0 +1,97 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: fix bond/parallel, breakable parallel bonds (Potyondy &
+   Cundall 2004, kernel in parallel_bond.h) between the atoms of a group.
+   Doc: doc/fix_bond_parallel.md
+
+   Every bonded atom carries the list of its partners (atom IDs) and, for
+   each, a copy of the bond's state; both copies of a bond stay identical
+   because they are advanced from the same data in the same order. A bond
+   whose atoms are on one rank is computed once; a bond that spans two ranks
+   is computed on both (the partner is a ghost), and each rank applies the
+   force to its own atom only, so no reverse communication is needed and
+   both ranks reach the same breakage decision.
+------------------------------------------------------------------------- */
+
+#ifndef FLEXNET_FIX_BOND_PARALLEL_H
+#define FLEXNET_FIX_BOND_PARALLEL_H
+
+#include <string>
+#include <vector>
+#include "fix.h"
+#include "parallel_bond.h"
+
+namespace LAMMPS_NS {
+
+class FixBondParallel : public Fix {
+public:
+  FixBondParallel(class LAMMPS *, int, char **);
+  ~FixBondParallel();
+  int setmask();
+  void post_create();
+  void init();
+  void setup(int);
+  void post_force(int);
+  void end_of_step();
+  double extend_cut_ghost();
+  double compute_vector(int);
+
+  void grow_arrays(int);
+  void copy_arrays(int, int, int);
+  void set_arrays(int);
+  int pack_exchange(int, double *);
+  int unpack_exchange(int, double *);
+  void write_restart(FILE *);
+  void restart(char *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
+  double memory_usage();
+
+  // Creates bonds between the atom pairs (tag_a, tag_b) of a list that every rank holds whole.
+  void create_bonds(const std::vector<int> &pairs);
+
+private:
+  // coefficients as given
+  bool modulus_mode;          // stiffness from Young's and shear moduli (kn = E/L0, ks = G/L0)
+  double kn_or_e, ks_or_g;    // Pa/m, or Pa in modulus mode
+  double lambda;              // bond radius multiplier (-)
+  double zeta_n, zeta_t, zeta_r;  // damping ratios (-)
+  bool damped, periodic;      // from init(): any damping, any periodic dimension
+  double sigma_c, tau_c;      // strengths (Pa), 0 = unbreakable
+  int maxbond;                // bonds per atom that the arrays hold
+  bool dt_error;              // dt above the critical step: error (true) or warning
+  std::string source_fix, source_file;
+
+  // per-atom data (owned atoms)
+  int *nbond;                 // number of intact bonds
+  int **partner;              // partner atom IDs
+  flexnet::ParallelBondState **state;  // one state per bond, identical on both atoms
+  double **x0;                // position at bonding (m)
+  double **disp;              // displacement from x0 and its length (m): the per-atom output
+
+  // per-bond output of the last dumped step (local array)
+  int nlocal_rows, maxlocal_rows;
+  double **local_rows;
+
+  // global bookkeeping
+  double max_length0;         // longest reference length of any bond (m)
+  double broken_total;        // bonds broken so far in all runs
+  double dt_critical;         // from setup (s)
+  bigint stats_step;
+  double stats[5];            // intact, broken, max tension, max sigma, max tau
+
+  flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
+  void compute_bonds(bool advance);
+  void compute_critical_dt();
+  void compute_stats();
+  void log_breaks(const std::vector<double> &records);
+  int find_slot(int i, int partner_tag) const;
+  void remove_slot(int i, int slot);
+  int partner_index(int i, int slot) const;
+  void count_bonds(bigint &bonds, double &longest);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
