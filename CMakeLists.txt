@@ -53,7 +53,7 @@ target_include_directories(lmp_auto SYSTEM PRIVATE "${FLEXNET_GEN_DIR}" "${LIGGG
 target_compile_definitions(lmp_auto PRIVATE ${FLEXNET_LIGGGHTS_DEFS})
 # Our copies of the library's inline code must not interpose on the library's own.
 target_compile_options(lmp_auto PRIVATE -fvisibility=hidden -fvisibility-inlines-hidden -Wall
-                       "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
+                       "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=" -fno-math-errno)
 target_link_libraries(lmp_auto PRIVATE flexnet_physics "${LIGGGHTS_LIBRARY}" MPI::MPI_CXX)
 install(TARGETS lmp_auto RUNTIME DESTINATION bin)
 

@@ -34,7 +34,7 @@ using flexnet::ParallelBondState;
 
 namespace {
 
-const int kStateSize = 8;     // doubles per ParallelBondState
+const int kStateSize = 11;    // doubles per ParallelBondState
 const int kLocalColumns = 10;
 const int kBreakRecord = 8;   // step, tag lo, tag hi, x, y, z, sigma_max, tau_max
 
@@ -48,6 +48,9 @@ void pack_state(const ParallelBondState &s, double *buf)
   buf[5] = s.mb[0];
   buf[6] = s.mb[1];
   buf[7] = s.mb[2];
+  buf[8] = s.n[0];
+  buf[9] = s.n[1];
+  buf[10] = s.n[2];
 }
 
 void unpack_state(const double *buf, ParallelBondState &s)
@@ -60,6 +63,9 @@ void unpack_state(const double *buf, ParallelBondState &s)
   s.mb[0] = buf[5];
   s.mb[1] = buf[6];
   s.mb[2] = buf[7];
+  s.n[0] = buf[8];
+  s.n[1] = buf[9];
+  s.n[2] = buf[10];
 }
 
 double number(Error *error, int narg, char **arg, int &iarg, const char *what, bool positive)
@@ -178,7 +184,7 @@ FixBondParallel::~FixBondParallel()
 
 int FixBondParallel::setmask()
 {
-  return POST_FORCE | END_OF_STEP;
+  return PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE | END_OF_STEP;
 }
 
 void FixBondParallel::set_arrays(int i)
@@ -316,7 +322,7 @@ void FixBondParallel::create_bonds(const std::vector<int> &pairs)
       ParallelBondState &s = state[i][nbond[i]];
       s.length0 = length;
       s.mt = 0.0;
-      for (int k = 0; k < 3; ++k) s.fs[k] = s.mb[k] = 0.0;
+      for (int k = 0; k < 3; ++k) s.fs[k] = s.mb[k] = s.n[k] = 0.0;
       partner[i][nbond[i]++] = other;
     }
   }
@@ -367,6 +373,7 @@ void FixBondParallel::setup(int)
   }
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
+  build_bond_list();
   compute_bonds(false);
   end_of_step();
 }
@@ -431,6 +438,52 @@ int FixBondParallel::partner_index(int i, int slot) const
   return j;
 }
 
+/* The bonds this rank computes, with local indices, rebuilt whenever those change (at
+   re-neighboring, after a break and at setup). A bond between two local atoms is listed once;
+   one whose partner is a ghost is listed here and on the partner's rank. */
+void FixBondParallel::build_bond_list()
+{
+  const int nlocal = atom->nlocal;
+  const int *tag = atom->tag;
+  bonds_here.clear();
+  for (int i = 0; i < nlocal; ++i)
+    for (int b = 0; b < nbond[i]; ++b) {
+      const int t = partner[i][b];
+      const int j = partner_index(i, b);
+      if (j < nlocal && tag[i] > t) continue;  // listed from j's side
+      BondRef ref;
+      ref.lo = tag[i] < t ? i : j;
+      ref.hi = tag[i] < t ? j : i;
+      ref.owner = i;
+      ref.slot = b;
+      ref.partner = j;
+      ref.partner_slot = j < nlocal ? find_slot(j, tag[i]) : -1;
+      ref.p = params_for(state[i][b], ref.lo, ref.hi);
+      bonds_here.push_back(ref);
+    }
+}
+
+void FixBondParallel::pre_neighbor()
+{
+  build_bond_list();
+}
+
+/* A bond between two local atoms is advanced in its lower-ID atom's copy only; the other copy
+   is brought up to date before atoms migrate (the two may then be on different ranks).
+   Restart files take the lower-ID atom's copy directly (pack_restart). */
+void FixBondParallel::sync_partner_copies()
+{
+  for (size_t e = 0; e < bonds_here.size(); ++e) {
+    const BondRef &ref = bonds_here[e];
+    if (ref.partner_slot >= 0) state[ref.partner][ref.partner_slot] = state[ref.owner][ref.slot];
+  }
+}
+
+void FixBondParallel::pre_exchange()
+{
+  sync_partner_copies();
+}
+
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
    does it, so that the two copies of its state and the breakage decision stay identical. */
 void FixBondParallel::compute_bonds(bool advance)
@@ -443,82 +496,105 @@ void FixBondParallel::compute_bonds(bool advance)
   const bool breakable = sigma_c > 0.0 || tau_c > 0.0;
   const bool want_rows = !advance || update->ntimestep == output->next_dump_any;
   std::vector<double> breaks;
+  std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
 
   if (want_rows) {
     nlocal_rows = 0;
-    int rows = 0;
-    for (int i = 0; i < nlocal; ++i) rows += nbond[i];
-    if (rows > maxlocal_rows) {
-      maxlocal_rows = rows;
+    if (static_cast<int>(bonds_here.size()) > maxlocal_rows) {
+      maxlocal_rows = static_cast<int>(bonds_here.size());
       memory->destroy(local_rows);
       memory->create(local_rows, maxlocal_rows, kLocalColumns, "bond/parallel:local_rows");
     }
   }
 
-  for (int i = 0; i < nlocal; ++i) {
-    for (int b = nbond[i] - 1; b >= 0; --b) {
-      const int t = partner[i][b];
-      const int j = partner_index(i, b);
-      const bool j_local = j < nlocal;
-      if (j_local && tag[i] > t) continue;  // done from j's side
-      const int lo = tag[i] < t ? i : j, hi = tag[i] < t ? j : i;
-      ParallelBondState &s = state[i][b];
-      const ParallelBondParams p = params_for(s, lo, hi);
-      double dx[3], dv[3];
-      for (int k = 0; k < 3; ++k) {
-        dx[k] = x[hi][k] - x[lo][k];
-        dv[k] = v[hi][k] - v[lo][k];
-      }
-      const ParallelBondResult r =
-          flexnet::parallel_bond_step(p, s, dx, dv, omega[lo], omega[hi], radius[lo], radius[hi], dt,
-                                      breakable || want_rows);
-      const int jslot = j_local ? find_slot(j, tag[i]) : -1;
+  // First the square roots and divisions of every bond (bond_geometry), in loops over plain
+  // arrays that the compiler vectorises, so that they do not stall the bond-by-bond pass.
+  const int nrefs = static_cast<int>(bonds_here.size());
+  geometry.resize(nrefs);
+  scratch.resize(3 * static_cast<size_t>(nrefs));
+  double *length = nrefs ? &scratch[0] : NULL, *inv_length = nrefs ? &scratch[nrefs] : NULL;
+  double *turn = nrefs ? &scratch[2 * nrefs] : NULL;
+  for (int e = 0; e < nrefs; ++e) {
+    flexnet::ParallelBondGeometry &g = geometry[e];
+    for (int k = 0; k < 3; ++k) g.n[k] = x[bonds_here[e].hi][k] - x[bonds_here[e].lo][k];
+    length[e] = flexnet::dot3(g.n, g.n);
+  }
+  // the same operations as flexnet::bond_geometry, so that both give identical bits
+  for (int e = 0; e < nrefs; ++e) {
+    length[e] = std::sqrt(length[e]);
+    inv_length[e] = 1.0 / length[e];
+  }
+  for (int e = 0; e < nrefs; ++e) {
+    flexnet::ParallelBondGeometry &g = geometry[e];
+    g.length = length[e];
+    for (int k = 0; k < 3; ++k) g.n[k] *= inv_length[e];
+    turn[e] = flexnet::dot3(state[bonds_here[e].owner][bonds_here[e].slot].n, g.n);
+  }
+  for (int e = 0; e < nrefs; ++e) turn[e] = 1.0 / (1.0 + turn[e]);
+  for (int e = 0; e < nrefs; ++e) geometry[e].turn = turn[e];
 
-      // A bond that breaks in this step exerts no force in it (P&C 2004: it is removed).
-      if (advance && breakable && flexnet::parallel_bond_breaks(p, r)) {
-        if (lo < nlocal) {
-          const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
-                                            static_cast<double>(tag[lo]),
-                                            static_cast<double>(tag[hi]),
-                                            0.5 * (x[lo][0] + x[hi][0]),
-                                            0.5 * (x[lo][1] + x[hi][1]),
-                                            0.5 * (x[lo][2] + x[hi][2]),
-                                            r.sigma_max,
-                                            r.tau_max};
-          breaks.insert(breaks.end(), rec, rec + kBreakRecord);
-        }
-        if (jslot >= 0) remove_slot(j, jslot);
-        remove_slot(i, b);
-        continue;
-      }
+  for (int e = 0; e < nrefs; ++e) {
+    const BondRef &ref = bonds_here[e];
+    const int lo = ref.lo, hi = ref.hi;
+    ParallelBondState &s = state[ref.owner][ref.slot];
+    const flexnet::ParallelBondGeometry &g = geometry[e];
+    double dv[3];
+    for (int k = 0; k < 3; ++k) dv[k] = v[hi][k] - v[lo][k];
+    const ParallelBondResult r = flexnet::parallel_bond_advance(
+        ref.p, s, g, dv, omega[lo], omega[hi], radius[lo], radius[hi], dt, breakable || want_rows);
 
-      if (lo < nlocal)
-        for (int k = 0; k < 3; ++k) {
-          f[lo][k] += r.fi[k];
-          torque[lo][k] += r.ti[k];
-        }
-      if (hi < nlocal)
-        for (int k = 0; k < 3; ++k) {
-          f[hi][k] -= r.fi[k];
-          torque[hi][k] += r.tj[k];
-        }
-      if (jslot >= 0) state[j][jslot] = s;
-
-      if (want_rows && lo < nlocal) {
-        double *row = local_rows[nlocal_rows++];
-        const double len = std::sqrt(flexnet::dot3(dx, dx));
-        row[0] = tag[lo];
-        row[1] = tag[hi];
-        row[2] = len;
-        row[3] = r.fn;
-        row[4] = std::sqrt(flexnet::dot3(s.fs, s.fs));
-        row[5] = s.mt;
-        row[6] = std::sqrt(flexnet::dot3(s.mb, s.mb));
-        row[7] = r.sigma_max;
-        row[8] = r.tau_max;
-        row[9] = len - s.length0;
+    // A bond that breaks in this step exerts no force in it: it is gone.
+    if (advance && breakable && flexnet::parallel_bond_breaks(ref.p, r)) {
+      if (lo < nlocal) {
+        const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
+                                          static_cast<double>(tag[lo]),
+                                          static_cast<double>(tag[hi]),
+                                          0.5 * (x[lo][0] + x[hi][0]),
+                                          0.5 * (x[lo][1] + x[hi][1]),
+                                          0.5 * (x[lo][2] + x[hi][2]),
+                                          r.sigma_max,
+                                          r.tau_max};
+        breaks.insert(breaks.end(), rec, rec + kBreakRecord);
       }
+      broken.push_back(ref.owner);
+      broken.push_back(tag[ref.partner]);
+      if (ref.partner_slot >= 0) {
+        broken.push_back(ref.partner);
+        broken.push_back(tag[ref.owner]);
+      }
+      continue;
     }
+
+    if (lo < nlocal)
+      for (int k = 0; k < 3; ++k) {
+        f[lo][k] += r.fi[k];
+        torque[lo][k] += r.ti[k];
+      }
+    if (hi < nlocal)
+      for (int k = 0; k < 3; ++k) {
+        f[hi][k] -= r.fi[k];
+        torque[hi][k] += r.tj[k];
+      }
+
+    if (want_rows && lo < nlocal) {
+      double *row = local_rows[nlocal_rows++];
+      const double len = g.length;
+      row[0] = tag[lo];
+      row[1] = tag[hi];
+      row[2] = len;
+      row[3] = r.fn;
+      row[4] = std::sqrt(flexnet::dot3(s.fs, s.fs));
+      row[5] = s.mt;
+      row[6] = std::sqrt(flexnet::dot3(s.mb, s.mb));
+      row[7] = r.sigma_max;
+      row[8] = r.tau_max;
+      row[9] = len - s.length0;
+    }
+  }
+
+  if (!broken.empty()) {
+    for (size_t k = 0; k < broken.size(); k += 2) remove_slot(broken[k], find_slot(broken[k], broken[k + 1]));
+    build_bond_list();
   }
   if (want_rows) {
     size_local_rows = nlocal_rows;
@@ -698,6 +774,12 @@ int FixBondParallel::pack_restart(int i, double *buf)
 {
   // buf[0] is the record's length, as LIGGGHTS's restart format asks
   const int m = pack_exchange(i, &buf[1]);
+  // a bond to a local atom of lower ID is advanced in that atom's copy (sync_partner_copies)
+  for (int b = 0; b < nbond[i]; ++b) {
+    const int j = partner[i][b] < atom->tag[i] ? atom->map(partner[i][b]) : -1;
+    const int slot = j >= 0 && j < atom->nlocal ? find_slot(j, atom->tag[i]) : -1;
+    if (slot >= 0) pack_state(state[j][slot], &buf[1 + 1 + b * (1 + kStateSize) + 1]);
+  }
   buf[0] = m + 1;
   return m + 1;
 }

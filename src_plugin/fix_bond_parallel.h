@@ -4,12 +4,13 @@
    Doc: doc/fix_bond_parallel.md
 
    Every bonded atom carries the list of its partners (atom IDs) and, for
-   each, a copy of the bond's state; both copies of a bond stay identical
-   because they are advanced from the same data in the same order. A bond
-   whose atoms are on one rank is computed once; a bond that spans two ranks
-   is computed on both (the partner is a ghost), and each rank applies the
-   force to its own atom only, so no reverse communication is needed and
-   both ranks reach the same breakage decision.
+   each, a copy of the bond's state. A bond whose atoms are on one rank is
+   computed once, in the lower-ID atom's copy, and the other copy is synced
+   before atoms migrate (restart files take the lower-ID atom's copy). A bond that spans two ranks
+   is computed on both (the partner is a ghost) from identical copies in the
+   same order, and each rank applies the force to its own atom only, so no
+   reverse communication is needed and both ranks reach the same breakage
+   decision.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_FIX_BOND_PARALLEL_H
@@ -30,6 +31,8 @@ public:
   void post_create();
   void init();
   void setup(int);
+  void pre_exchange();
+  void pre_neighbor();
   void post_force(int);
   void end_of_step();
   double extend_cut_ghost();
@@ -70,6 +73,18 @@ private:
   double **x0;                // position at bonding (m)
   double **disp;              // displacement from x0 and its length (m): the per-atom output
 
+  // the bonds this rank computes (see build_bond_list)
+  struct BondRef {
+    int lo, hi;                // local or ghost indices of the lower- and higher-ID atom
+    int owner, slot;           // the local atom and slot whose state is advanced
+    int partner;               // the other atom's index
+    int partner_slot;          // its slot for this bond if it is local, else -1
+    flexnet::ParallelBondParams p;
+  };
+  std::vector<BondRef> bonds_here;
+  std::vector<flexnet::ParallelBondGeometry> geometry;  // per bond of bonds_here, each step
+  std::vector<double> scratch;
+
   // per-bond output of the last dumped step (local array)
   int nlocal_rows, maxlocal_rows;
   double **local_rows;
@@ -82,6 +97,8 @@ private:
   double stats[5];            // intact, broken, max tension, max sigma, max tau
 
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
+  void build_bond_list();
+  void sync_partner_copies();
   void compute_bonds(bool advance);
   void compute_critical_dt();
   void compute_stats();

@@ -49,6 +49,7 @@ struct ParallelBondState {
   double fs[3];      // shear force on i (N), normal to n
   double mt;         // twisting moment on i about n (N m)
   double mb[3];      // bending moment on i (N m), normal to n
+  double n[3];       // the bond's axis in the last step (zero before the first)
 };
 
 struct ParallelBondSection {
@@ -86,41 +87,60 @@ inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBo
   tau_max = std::sqrt(dot3(s.fs, s.fs)) / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
 }
 
-// Turns a vector that was normal to the old bond axis so that it is normal to the new axis n,
-// keeping its length: the rotating frame of the bond.
-inline void keep_normal_to(double vec[3], const double n[3])
+/* The bond's geometry in a step: its length, axis n (from i to j) and the factor
+   turn = 1 / (1 + a.n) of the rotation that takes the previous axis a to n. */
+struct ParallelBondGeometry {
+  double length, n[3], turn;
+};
+
+/* The one square root and the two divisions of a bond step, kept apart so that a caller with
+   many bonds can compute them for all bonds in one vectorisable loop. dx = x_j - x_i (m),
+   a the bond's previous axis (zero before its first step, which makes the turn a projection
+   onto the plane normal to n). */
+inline ParallelBondGeometry bond_geometry(const double dx[3], const double a[3])
 {
-  const double before2 = dot3(vec, vec);
-  if (before2 == 0.0) return;
-  const double along = dot3(vec, n);
-  const double after2 = before2 - along * along;
-  if (!(after2 > 0.0)) return;
-  const double scale = std::sqrt(before2 / after2);
-  for (int k = 0; k < 3; ++k) vec[k] = (vec[k] - along * n[k]) * scale;
+  ParallelBondGeometry g;
+  g.length = std::sqrt(dot3(dx, dx));  // correctly rounded: F_n = k_n A (L - L0) amplifies ulps
+  const double inv_length = 1.0 / g.length;
+  for (int k = 0; k < 3; ++k) g.n[k] = dx[k] * inv_length;
+  g.turn = 1.0 / (1.0 + dot3(a, g.n));
+  return g;
 }
 
-/* Advances one bond by one step of length dt and returns its action on i and j.
-   dx = x_j - x_i (m), dv = v_j - v_i (m/s), wi, wj the angular velocities (rad/s),
+/* The bond's rotating frame: turns vectors that were normal to the old axis a so that they are
+   normal to the new axis b, by the smallest rotation taking a to b (lengths kept exactly):
+   for v normal to a, R v = v - (v.b) (a + b) / (1 + a.b), with turn = 1 / (1 + a.b). */
+inline void rotate_with_bond(double v1[3], double v2[3], const double a[3], const double b[3],
+                             double turn)
+{
+  const double c1 = dot3(v1, b) * turn, c2 = dot3(v2, b) * turn;
+  for (int k = 0; k < 3; ++k) {
+    const double ab = a[k] + b[k];
+    v1[k] -= c1 * ab;
+    v2[k] -= c2 * ab;
+  }
+}
+
+/* Advances one bond by one step of length dt and returns its action on i and j, given its
+   geometry g (bond_geometry). dv = v_j - v_i (m/s), wi, wj the angular velocities (rad/s),
    ri, rj the particle radii (m). dt = 0 evaluates the forces without advancing the state
    (a run's setup, where no step has been taken). The stresses (sigma_max, tau_max) cost two
    square roots and four divisions, so they are computed only when asked for (with_stresses);
    otherwise they are returned as 0. */
-__attribute__((always_inline)) inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
-                                             const double dx[3], const double dv[3],
-                                             const double wi[3], const double wj[3],
-                                             double ri, double rj, double dt,
-                                             bool with_stresses = true)
+inline ParallelBondResult parallel_bond_advance(const ParallelBondParams &p, ParallelBondState &s,
+                                                const ParallelBondGeometry &g, const double dv[3],
+                                                const double wi[3], const double wj[3], double ri,
+                                                double rj, double dt, bool with_stresses)
 {
   ParallelBondResult out;
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  const double length = std::sqrt(dot3(dx, dx));
-  const double inv_length = 1.0 / length;
-  const double n[3] = {dx[0] * inv_length, dx[1] * inv_length, dx[2] * inv_length};
+  const double length = g.length;
+  const double *n = g.n;
   // The bond's centre splits the centre line in proportion to the radii.
   const double arm_i = ri == rj ? 0.5 * length : length * ri / (ri + rj), arm_j = length - arm_i;
 
-  keep_normal_to(s.fs, n);
-  keep_normal_to(s.mb, n);
+  rotate_with_bond(s.fs, s.mb, s.n, n, g.turn);
+  for (int k = 0; k < 3; ++k) s.n[k] = n[k];
 
   // Velocity of j's surface point at the bond centre relative to i's (rigid-body motion).
   double wi_x_n[3], wj_x_n[3];
@@ -165,6 +185,17 @@ __attribute__((always_inline)) inline ParallelBondResult parallel_bond_step(cons
     out.tj[k] = arm_j * n_x_f[k] - moment;
   }
   return out;
+}
+
+// One bond step from the centre-to-centre vector dx = x_j - x_i (m): geometry and advance.
+inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
+                                             const double dx[3], const double dv[3],
+                                             const double wi[3], const double wj[3],
+                                             double ri, double rj, double dt,
+                                             bool with_stresses = true)
+{
+  const ParallelBondGeometry g = bond_geometry(dx, s.n);
+  return parallel_bond_advance(p, s, g, dv, wi, wj, ri, rj, dt, with_stresses);
 }
 
 // The breakage test: a bond breaks for good when either maximum stress reaches its strength.

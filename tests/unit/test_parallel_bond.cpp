@@ -21,7 +21,7 @@ ParallelBondParams steel(double sigma_c = 0.0, double tau_c = 0.0)
 
 ParallelBondState fresh()
 {
-  ParallelBondState s = {kL0, {0.0, 0.0, 0.0}, 0.0, {0.0, 0.0, 0.0}};
+  ParallelBondState s = {kL0, {0.0, 0.0, 0.0}, 0.0, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   return s;
 }
 
@@ -101,14 +101,36 @@ TEST(ParallelBond, BreaksExactlyAtStrength)
   EXPECT_FALSE(flexnet::parallel_bond_breaks(steel(0.0, r.tau_max + 1.0), r));
 }
 
-TEST(ParallelBond, ShearForceFollowsRotatingBond)
+TEST(ParallelBond, ShearForceAndMomentFollowTheRotatingBond)
 {
-  // A stored shear force keeps its magnitude and turns to stay normal to the bond axis.
-  double fs[3] = {0.0, 3.0, 0.0};
-  const double n[3] = {std::sqrt(0.5), std::sqrt(0.5), 0.0};
-  flexnet::keep_normal_to(fs, n);
-  EXPECT_NEAR(flexnet::dot3(fs, n), 0.0, 1e-15);
+  // Vectors normal to the old axis turn with the bond: normal to the new axis, same length.
+  double fs[3] = {0.0, 3.0, 0.0}, mb[3] = {0.0, 1.0, 2.0};
+  const double a[3] = {1.0, 0.0, 0.0}, b[3] = {std::sqrt(0.5), std::sqrt(0.5), 0.0};
+  flexnet::rotate_with_bond(fs, mb, a, b, 1.0 / (1.0 + flexnet::dot3(a, b)));
+  EXPECT_NEAR(flexnet::dot3(fs, b), 0.0, 1e-15);
+  EXPECT_NEAR(flexnet::dot3(mb, b), 0.0, 1e-15);
   EXPECT_NEAR(std::sqrt(flexnet::dot3(fs, fs)), 3.0, 1e-15);
+  EXPECT_NEAR(std::sqrt(flexnet::dot3(mb, mb)), std::sqrt(5.0), 1e-15);
+  EXPECT_NEAR(mb[2], 2.0, 1e-15);  // the part along the rotation axis (z) is untouched
+}
+
+TEST(ParallelBond, ShearForceTurnsWithTheBondOverManySteps)
+{
+  // A bond turning rigidly (both particles spinning with it) keeps its stored shear force
+  // normal to the axis and of the same length after a quarter turn in 1000 steps.
+  ParallelBondState s = fresh();
+  s.fs[1] = 2.0;
+  s.n[0] = 1.0;  // the axis it was stored for
+  const int nsteps = 1000;
+  const double w = 0.5 * M_PI / (nsteps * kDt), om[3] = {0.0, 0.0, w};
+  for (int step = 1; step <= nsteps; ++step) {
+    const double phi = w * kDt * step;
+    const double dx[3] = {kL0 * std::cos(phi), kL0 * std::sin(phi), 0.0};
+    const double dv[3] = {-w * dx[1], w * dx[0], 0.0};
+    flexnet::parallel_bond_step(steel(), s, dx, dv, om, om, kR, kR, kDt);
+  }
+  EXPECT_NEAR(s.fs[0], -2.0, 1e-9);  // the axis now points along y
+  EXPECT_NEAR(s.fs[1], 0.0, 1e-9);
 }
 
 TEST(ParallelBond, RigidRotationOfBothParticlesBuildsNoShear)

@@ -19,6 +19,10 @@ import pytest
 from conftest import run_deck
 
 HANGING = {"nx": 1, "nz": 0, "uy": 0, "uz": 1, "anchor": "top"}
+# Bond forces and moments are compared to 1e-5 of their largest value: F_n = k_n A (L - L0) with
+# an extension of about 1e-9 m here, so one unit in the last place of a position (3e-17 m) is
+# already 3e-8 of it.
+FORCE_TOL = 1e-5
 
 
 def read_atoms(path):
@@ -85,7 +89,7 @@ def test_trampoline_same_on_any_number_of_ranks(tmp_path, grid, trampoline_refer
     assert_close(atoms[:, 4:], ref_atoms[:, 4:], 1e-8)
     np.testing.assert_array_equal(bonds[:, :2], ref_bonds[:, :2])
     scale = np.abs(ref_bonds[:, 3:]).max(axis=0)
-    assert_close(bonds[:, 3:], ref_bonds[:, 3:], 1e-6 * scale)
+    assert_close(bonds[:, 3:], ref_bonds[:, 3:], FORCE_TOL * scale)
     # the sag carried the free atoms below the plane z = 0 where the 2-rank grid splits the box
     assert atoms[:, 3].min() < -1e-5
 
@@ -109,4 +113,4 @@ def test_restart_on_other_ranks_continues_the_run(tmp_path, zeta, rtol):
     bw, bs = read_bonds(whole / "bonds.dump"), read_bonds(second / "bonds.dump")
     np.testing.assert_array_equal(bw[:, :2], bs[:, :2])
     scale = np.abs(bw[:, 3:]).max(axis=0)
-    assert_close(bs[:, 3:], bw[:, 3:], max(rtol, 1e-7) * scale)
+    assert_close(bs[:, 3:], bw[:, 3:], FORCE_TOL * scale)

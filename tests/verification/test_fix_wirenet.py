@@ -24,6 +24,30 @@ def test_paper_net_on_any_number_of_ranks(tmp_path, nprocs):
     assert "created 3485 particles" in run.output
 
 
+@pytest.mark.parametrize("anchor, anchored", [("none", 0), ("all", COUNT)])
+def test_anchor_groups_and_rigid_barrier(tmp_path, anchor, anchored):
+    # anchor all is the rigid netting barrier: every particle held, none integrated
+    row = run_deck("in.wirenet", tmp_path, {"anchor": anchor}).blocks[-1][-1]
+    assert row["nanch"] == anchored and row["nfree"] == COUNT - anchored
+
+
+@pytest.mark.parametrize("anchor, anchored", [("left", 14), ("right", 27), ("bottom", 15),
+                                              ("top", 28), ("left right bottom top", 83)])
+def test_anchored_edges_are_the_wire_ends(tmp_path, anchor, anchored):
+    # Counted from the topology: on the left edge (u = 0) the two wire families meet in knots
+    # every 2 * 0.075 / sqrt(2) = 0.106 m of height (14 particles), on the right edge
+    # (u = 141 * 0.015 / sqrt(2)) they end separately (27); bottom 15, top 28; one corner
+    # particle is on two edges, so all four edges hold 83.
+    row = run_deck("in.wirenet", tmp_path, {"anchor": anchor}).blocks[-1][-1]
+    assert row["nanch"] == anchored and row["nfree"] == COUNT - anchored
+
+
+def test_basal_gap_lifts_the_net(tmp_path):
+    row = run_deck("in.wirenet", tmp_path, {"gap": 0.05, "height": 1.4}).blocks[-1][-1]
+    assert row["zmin"] == pytest.approx(0.05, abs=1e-12)
+    assert 1.45 - 0.015 < row["zmax"] <= 1.45 + 1e-12
+
+
 def test_mesh_not_multiple_of_spacing(tmp_path):
     run = run_deck("in.wirenet", tmp_path, {"mesh": 0.08}, expect_ok=False)
     assert run.returncode == 1

@@ -1,0 +1,29 @@
+"""The benchmark runner's pure parts on synthetic input: reading LIGGGHTS's loop timer and
+deriving the net's share and the cost per bond (the benchmarks themselves are not run here)."""
+import pytest
+
+from run_benchmarks import median, net_cost_figures, parse_loop_times
+
+LOG = """Setting up run ...
+Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
+Pair  time (%) = 0.1 (40)
+Loop time of 1.5e+00 on 2 procs for 500 steps with 39185 atoms, finish time Sun Dec 13 2026
+"""
+
+
+def test_parse_loop_times_reads_every_run():
+    assert parse_loop_times(LOG) == [(0.25, 1, 200, 35700), (1.5, 2, 500, 39185)]
+    assert parse_loop_times("no timer here\n") == []
+
+
+def test_net_cost_figures():
+    pairs = {("flow", 1): (0.010, 0.0103, 1.03), ("net", 1): (100e-6, 200e-6, 2.0)}
+    rows = {r["figure"]: r["value"] for r in net_cost_figures(pairs, nbonds=4000)}
+    assert rows["net's share of the flow's step, 1 rank(s)"] == pytest.approx(3.0)
+    assert rows["bond cost per bond and step, 1 rank(s)"] == pytest.approx(25.0)  # ns
+    assert rows["flow step time, 1 rank(s)"] == pytest.approx(10.0)  # ms
+
+
+def test_median():
+    assert median([3.0, 1.0, 2.0]) == 2.0
+    assert median([4.0, 1.0, 2.0, 3.0]) == 2.5
