@@ -1,4 +1,4 @@
-"""The default demo deck (cases/demo/in.demo), shortened to 0.6 s, run from the repository root
+"""The default demo deck (cases/rolling/in.rolling), shortened to 0.6 s, run from the repository root
 as the README does; its three spheres decelerate at 5/7 mu_r g within 0.5 %."""
 import os
 import subprocess
@@ -15,7 +15,7 @@ import plot_rolling_demo as demo  # noqa: E402
 
 def test_demo_deck(tmp_path):
     exe = os.environ.get("LMP_AUTO", "lmp_auto")
-    proc = subprocess.run([exe, "-in", "cases/demo/in.demo", "-var", "out", str(tmp_path),
+    proc = subprocess.run([exe, "-in", "cases/rolling/in.rolling", "-var", "out", str(tmp_path),
                            "-var", "tend", "0.6", "-log", str(tmp_path / "log.lammps")],
                           cwd=ROOT, capture_output=True, text=True, errors="replace", timeout=600)
     assert proc.returncode == 0, proc.stdout[-2000:]

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The demo at three contact stiffnesses (E_scale 0.003, 0.01 = default, 0.03 of Table 4's
+# moduli), all at the default 5e-6 s step, and their P(t), deposition height and deflection
+# side by side in cases/demo/output/stiffness/ (summary.csv, passing_ratio.png, deposition.png).
+# Shows how much the softened contacts change the results (cases/demo/README.md).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+python="$(bash "$root/src_plugin/setup.sh")"
+cd "$root"
+base=cases/demo/output/stiffness
+mkdir -p "$base"
+mpi=(mpirun -np "$(nproc)")
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+series=()
+for scale in 0.003 0.01 0.03; do
+  out="$base/E_scale_$scale"
+  mkdir -p "$out"
+  if [ ! -f "$out/restart.end" ]; then
+    echo "stiffness study: E_scale $scale"
+    "${mpi[@]}" lmp_auto -in cases/demo/in.barrier -var out "$out" -var E_scale "$scale" \
+      -var snap_every 0 > "$out/screen.txt"
+  fi
+  series+=("$out/timeseries.csv")
+done
+"$python" postprocess/barrier_plots.py "${series[@]}" --labels "E_scale 0.003" "E_scale 0.01" \
+  "E_scale 0.03" --out-dir "$base"

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Rolling-model demo: set-up if needed, run cases/rolling/in.rolling with lmp_auto, then plot its output
+# into cases/rolling/output/.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+python="$(bash "$root/src_plugin/setup.sh")"
+cd "$root"
+mkdir -p cases/rolling/output
+lmp_auto -in cases/rolling/in.rolling -log cases/rolling/output/log.lammps "$@" >/dev/null
+"$python" postprocess/plot_rolling_demo.py cases/rolling/output/rolling.csv \
+  --mu-r 0.02 0.05 0.1 --out cases/rolling/output/rolling.png

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""P(t), deposition height and net deflection of barrier runs (cases/*/in.barrier), from the
+time series each deck writes (output/timeseries.csv, columns documented in
+cases/common/in.barrier_outputs).
+
+Time is counted from the first contact of the flow with the net, as the paper does (Section
+4.2: "the starting time of impact is set to 0 s"): the first row after the door is removed in
+which a grain is within one largest radius of the net plane.
+
+Writes passing_ratio.png (Fig. 8a / 10a / 11 of the paper: P against time since impact, one
+curve per run), deposition.png (Fig. 9: deposition height and net deflection against time) and
+summary.csv (per run: first-contact time, final P, largest deflection, final deposit height).
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from plotting import command_line, pyplot, save
+
+
+def read_timeseries(path):
+    """The time series of one run as a DataFrame (columns as written by the deck)."""
+    frame = pd.read_csv(path)
+    missing = {"time_s", "P_percent", "deposit_m", "deflection_m", "near_net",
+               "door_open"} - set(frame.columns)
+    if missing:
+        raise ValueError(f"{path}: missing columns {sorted(missing)}")
+    return frame
+
+
+def first_contact_time(frame):
+    """Time (s) of the first row after the door opened with a grain at the net; NaN if none."""
+    hits = frame[(frame["door_open"] > 0) & (frame["near_net"] > 0)]
+    return float(hits["time_s"].iloc[0]) if len(hits) else float("nan")
+
+
+def since_contact(frame):
+    """The rows from first contact on, with t_impact_s = time since first contact (s)."""
+    t0 = first_contact_time(frame)
+    if np.isnan(t0):
+        raise ValueError("the flow never reached the net")
+    out = frame[frame["time_s"] >= t0].copy()
+    out["t_impact_s"] = out["time_s"] - t0
+    return out
+
+
+def summary_row(label, frame):
+    """First-contact time, final P, largest net deflection and final deposit height."""
+    t0 = first_contact_time(frame)
+    last = frame.iloc[-1]
+    return {"run": label, "t_contact_s": t0,
+            "t_end_after_contact_s": float(last["time_s"] - t0) if not np.isnan(t0) else np.nan,
+            "P_final_percent": float(last["P_percent"]),
+            "deflection_max_m": float(frame["deflection_m"].max()),
+            "deposit_final_m": float(last["deposit_m"])}
+
+
+def plot_passing_ratio(runs, path, marks=()):
+    """runs: list of (label, frame since contact); marks: (label, P in %) drawn as lines."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for label, frame in runs:
+        ax.plot(frame["t_impact_s"], frame["P_percent"], label=label)
+    for label, value in marks:
+        ax.axhline(value, color="k", linestyle="--", linewidth=1)
+        ax.annotate(label, (0.0, value), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax.set_xlabel("time since first contact (s)")
+    ax.set_ylabel("particle passing ratio P (%)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, path)
+
+
+def plot_deposition(runs, path):
+    plt = pyplot()
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    for label, frame in runs:
+        top.plot(frame["t_impact_s"], frame["deposit_m"], label=label)
+        bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_m"], label=label)
+    top.set_ylabel("deposition height at the net (m)")
+    bottom.set_ylabel("net deflection along the slope (mm)")
+    bottom.set_xlabel("time since first contact (s)")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+    top.legend()
+    save(fig, path)
+
+
+def main(argv=None):
+    parser = command_line(__doc__)
+    parser.add_argument("timeseries", nargs="+", type=Path, help="timeseries.csv of each run")
+    parser.add_argument("--labels", nargs="+", help="a label per run (default: folder names)")
+    parser.add_argument("--out-dir", type=Path, required=True, help="where the plots go")
+    parser.add_argument("--mark", nargs=2, action="append", metavar=("LABEL", "P"), default=[],
+                        help="a reference passing ratio (%%) to draw, e.g. --mark 'paper' 1.7")
+    args = parser.parse_args(argv)
+    labels = args.labels or [p.parent.name for p in args.timeseries]
+    if len(labels) != len(args.timeseries):
+        parser.error("give one label per time series")
+    frames = [(label, read_timeseries(path)) for label, path in zip(labels, args.timeseries)]
+    summary = pd.DataFrame([summary_row(label, frame) for label, frame in frames])
+    reached = [(label, since_contact(frame)) for label, frame in frames
+               if not np.isnan(first_contact_time(frame))]
+    args.out_dir.mkdir(parents=True, exist_ok=True)
+    summary.to_csv(args.out_dir / "summary.csv", index=False)
+    if reached:
+        marks = [(label, float(value)) for label, value in args.mark]
+        plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks)
+        plot_deposition(reached, args.out_dir / "deposition.png")
+    print(summary.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

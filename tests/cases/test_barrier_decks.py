@@ -1,0 +1,127 @@
+"""The barrier decks (cases/demo, cases/full_scale) run from the repository root, shortened
+with -var, on 1 and 2 ranks:
+- the grains: the count that makes the deck's mass at the four sizes (cases/common/
+  in.barrier_grading), that mass within one largest sphere, and the grading of Table 3
+  (postprocess/grading.py: D10, D30, D60, D90 within 0.6 mm, Cu and Cc within 0.02) even for a
+  few hundred spheres, because the counts per size group are exact;
+- the same grains (IDs, sizes, positions) on 1 and 2 ranks;
+- the net: the topology's counts for the full-scale net (3485 particles, 3835 bonds);
+- a short run in which grains pass (30 kg, 105 mm mesh, the net 1 m below the tank): no grain
+  lost or created (thermo_modify lost error stops a run that loses one; the final dump holds
+  them all), passed plus retained mass equals the total in every row, P within [0, 100] % and
+  non-decreasing, some grains passed, and the postprocessing scripts read the output."""
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import grading  # noqa: E402
+
+DIAMETERS = 1.8 * np.array([0.02043, 0.02476, 0.03116, 0.03975])
+FRACTIONS = np.array([0.1, 0.2, 0.3, 0.4])
+
+
+def run_case(deck, out, variables, nprocs=1):
+    exe = os.environ.get("LMP_AUTO", "lmp_auto")
+    cmd = [exe, "-in", deck, "-var", "out", str(out)]
+    if nprocs > 1:
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + \
+              (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
+                          timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
+    return proc.stdout
+
+
+def expected_count(mass):
+    m = 2650.0 * math.pi / 6.0 * DIAMETERS**3
+    return int(math.floor(mass * (FRACTIONS / m).sum() + 0.5))
+
+
+SHORT = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "thermo_every": 5000,
+         "snap_every": 0}
+PASSING = {"mass": 30, "x_tank": 0.3, "x_net": 1.5, "x_catch": 2.5, "t_settle": 0.5,
+           "t_flow": 1.2, "mesh": 0.105, "snap_every": 0, "thermo_every": 50000}
+
+
+@pytest.fixture(scope="module")
+def demo_runs(tmp_path_factory):
+    runs = {}
+    for nprocs in (1, 2):
+        out = tmp_path_factory.mktemp(f"demo_{nprocs}")
+        runs[nprocs] = (out, run_case("cases/demo/in.barrier", out, SHORT, nprocs))
+    return runs
+
+
+def test_demo_grains_make_the_mass_and_the_grading(demo_runs):
+    out, screen = demo_runs[1]
+    atoms = grading.read_dump(out / "grains.initial.dump")
+    assert len(atoms) == expected_count(120.0) == 611
+    assert atoms["mass"].sum() == pytest.approx(120.0, abs=2650.0 * math.pi / 6 * DIAMETERS[3]**3)
+    result = grading.grading(2.0 * atoms["radius"].to_numpy(), 2650.0, 1.8)
+    for key, table in (("D10", 22.0), ("D30", 28.0), ("D60", 34.8), ("D90", 43.0)):
+        assert result[key] == pytest.approx(table, abs=0.6), key
+    assert result["Cu"] == pytest.approx(1.58, abs=0.02)
+    assert result["Cc"] == pytest.approx(1.02, abs=0.02)
+    assert "created 412 particles" in screen and "443 bonds created" in screen
+
+
+def test_demo_same_grains_on_two_ranks(demo_runs):
+    one = grading.read_dump(demo_runs[1][0] / "grains.initial.dump").sort_values("id")
+    two = grading.read_dump(demo_runs[2][0] / "grains.initial.dump").sort_values("id")
+    np.testing.assert_array_equal(one.to_numpy(), two.to_numpy())
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_demo_time_series(demo_runs, nprocs):
+    series = pd.read_csv(demo_runs[nprocs][0] / "timeseries.csv")
+    assert len(series) >= 10
+    assert series["P_percent"].between(0.0, 100.0).all()
+    assert list(series["door_open"].iloc[[0, -1]]) == [0, 1]
+    assert (demo_runs[nprocs][0] / "restart.end").exists()
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
+    run_case("cases/demo/in.barrier", tmp_path, PASSING, nprocs)
+    n = expected_count(30.0)
+    final = grading.read_dump(tmp_path / "grains.final.dump")
+    assert len(final) == n and sorted(final["id"]) == list(range(1, n + 1))
+    series = pd.read_csv(tmp_path / "timeseries.csv")
+    total = series["retained_kg"].iloc[0]  # before anything passes
+    assert total == pytest.approx(final["mass"].sum(), rel=1e-5)  # the dump prints 6 digits
+    assert np.allclose(series["passed_kg"] + series["retained_kg"], total, rtol=1e-12, atol=0)
+    assert series["P_percent"].between(0.0, 100.0).all()
+    assert (np.diff(series["P_percent"]) >= -1e-9).all()  # sums over ranks round differently
+    assert series["P_percent"].iloc[-1] > 1.0
+    import barrier_plots
+    import deposit_profile
+    assert barrier_plots.main([str(tmp_path / "timeseries.csv"), "--out-dir",
+                               str(tmp_path / "plots")]) == 0
+    assert deposit_profile.main([str(tmp_path / "grains.final.dump"), "--x-net", "1.5",
+                                 "--out-dir", str(tmp_path / "plots")]) == 0
+    summary = pd.read_csv(tmp_path / "plots" / "summary.csv")
+    assert summary["P_final_percent"].iloc[0] == pytest.approx(series["P_percent"].iloc[-1])
+
+
+def test_full_scale_deck_starts(tmp_path):
+    screen = run_case("cases/full_scale/in.barrier", tmp_path,
+                      {"mass": 300, "t_settle": 2e-6, "t_flow": 2e-6, "thermo_every": 1})
+    assert f"grains: {expected_count(300.0)} spheres" in screen
+    assert "created 3485 particles (406 knots, 83 anchored" in screen
+    assert "3835 bonds created" in screen
+
+
+def test_rigid_netting_barrier_has_no_bonds(tmp_path):
+    screen = run_case("cases/demo/in.barrier", tmp_path,
+                      {"rigid": 1, "mesh": 0.15, "t_settle": 2e-6, "t_flow": 2e-6})
+    assert "anchored in group mesh_anchored" in screen and "bond/parallel" not in screen

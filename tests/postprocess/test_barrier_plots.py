@@ -1,0 +1,58 @@
+"""postprocess/barrier_plots.py on a small synthetic time series with known answers: the
+first contact is the first row after the door opens with a grain at the net, times are counted
+from it, and the summary reads the final P and the largest deflection."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import barrier_plots as bp  # noqa: E402
+
+
+def synthetic():
+    t = np.round(np.arange(0.0, 3.0, 0.1), 10)
+    door = (t >= 1.0).astype(int)
+    near = np.where(t >= 1.5, 12, 0)
+    near[3] = 5  # a grain near the net while the door is still shut does not count
+    passing = np.where(t >= 1.5, 2.0 * (1.0 - np.exp(-(t - 1.5))), 0.0)
+    return pd.DataFrame({"time_s": t, "P_percent": passing, "passed_kg": passing,
+                         "deposit_m": np.where(t >= 1.5, 0.2, 0.0),
+                         "deflection_m": np.where(t >= 1.5, 0.01 * (t - 1.5), 0.0),
+                         "near_net": near, "ke_J": 1.0, "door_open": door})
+
+
+def test_first_contact_and_time_since_it():
+    frame = synthetic()
+    assert bp.first_contact_time(frame) == pytest.approx(1.5)
+    since = bp.since_contact(frame)
+    assert since["t_impact_s"].iloc[0] == pytest.approx(0.0)
+    assert since["t_impact_s"].iloc[-1] == pytest.approx(1.4)
+
+
+def test_summary_row():
+    row = bp.summary_row("x", synthetic())
+    assert row["P_final_percent"] == pytest.approx(2.0 * (1.0 - np.exp(-1.4)))
+    assert row["deflection_max_m"] == pytest.approx(0.014)
+    assert row["deposit_final_m"] == pytest.approx(0.2)
+
+
+def test_never_reached():
+    frame = synthetic()
+    frame["near_net"] = 0
+    assert np.isnan(bp.first_contact_time(frame))
+    with pytest.raises(ValueError):
+        bp.since_contact(frame)
+
+
+def test_command_line_writes_plots(tmp_path):
+    path = tmp_path / "run" / "timeseries.csv"
+    path.parent.mkdir()
+    synthetic().to_csv(path, index=False)
+    assert bp.main([str(path), "--out-dir", str(tmp_path / "plots"),
+                    "--mark", "paper: simulation and test", "1.7"]) == 0
+    for name in ("passing_ratio.png", "deposition.png", "summary.csv"):
+        assert (tmp_path / "plots" / name).stat().st_size > 0
