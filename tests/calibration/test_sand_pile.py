@@ -1,0 +1,38 @@
+"""The sand-pile deck (calibration/sand_pile/in.sand_pile), shortened (a 0.5 m tube, lifted
+at 0.5 m/s), runs from the repository root, keeps its grains (at most one may bounce out of the
+box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
+the pile it leaves (its silhouette and phi3's height and base radius). The angles themselves are compared with Table 1 in calibration/summary.md,
+not here: this is the pipeline's test."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import repose_angle  # noqa: E402
+from grading import read_dump  # noqa: E402
+
+
+def test_short_sand_pile(tmp_path):
+    exe = os.environ.get("LMP_AUTO", "lmp_auto")
+    out = tmp_path / "pile"
+    cmd = [exe, "-in", "calibration/sand_pile/in.sand_pile", "-var", "out", str(out),
+           "-var", "tube_l", "0.5", "-var", "t_fill", "0.3", "-var", "lift_v", "0.5",
+           "-var", "t_max", "2.0", "-var", "thermo_every", "50000"]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
+                          timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    filled = [line for line in proc.stdout.splitlines() if line.startswith("sand pile:")][0]
+    inserted = int(filled.split()[2])
+    atoms = read_dump(out / "pile.dump")
+    assert inserted > 20 and len(atoms) >= inserted - 1
+    # a pile of some 40 grains is two grains high: too low for the shoulder fit, enough for
+    # the silhouette and phi3 = atan(H / B)
+    centres, heights = repose_angle.silhouette(atoms, "x", 0.05)
+    radius = repose_angle.base_radius(atoms)[0]
+    height = (atoms["z"] + atoms["radius"]).max()
+    assert len(centres) >= 3 and heights.max() == pytest.approx(height)
+    assert 0.05 < radius < 1.5 and 0.0 < height < 0.5
