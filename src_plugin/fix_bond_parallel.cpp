@@ -363,6 +363,13 @@ double FixBondParallel::extend_cut_ghost()
 void FixBondParallel::setup(int)
 {
   compute_critical_dt();
+  if (comm->me == 0) {
+    char line[160];
+    snprintf(line, sizeof(line), "fix bond/parallel: critical time step %g s (time step %g s)\n",
+             dt_critical, update->dt);
+    if (screen) fputs(line, screen);
+    if (logfile) fputs(line, logfile);
+  }
   if (update->dt > dt_critical) {
     char msg[256];
     snprintf(msg, sizeof(msg),
