@@ -17,7 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_wirenet.h"
-#include "flexnet_error.h"
+#include "style_io.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -68,34 +68,12 @@ void unpack_state(const double *buf, ParallelBondState &s)
   s.n[2] = buf[10];
 }
 
-double number(Error *error, int narg, char **arg, int &iarg, const char *what, bool positive)
-{
-  if (iarg >= narg) {
-    const std::string msg = std::string("fix bond/parallel: missing value for '") + what + "'";
-    error->all(FLERR, msg.c_str());
-  }
-  char *end = NULL;
-  const double value = std::strtod(arg[iarg], &end);
-  if (end == arg[iarg] || *end != '\0') {
-    const std::string msg = std::string("fix bond/parallel: '") + what + "' expects a number, got '" +
-                            arg[iarg] + "'";
-    error->all(FLERR, msg.c_str());
-  }
-  if (positive ? !(value > 0.0) : !(value >= 0.0)) {
-    const std::string msg = std::string("fix bond/parallel: '") + what + "' must be " +
-                            (positive ? "> 0" : ">= 0") + ", got " + arg[iarg];
-    error->all(FLERR, msg.c_str());
-  }
-  ++iarg;
-  return value;
-}
-
 }  // namespace
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0),
       zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
-      nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), nlocal_rows(0),
+      nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL),
       maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
@@ -109,22 +87,22 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
   while (iarg < narg) {
     const std::string key = arg[iarg++];
     if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
-      const double value = number(error, narg, arg, iarg, key.c_str(), true);
+      const double value = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, key.c_str(), flexnet::POSITIVE);
       if (key == "kn" || key == "youngs") kn_or_e = value;
       else ks_or_g = value;
       if (key == "kn" || key == "ks") have_k = true;
       else have_moduli = true;
     } else if (key == "radius") {
-      lambda = number(error, narg, arg, iarg, "radius", true);
+      lambda = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "radius", flexnet::POSITIVE);
     } else if (key == "damping") {
-      zeta_n = number(error, narg, arg, iarg, "damping", false);
-      zeta_t = number(error, narg, arg, iarg, "damping", false);
-      zeta_r = number(error, narg, arg, iarg, "damping", false);
+      zeta_n = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "damping", flexnet::NON_NEGATIVE);
+      zeta_t = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "damping", flexnet::NON_NEGATIVE);
+      zeta_r = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "damping", flexnet::NON_NEGATIVE);
     } else if (key == "strength") {
-      sigma_c = number(error, narg, arg, iarg, "strength", false);
-      tau_c = number(error, narg, arg, iarg, "strength", false);
+      sigma_c = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "strength", flexnet::NON_NEGATIVE);
+      tau_c = flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "strength", flexnet::NON_NEGATIVE);
     } else if (key == "max_bonds") {
-      maxbond = static_cast<int>(number(error, narg, arg, iarg, "max_bonds", true));
+      maxbond = static_cast<int>(flexnet::number_arg(error, "bond/parallel", narg, arg, iarg, "max_bonds", flexnet::POSITIVE));
     } else if (key == "dtcheck") {
       const std::string value = iarg < narg ? arg[iarg++] : "";
       if (value != "error" && value != "warn")
@@ -252,14 +230,11 @@ void FixBondParallel::post_create()
 
   bigint bonds = 0;
   count_bonds(bonds, max_length0);
-  if (comm->me == 0) {
-    char line[256];
-    snprintf(line, sizeof(line), "fix bond/parallel: %ld bonds %s, longest %g m\n",
-             static_cast<long>(bonds), from_restart ? "restored from the restart file" : "created",
-             max_length0);
-    if (screen) fputs(line, screen);
-    if (logfile) fputs(line, logfile);
-  }
+  char line[256];
+  snprintf(line, sizeof(line), "fix bond/parallel: %ld bonds %s, longest %g m\n",
+           static_cast<long>(bonds), from_restart ? "restored from the restart file" : "created",
+           max_length0);
+  flexnet::print_line(lmp, line);
 }
 
 void FixBondParallel::create_bonds(const std::vector<int> &pairs)
@@ -363,13 +338,10 @@ double FixBondParallel::extend_cut_ghost()
 void FixBondParallel::setup(int)
 {
   compute_critical_dt();
-  if (comm->me == 0) {
-    char line[160];
-    snprintf(line, sizeof(line), "fix bond/parallel: critical time step %g s (time step %g s)\n",
-             dt_critical, update->dt);
-    if (screen) fputs(line, screen);
-    if (logfile) fputs(line, logfile);
-  }
+  char line[160];
+  snprintf(line, sizeof(line), "fix bond/parallel: critical time step %g s (time step %g s)\n",
+           dt_critical, update->dt);
+  flexnet::print_line(lmp, line);
   if (update->dt > dt_critical) {
     char msg[256];
     snprintf(msg, sizeof(msg),
@@ -506,7 +478,7 @@ void FixBondParallel::compute_bonds(bool advance)
   std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
 
   if (want_rows) {
-    nlocal_rows = 0;
+    size_local_rows = 0;
     if (static_cast<int>(bonds_here.size()) > maxlocal_rows) {
       maxlocal_rows = static_cast<int>(bonds_here.size());
       memory->destroy(local_rows);
@@ -584,7 +556,7 @@ void FixBondParallel::compute_bonds(bool advance)
       }
 
     if (want_rows && lo < nlocal) {
-      double *row = local_rows[nlocal_rows++];
+      double *row = local_rows[size_local_rows++];
       const double len = g.length;
       row[0] = tag[lo];
       row[1] = tag[hi];
@@ -604,7 +576,6 @@ void FixBondParallel::compute_bonds(bool advance)
     build_bond_list();
   }
   if (want_rows) {
-    size_local_rows = nlocal_rows;
     array_local = local_rows;
   }
   if (breakable && advance) log_breaks(breaks);
@@ -642,8 +613,7 @@ void FixBondParallel::log_breaks(const std::vector<double> &records)
              static_cast<int>(rec[1]), static_cast<int>(rec[2]), static_cast<long>(rec[0]),
              update->atime + (rec[0] - update->atimestep) * update->dt, rec[3], rec[4], rec[5], rec[6],
              rec[7]);
-    if (screen) fputs(line, screen);
-    if (logfile) fputs(line, logfile);
+    flexnet::print_line(lmp, line);
   }
 }
 

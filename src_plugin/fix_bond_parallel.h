@@ -86,7 +86,7 @@ private:
   std::vector<double> scratch;
 
   // per-bond output of the last dumped step (local array)
-  int nlocal_rows, maxlocal_rows;
+  int maxlocal_rows;          // rows local_rows can hold (size_local_rows: rows filled)
   double **local_rows;
 
   // global bookkeeping

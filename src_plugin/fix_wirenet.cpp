@@ -17,25 +17,10 @@
 #include "group.h"
 #include "modify.h"
 #include "rhombic_net.h"
+#include "style_io.h"
 #include "vec3.h"
 
 using namespace LAMMPS_NS;
-
-double FixWirenet::read_number(int narg, char **arg, int &iarg, const char *what)
-{
-  if (iarg >= narg) {
-    std::string msg = std::string("fix wirenet: missing value for '") + what + "'";
-    error->all(FLERR, msg.c_str());
-  }
-  char *end = NULL;
-  const double value = std::strtod(arg[iarg], &end);
-  if (end == arg[iarg] || *end != '\0') {
-    std::string msg = std::string("fix wirenet: '") + what + "' expects a number, got '" + arg[iarg] + "'";
-    error->all(FLERR, msg.c_str());
-  }
-  ++iarg;
-  return value;
-}
 
 FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
@@ -52,15 +37,15 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg++];
-    if (key == "type") type = static_cast<int>(read_number(narg, arg, iarg, "type"));
-    else if (key == "width") spec.width = read_number(narg, arg, iarg, "width");
-    else if (key == "height") spec.height = read_number(narg, arg, iarg, "height");
-    else if (key == "mesh") spec.mesh = read_number(narg, arg, iarg, "mesh");
-    else if (key == "spacing") spec.spacing = read_number(narg, arg, iarg, "spacing");
-    else if (key == "angle") spec.alpha_deg = read_number(narg, arg, iarg, "angle");
-    else if (key == "diameter") diameter = read_number(narg, arg, iarg, "diameter");
-    else if (key == "density") density = read_number(narg, arg, iarg, "density");
-    else if (key == "gap") gap = read_number(narg, arg, iarg, "gap");
+    if (key == "type") type = static_cast<int>(flexnet::number_arg(error, "wirenet", narg, arg, iarg, "type"));
+    else if (key == "width") spec.width = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "width");
+    else if (key == "height") spec.height = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "height");
+    else if (key == "mesh") spec.mesh = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "mesh");
+    else if (key == "spacing") spec.spacing = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "spacing");
+    else if (key == "angle") spec.alpha_deg = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "angle");
+    else if (key == "diameter") diameter = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "diameter");
+    else if (key == "density") density = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "density");
+    else if (key == "gap") gap = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "gap");
     else if (key == "anchor") {
       // anchor none | all | one or more of left right bottom top
       int words = 0;
@@ -84,7 +69,7 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     }
     else if (key == "origin" || key == "normal" || key == "up") {
       double *target = key == "origin" ? origin : (key == "normal" ? normal : up);
-      for (int k = 0; k < 3; ++k) target[k] = read_number(narg, arg, iarg, key.c_str());
+      for (int k = 0; k < 3; ++k) target[k] = flexnet::number_arg(error, "wirenet", narg, arg, iarg, key.c_str());
       if (key == "origin") have_origin = true;
       if (key == "normal") have_normal = true;
     } else {
@@ -175,15 +160,12 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     bonds.push_back(maxtag + 1 + net.bond_j[b]);
   }
 
-  if (comm->me == 0) {
-    char line[320];
-    snprintf(line, sizeof(line),
-             "fix wirenet: created %d particles (%d knots, %d anchored in group %s_anchored), "
-             "%d wire segments between neighbours, atom IDs %d-%d\n",
-             static_cast<int>(net.u.size()), static_cast<int>(std::count(net.knot.begin(), net.knot.end(), 1)),
-             anchored_total, id, static_cast<int>(net.bond_i.size()), maxtag + 1,
-             maxtag + static_cast<int>(net.u.size()));
-    if (screen) fputs(line, screen);
-    if (logfile) fputs(line, logfile);
-  }
+  char line[320];
+  snprintf(line, sizeof(line),
+           "fix wirenet: created %d particles (%d knots, %d anchored in group %s_anchored), "
+           "%d wire segments between neighbours, atom IDs %d-%d\n",
+           static_cast<int>(net.u.size()), static_cast<int>(std::count(net.knot.begin(), net.knot.end(), 1)),
+           anchored_total, id, static_cast<int>(net.bond_i.size()), maxtag + 1,
+           maxtag + static_cast<int>(net.u.size()));
+  flexnet::print_line(lmp, line);
 }

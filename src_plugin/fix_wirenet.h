@@ -20,7 +20,6 @@ public:
 
 private:
   std::vector<int> bonds;
-  double read_number(int narg, char **arg, int &iarg, const char *what);
 };
 
 }  // namespace LAMMPS_NS
