@@ -36,7 +36,11 @@ namespace {
 
 const int kStateSize = 11;    // doubles per ParallelBondState
 const int kLocalColumns = 10;
-const int kBreakRecord = 8;   // step, tag lo, tag hi, x, y, z, sigma_max, tau_max
+const int kBreakRecord = 9;   // step, time, tag lo, tag hi, x, y, z, sigma_max, tau_max
+const int kForwardSize = 9;   // x, v, omega of a ghost atom of the group
+// substep auto: the inner step stays below this fraction of the bonds' critical step
+const double kAutoFraction = 0.8;
+const double kInertia = 0.4;  // solid spheres, as fix nve/sphere
 
 void pack_state(const ParallelBondState &s, double *buf)
 {
@@ -73,7 +77,8 @@ void unpack_state(const double *buf, ParallelBondState &s)
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0),
       zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
-      nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL),
+      substep_request(0), substep_bit(0), nsub(1),
+      nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), bond_ft(NULL),
       maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
@@ -108,6 +113,21 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
       if (value != "error" && value != "warn")
         error->all(FLERR, ("fix bond/parallel: 'dtcheck' expects error or warn, got '" + value + "'").c_str());
       dt_error = value == "error";
+    } else if (key == "substep") {
+      const std::string value = iarg < narg ? arg[iarg++] : "";
+      if (value == "auto") {
+        substep_request = -1;
+      } else {
+        char *end = NULL;
+        const long n = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || n < 1 || n > 100000)
+          error->all(FLERR, ("fix bond/parallel: 'substep' expects auto or a positive integer, got '" +
+                             value + "'").c_str());
+        substep_request = static_cast<int>(n);
+      }
+      if (iarg >= narg)
+        error->all(FLERR, "fix bond/parallel: 'substep' needs the group of atoms to integrate after its count");
+      substep_group = arg[iarg++];
     } else if (key == "from" || key == "file") {
       if (iarg >= narg) error->all(FLERR, ("fix bond/parallel: missing value for '" + key + "'").c_str());
       (key == "from" ? source_fix : source_file) = arg[iarg++];
@@ -141,6 +161,8 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
   size_local_cols = kLocalColumns;
   local_freq = 1;
   nevery = 1;
+  comm_forward = kForwardSize;
+  time_integrate = substep_request != 0 ? 1 : 0;
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -157,12 +179,15 @@ FixBondParallel::~FixBondParallel()
   memory->destroy(state);
   memory->destroy(x0);
   memory->destroy(disp);
+  memory->destroy(bond_ft);
   memory->destroy(local_rows);
 }
 
 int FixBondParallel::setmask()
 {
-  return PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE | END_OF_STEP;
+  int mask = PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE | END_OF_STEP;
+  if (substep_request != 0) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return mask;
 }
 
 void FixBondParallel::set_arrays(int i)
@@ -173,6 +198,7 @@ void FixBondParallel::set_arrays(int i)
     disp[i][k] = 0.0;
   }
   disp[i][3] = 0.0;
+  for (int k = 0; k < 6; ++k) bond_ft[i][k] = 0.0;
 }
 
 /* Bonds come from the restart file, from a fix wirenet or from a file of ID pairs; this runs
@@ -326,6 +352,39 @@ void FixBondParallel::init()
   periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   if (!comm->ghost_velocity)
     error->all(FLERR, "fix bond/parallel: needs ghost velocities (communicate single vel yes)");
+  if (substep_request != 0) {
+    const int g = group->find(substep_group.c_str());
+    if (g < 0)
+      error->all(FLERR, ("fix bond/parallel: substep group '" + substep_group + "' does not exist").c_str());
+    substep_bit = group->bitmask[g];
+    check_integrators();
+  }
+}
+
+/* With sub-stepping this fix integrates the atoms of its substep group and holds its other
+   bonded atoms (anchors) still, so no other integrator may move any of them: the bonds of the
+   sub-steps would see that atom jump once per time step. */
+void FixBondParallel::check_integrators()
+{
+  const int *mask = atom->mask;
+  for (int f = 0; f < modify->nfix; ++f) {
+    Fix *other = modify->fix[f];
+    if (other == this || !other->time_integrate) continue;
+    bigint mine = 0, both = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if ((mask[i] & other->groupbit) && (mask[i] & groupbit) && ((mask[i] & substep_bit) || nbond[i] > 0))
+        ++mine;
+    MPI_Allreduce(&mine, &both, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (both > 0) {
+      char msg[320];
+      snprintf(msg, sizeof(msg),
+               "fix bond/parallel: %ld bonded atoms are also integrated by fix %s (%s); with "
+               "'substep' this fix integrates group %s itself and holds its other bonded atoms, "
+               "so leave them out of fix %s",
+               static_cast<long>(both), other->id, other->style, substep_group.c_str(), other->id);
+      error->all(FLERR, msg);
+    }
+  }
 }
 
 // The ghost atoms must include every bond partner: the longest bond stretched by half its
@@ -338,29 +397,175 @@ double FixBondParallel::extend_cut_ghost()
 void FixBondParallel::setup(int)
 {
   compute_critical_dt();
-  char line[160];
-  snprintf(line, sizeof(line), "fix bond/parallel: critical time step %g s (time step %g s)\n",
-           dt_critical, update->dt);
+  nsub = 1;
+  if (substep_request > 0) nsub = substep_request;
+  if (substep_request < 0) nsub = flexnet::substep_count(update->dt, dt_critical, kAutoFraction);
+  const double h = update->dt / nsub;
+  char line[200];
+  if (substep_request != 0)
+    snprintf(line, sizeof(line),
+             "fix bond/parallel: critical time step %g s (time step %g s in %d sub-steps of %g s)\n",
+             dt_critical, update->dt, nsub, h);
+  else
+    snprintf(line, sizeof(line), "fix bond/parallel: critical time step %g s (time step %g s)\n",
+             dt_critical, update->dt);
   flexnet::print_line(lmp, line);
-  if (update->dt > dt_critical) {
+  if (h > dt_critical) {
     char msg[256];
-    snprintf(msg, sizeof(msg),
-             "fix bond/parallel: time step %g s exceeds the bonds' critical time step %g s",
-             update->dt, dt_critical);
+    if (substep_request != 0)
+      snprintf(msg, sizeof(msg),
+               "fix bond/parallel: sub-step %g s (%g s / %d) exceeds the bonds' critical time step %g s",
+               h, update->dt, nsub, dt_critical);
+    else
+      snprintf(msg, sizeof(msg),
+               "fix bond/parallel: time step %g s exceeds the bonds' critical time step %g s",
+               update->dt, dt_critical);
     if (dt_error) error->all(FLERR, msg);
     else if (comm->me == 0) error->warning(FLERR, msg);
   }
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
   build_bond_list();
-  compute_bonds(false);
+  compute_bonds(0.0, false, true, update->atime);
+  add_bond_forces();
   end_of_step();
+}
+
+// Time at the end of the step in progress (s).
+double FixBondParallel::step_end_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
 void FixBondParallel::post_force(int)
 {
   stats_step = -1;
-  compute_bonds(true);
+  if (substep_request == 0) {
+    compute_bonds(update->dt, true, update->ntimestep == output->next_dump_any, step_end_time());
+    log_breaks();
+  }
+  // with sub-stepping the bonds were evaluated in the last sub-step, at these positions
+  add_bond_forces();
+}
+
+void FixBondParallel::add_bond_forces()
+{
+  double **f = atom->f, **torque = atom->torque;
+  for (size_t m = 0; m < members_here.size(); ++m) {
+    const int i = members_here[m];
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += bond_ft[i][k];
+      torque[i][k] += bond_ft[i][3 + k];
+    }
+  }
+}
+
+/* r-RESPA for the bonded forces (Tuckerman, Berne & Martyna 1992): n velocity Verlet sub-steps
+   of h = dt / n for the atoms of the substep group, the bonds evaluated at every sub-step and
+   every other force (contacts, walls, gravity) held at its value of the step before; the last
+   half kick (final_integrate) takes this step's forces. With n = 1 the arithmetic is that of
+   fix nve/sphere, so the run is the unsubstepped one bit for bit. */
+void FixBondParallel::initial_integrate(int)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const double h = update->dt / nsub;
+  const double dtf = 0.5 * h * force->ftm2v;
+  const double dtfrotate = dtf / kInertia;
+  const int nmove = static_cast<int>(moving_here.size());
+
+  // the other forces: this step's total less the bonds' share
+  held_ft.resize(6 * static_cast<size_t>(nmove));
+  for (int m = 0; m < nmove; ++m) {
+    const int i = moving_here[m];
+    for (int k = 0; k < 3; ++k) {
+      held_ft[6 * m + k] = f[i][k] - bond_ft[i][k];
+      held_ft[6 * m + 3 + k] = torque[i][k] - bond_ft[i][3 + k];
+    }
+  }
+
+  const double t_end = step_end_time();
+  const bool rows = update->ntimestep == output->next_dump_any;
+  for (int sub = 0; sub < nsub; ++sub) {
+    for (int m = 0; m < nmove; ++m) {
+      const int i = moving_here[m];
+      if (sub == 0) {
+        // half kick with the last total force, drift (fix nve/sphere's operations)
+        const double dtfm = dtf / rmass[i];
+        for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
+        for (int k = 0; k < 3; ++k) x[i][k] += h * v[i][k];
+        const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+        for (int k = 0; k < 3; ++k) omega[i][k] += dtirotate * torque[i][k];
+      } else {
+        // the closing half kick of the last sub-step and the opening one of this, then drift
+        const double dtfm = 2.0 * dtf / rmass[i];
+        const double dtirotate = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
+        for (int k = 0; k < 3; ++k) {
+          v[i][k] += dtfm * (held_ft[6 * m + k] + bond_ft[i][k]);
+          omega[i][k] += dtirotate * (held_ft[6 * m + 3 + k] + bond_ft[i][3 + k]);
+          x[i][k] += h * v[i][k];
+        }
+      }
+    }
+    comm->forward_comm_variable_fix(this);
+    compute_bonds(h, true, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h);
+  }
+  log_breaks();
+}
+
+void FixBondParallel::final_integrate()
+{
+  double **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const double dtf = 0.5 * (update->dt / nsub) * force->ftm2v;
+  const double dtfrotate = dtf / kInertia;
+  for (size_t m = 0; m < moving_here.size(); ++m) {
+    const int i = moving_here[m];
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+    for (int k = 0; k < 3; ++k) omega[i][k] += dtirotate * torque[i][k];
+  }
+}
+
+/* The sub-steps need the current position, velocity and spin of the ghosts of the atoms they
+   move; both sides skip every other atom (ghosts carry their mask), so only the net travels. */
+int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const int *mask = atom->mask;
+  double shift[3] = {0.0, 0.0, 0.0};
+  if (pbc_flag) {
+    shift[0] = pbc[0] * domain->xprd;
+    shift[1] = pbc[1] * domain->yprd;
+    shift[2] = pbc[2] * domain->zprd;
+    if (domain->triclinic) {
+      shift[0] += pbc[5] * domain->xy + pbc[4] * domain->xz;
+      shift[1] += pbc[3] * domain->yz;
+    }
+  }
+  int m = 0;
+  for (int ii = 0; ii < n; ++ii) {
+    const int i = list[ii];
+    if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
+    for (int k = 0; k < 3; ++k) buf[m++] = x[i][k] + shift[k];
+    for (int k = 0; k < 3; ++k) buf[m++] = v[i][k];
+    for (int k = 0; k < 3; ++k) buf[m++] = omega[i][k];
+  }
+  return m;
+}
+
+void FixBondParallel::unpack_comm(int n, int first, double *buf)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const int *mask = atom->mask;
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
+    for (int k = 0; k < 3; ++k) x[i][k] = buf[m++];
+    for (int k = 0; k < 3; ++k) v[i][k] = buf[m++];
+    for (int k = 0; k < 3; ++k) omega[i][k] = buf[m++];
+  }
 }
 
 flexnet::ParallelBondParams FixBondParallel::params_for(const ParallelBondState &s, int i, int j) const
@@ -423,8 +628,15 @@ int FixBondParallel::partner_index(int i, int slot) const
 void FixBondParallel::build_bond_list()
 {
   const int nlocal = atom->nlocal;
-  const int *tag = atom->tag;
+  const int *tag = atom->tag, *mask = atom->mask;
   bonds_here.clear();
+  members_here.clear();
+  moving_here.clear();
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    members_here.push_back(i);
+    if (mask[i] & substep_bit) moving_here.push_back(i);
+  }
   for (int i = 0; i < nlocal; ++i)
     for (int b = 0; b < nbond[i]; ++b) {
       const int t = partner[i][b];
@@ -464,18 +676,20 @@ void FixBondParallel::pre_exchange()
 }
 
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
-   does it, so that the two copies of its state and the breakage decision stay identical. */
-void FixBondParallel::compute_bonds(bool advance)
+   does it, so that the two copies of its state and the breakage decision stay identical.
+   The bonds advance by dt (0 at setup: no time has passed) and their forces and torques on
+   the local atoms go to bond_ft; a bond that breaks is recorded with the given time. */
+void FixBondParallel::compute_bonds(double dt, bool advance, bool want_rows, double time)
 {
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius;
-  const double dt = advance ? update->dt : 0.0;
   const bool breakable = sigma_c > 0.0 || tau_c > 0.0;
-  const bool want_rows = !advance || update->ntimestep == output->next_dump_any;
-  std::vector<double> breaks;
   std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
+
+  for (size_t m = 0; m < members_here.size(); ++m)
+    for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = 0.0;
 
   if (want_rows) {
     size_local_rows = 0;
@@ -526,6 +740,7 @@ void FixBondParallel::compute_bonds(bool advance)
     if (advance && breakable && flexnet::parallel_bond_breaks(ref.p, r)) {
       if (lo < nlocal) {
         const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
+                                          time,
                                           static_cast<double>(tag[lo]),
                                           static_cast<double>(tag[hi]),
                                           0.5 * (x[lo][0] + x[hi][0]),
@@ -533,7 +748,7 @@ void FixBondParallel::compute_bonds(bool advance)
                                           0.5 * (x[lo][2] + x[hi][2]),
                                           r.sigma_max,
                                           r.tau_max};
-        breaks.insert(breaks.end(), rec, rec + kBreakRecord);
+        pending_breaks.insert(pending_breaks.end(), rec, rec + kBreakRecord);
       }
       broken.push_back(ref.owner);
       broken.push_back(tag[ref.partner]);
@@ -546,13 +761,13 @@ void FixBondParallel::compute_bonds(bool advance)
 
     if (lo < nlocal)
       for (int k = 0; k < 3; ++k) {
-        f[lo][k] += r.fi[k];
-        torque[lo][k] += r.ti[k];
+        bond_ft[lo][k] += r.fi[k];
+        bond_ft[lo][3 + k] += r.ti[k];
       }
     if (hi < nlocal)
       for (int k = 0; k < 3; ++k) {
-        f[hi][k] -= r.fi[k];
-        torque[hi][k] += r.tj[k];
+        bond_ft[hi][k] -= r.fi[k];
+        bond_ft[hi][3 + k] += r.tj[k];
       }
 
     if (want_rows && lo < nlocal) {
@@ -575,16 +790,16 @@ void FixBondParallel::compute_bonds(bool advance)
     for (size_t k = 0; k < broken.size(); k += 2) remove_slot(broken[k], find_slot(broken[k], broken[k + 1]));
     build_bond_list();
   }
-  if (want_rows) {
-    array_local = local_rows;
-  }
-  if (breakable && advance) log_breaks(breaks);
+  if (want_rows) array_local = local_rows;
 }
 
-/* Breaks are reported by the rank that owns the bond's lower-ID atom, gathered on rank 0 and
-   printed in ID order, so the log is the same on any number of ranks. */
-void FixBondParallel::log_breaks(const std::vector<double> &records)
+/* The step's breaks are reported by the rank that owns the bond's lower-ID atom, gathered on
+   rank 0 and printed in time and ID order, so the log is the same on any number of ranks. */
+void FixBondParallel::log_breaks()
 {
+  if (!(sigma_c > 0.0 || tau_c > 0.0)) return;
+  std::vector<double> records;
+  records.swap(pending_breaks);
   int mine = static_cast<int>(records.size()), total = 0;
   MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
   if (total == 0) return;
@@ -598,11 +813,13 @@ void FixBondParallel::log_breaks(const std::vector<double> &records)
   MPI_Gatherv(mine ? const_cast<double *>(&records[0]) : NULL, mine, MPI_DOUBLE, &all[0], &counts[0],
               &offsets[0], MPI_DOUBLE, 0, world);
   if (comm->me != 0) return;
-  std::vector<std::pair<std::pair<int, int>, int> > order;
-  for (int r = 0; r < total / kBreakRecord; ++r)
-    order.push_back(std::make_pair(std::make_pair(static_cast<int>(all[r * kBreakRecord + 1]),
-                                                  static_cast<int>(all[r * kBreakRecord + 2])),
-                                   r));
+  // in time order (sub-steps), then by the bond's atom IDs
+  std::vector<std::pair<std::pair<double, std::pair<int, int> >, int> > order;
+  for (int r = 0; r < total / kBreakRecord; ++r) {
+    const double *rec = &all[r * kBreakRecord];
+    order.push_back(std::make_pair(
+        std::make_pair(rec[1], std::make_pair(static_cast<int>(rec[2]), static_cast<int>(rec[3]))), r));
+  }
   std::sort(order.begin(), order.end());
   for (size_t k = 0; k < order.size(); ++k) {
     const double *rec = &all[order[k].second * kBreakRecord];
@@ -610,9 +827,8 @@ void FixBondParallel::log_breaks(const std::vector<double> &records)
     snprintf(line, sizeof(line),
              "fix bond/parallel: bond %d-%d broke at step %ld (t = %.9g s) at (%g %g %g) m, "
              "sigma_max %g Pa, tau_max %g Pa\n",
-             static_cast<int>(rec[1]), static_cast<int>(rec[2]), static_cast<long>(rec[0]),
-             update->atime + (rec[0] - update->atimestep) * update->dt, rec[3], rec[4], rec[5], rec[6],
-             rec[7]);
+             static_cast<int>(rec[2]), static_cast<int>(rec[3]), static_cast<long>(rec[0]), rec[1],
+             rec[4], rec[5], rec[6], rec[7], rec[8]);
     flexnet::print_line(lmp, line);
   }
 }
@@ -705,6 +921,7 @@ void FixBondParallel::grow_arrays(int nmax)
   memory->grow(state, nmax, maxbond, "bond/parallel:state");
   memory->grow(x0, nmax, 3, "bond/parallel:x0");
   memory->grow(disp, nmax, 4, "bond/parallel:disp");
+  memory->grow(bond_ft, nmax, 6, "bond/parallel:bond_ft");
   array_atom = disp;
 }
 
@@ -717,10 +934,11 @@ void FixBondParallel::copy_arrays(int i, int j, int)
   }
   for (int k = 0; k < 3; ++k) x0[j][k] = x0[i][k];
   for (int k = 0; k < 4; ++k) disp[j][k] = disp[i][k];
+  for (int k = 0; k < 6; ++k) bond_ft[j][k] = bond_ft[i][k];
 }
 
 // Layout shared by exchange and restart: nbond, (partner, state) per bond, x0.
-int FixBondParallel::pack_exchange(int i, double *buf)
+int FixBondParallel::pack_bonds(int i, double *buf) const
 {
   int m = 0;
   buf[m++] = nbond[i];
@@ -733,7 +951,7 @@ int FixBondParallel::pack_exchange(int i, double *buf)
   return m;
 }
 
-int FixBondParallel::unpack_exchange(int i, double *buf)
+int FixBondParallel::unpack_bonds(int i, const double *buf)
 {
   int m = 0;
   nbond[i] = static_cast<int>(buf[m++]);
@@ -747,10 +965,25 @@ int FixBondParallel::unpack_exchange(int i, double *buf)
   return m;
 }
 
+// An atom can migrate between the sub-steps and the post_force that adds their bond forces.
+int FixBondParallel::pack_exchange(int i, double *buf)
+{
+  int m = pack_bonds(i, buf);
+  for (int k = 0; k < 6; ++k) buf[m++] = bond_ft[i][k];
+  return m;
+}
+
+int FixBondParallel::unpack_exchange(int i, double *buf)
+{
+  int m = unpack_bonds(i, buf);
+  for (int k = 0; k < 6; ++k) bond_ft[i][k] = buf[m++];
+  return m;
+}
+
 int FixBondParallel::pack_restart(int i, double *buf)
 {
   // buf[0] is the record's length, as LIGGGHTS's restart format asks
-  const int m = pack_exchange(i, &buf[1]);
+  const int m = pack_bonds(i, &buf[1]);
   // a bond to a local atom of lower ID is advanced in that atom's copy (sync_partner_copies)
   for (int b = 0; b < nbond[i]; ++b) {
     const int j = partner[i][b] < atom->tag[i] ? atom->map(partner[i][b]) : -1;
@@ -772,7 +1005,8 @@ void FixBondParallel::unpack_restart(int i, int nth)
              atom->tag[i], static_cast<int>(extra[i][m + 1]), maxbond);
     flexnet::error_one(lmp, msg);
   }
-  unpack_exchange(i, &extra[i][m + 1]);
+  unpack_bonds(i, &extra[i][m + 1]);
+  for (int k = 0; k < 6; ++k) bond_ft[i][k] = 0.0;  // setup evaluates the bonds
 }
 
 int FixBondParallel::size_restart(int i)
@@ -802,6 +1036,6 @@ void FixBondParallel::restart(char *buf)
 
 double FixBondParallel::memory_usage()
 {
-  const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + 7 * sizeof(double);
+  const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + 13 * sizeof(double);
   return atom->nmax * per_atom + maxlocal_rows * kLocalColumns * sizeof(double);
 }

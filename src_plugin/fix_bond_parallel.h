@@ -11,6 +11,12 @@
    same order, and each rank applies the force to its own atom only, so no
    reverse communication is needed and both ranks reach the same breakage
    decision.
+
+   With 'substep' the fix also integrates the net's free atoms, in n velocity
+   Verlet sub-steps per time step (r-RESPA for the bonded forces): the other
+   forces on them (contacts, gravity) are held from the step before, the bonds
+   are evaluated at every sub-step, and the net's ghosts are refreshed by a
+   forward communication of the group's atoms only.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_FIX_BOND_PARALLEL_H
@@ -31,12 +37,16 @@ public:
   void post_create();
   void init();
   void setup(int);
+  void initial_integrate(int);
+  void final_integrate();
   void pre_exchange();
   void pre_neighbor();
   void post_force(int);
   void end_of_step();
   double extend_cut_ghost();
   double compute_vector(int);
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
 
   void grow_arrays(int);
   void copy_arrays(int, int, int);
@@ -65,6 +75,10 @@ private:
   int maxbond;                // bonds per atom that the arrays hold
   bool dt_error;              // dt above the critical step: error (true) or warning
   std::string source_fix, source_file;
+  int substep_request;        // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
+  std::string substep_group;  // the atoms this fix integrates with sub-stepping
+  int substep_bit;            // its group bit
+  int nsub;                   // sub-steps of this run (1 without sub-stepping)
 
   // per-atom data (owned atoms)
   int *nbond;                 // number of intact bonds
@@ -72,6 +86,7 @@ private:
   flexnet::ParallelBondState **state;  // one state per bond, identical on both atoms
   double **x0;                // position at bonding (m)
   double **disp;              // displacement from x0 and its length (m): the per-atom output
+  double **bond_ft;           // force and torque of the bonds at the last evaluation (N, N m)
 
   // the bonds this rank computes (see build_bond_list)
   struct BondRef {
@@ -84,6 +99,10 @@ private:
   std::vector<BondRef> bonds_here;
   std::vector<flexnet::ParallelBondGeometry> geometry;  // per bond of bonds_here, each step
   std::vector<double> scratch;
+  std::vector<int> members_here;   // local atoms of the group
+  std::vector<int> moving_here;    // local atoms this fix integrates (substep)
+  std::vector<double> held_ft;     // their other forces and torques, held over the sub-steps
+  std::vector<double> pending_breaks;  // break records of this step, logged at its end
 
   // per-bond output of the last dumped step (local array)
   int maxlocal_rows;          // rows local_rows can hold (size_local_rows: rows filled)
@@ -99,11 +118,16 @@ private:
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
   void build_bond_list();
   void sync_partner_copies();
-  void compute_bonds(bool advance);
+  void compute_bonds(double dt, bool advance, bool want_rows, double time);
+  void add_bond_forces();
+  void check_integrators();
+  double step_end_time() const;
   void compute_critical_dt();
   void compute_stats();
-  void log_breaks(const std::vector<double> &records);
+  void log_breaks();
   int find_slot(int i, int partner_tag) const;
+  int pack_bonds(int i, double *buf) const;
+  int unpack_bonds(int i, const double *buf);
   void remove_slot(int i, int slot);
   int partner_index(int i, int slot) const;
   void count_bonds(bigint &bonds, double &longest);

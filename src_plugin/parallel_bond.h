@@ -259,6 +259,17 @@ inline double parallel_bond_critical_dt(double m, double ip, const ParallelBondM
   return std::min(std::min(dt_axial, dt_shear), std::min(dt_bend, dt_twist));
 }
 
+/* Sub-steps per time step for the net's own integration (fix bond/parallel substep auto): the
+   fewest n >= 1 with dt / n <= fraction * dt_critical. */
+inline int substep_count(double dt, double dt_critical, double fraction)
+{
+  const double limit = fraction * dt_critical;
+  if (!(dt > limit)) return 1;
+  int n = static_cast<int>(std::ceil(dt / limit));
+  while (dt / n > limit) ++n;  // ceil of a rounded quotient can fall one short
+  return n;
+}
+
 }  // namespace flexnet
 
 #endif

@@ -214,4 +214,20 @@ TEST(ParallelBond, DampingShortensTheCriticalTimeStep)
               2.0 / omega * (std::sqrt(1.25) - 0.5), 1e-15);
 }
 
+TEST(ParallelBond, SubstepCountKeepsTheInnerStepBelowTheLimit)
+{
+  // fewest n with dt / n <= fraction * dt_c
+  EXPECT_EQ(flexnet::substep_count(1e-6, 2e-6, 0.8), 1);
+  EXPECT_EQ(flexnet::substep_count(1.6e-6, 2e-6, 0.8), 1);   // exactly at the limit
+  EXPECT_EQ(flexnet::substep_count(1.7e-6, 2e-6, 0.8), 2);
+  EXPECT_EQ(flexnet::substep_count(1e-5, 6.3e-7, 0.8), 20);  // 1e-5 / 20 = 5e-7 <= 5.04e-7
+  for (int k = 1; k < 200; ++k) {
+    const double dt = 1e-5, dtc = dt / (0.8 * k);  // dt / k is the limit itself, up to rounding
+    const int n = flexnet::substep_count(dt, dtc, 0.8);
+    EXPECT_LE(dt / n, 0.8 * dtc);
+    EXPECT_GT(dt / (n - 1), 0.8 * dtc * (1 - 1e-12)) << "n = " << n << " is not the fewest";
+    EXPECT_LE(n, k + 1);
+  }
+}
+
 }  // namespace

@@ -90,3 +90,25 @@ def expect_error(deck, tmp_path, variables, fragments, edit=None):
     for fragment in fragments:
         assert fragment in errors, errors or run.output[-2000:]
     return run
+
+
+# the straight chains of decks/in.bond_chain: particles of a 10 mm steel wire, 15 mm apart
+CHAIN_L0, CHAIN_R, CHAIN_RHO = 0.015, 0.005, 7650.0
+
+
+def write_chain(path, n, tip_spin=None, vx=None):
+    """chain.data (n atoms along x from the origin, CHAIN_L0 apart) and chain.bonds (i, i+1)
+    for decks/in.bond_chain; optionally the tip spinning about x at tip_spin (rad/s), or the
+    atoms moving along x at the velocities vx (m/s, one per atom)."""
+    lines = ["LIGGGHTS data file: a straight chain of bonded particles along x", "",
+             f"{n} atoms", "1 atom types", "",
+             f"-0.05 {n * CHAIN_L0 + 0.05} xlo xhi", "-0.1 0.1 ylo yhi", "-0.1 0.1 zlo zhi", "",
+             "Atoms", ""]
+    lines += [f"{i + 1} 1 {2 * CHAIN_R} {CHAIN_RHO} {i * CHAIN_L0} 0 0" for i in range(n)]
+    if tip_spin is not None or vx is not None:
+        spins = [tip_spin if (tip_spin is not None and i == n - 1) else 0 for i in range(n)]
+        speeds = vx if vx is not None else [0] * n
+        lines += ["", "Velocities", ""]
+        lines += [f"{i + 1} {speeds[i]!r} 0 0 {spins[i]} 0 0" for i in range(n)]
+    (path / "chain.data").write_text("\n".join(lines) + "\n")
+    (path / "chain.bonds").write_text("".join(f"{i} {i + 1}\n" for i in range(1, n)))

@@ -15,24 +15,10 @@ import math
 
 import pytest
 
-from conftest import run_deck
+from conftest import CHAIN_L0 as L0, CHAIN_R as R, run_deck, write_chain
 
-L0, R, RHO = 0.015, 0.005, 7650.0
 E, G = 2e9, 0.8e9
 AREA, INERTIA, POLAR = math.pi * R**2, math.pi * R**4 / 4, math.pi * R**4 / 2
-
-
-def write_chain(path, n, tip_spin=None):
-    lines = ["LIGGGHTS data file: a straight chain of bonded particles along x", "",
-             f"{n} atoms", "1 atom types", "",
-             f"-0.05 {n * L0 + 0.05} xlo xhi", "-0.1 0.1 ylo yhi", "-0.1 0.1 zlo zhi", "",
-             "Atoms", ""]
-    lines += [f"{i + 1} 1 {2 * R} {RHO} {i * L0} 0 0" for i in range(n)]
-    if tip_spin is not None:
-        lines += ["", "Velocities", ""]
-        lines += [f"{i + 1} 0 0 0 {tip_spin if i == n - 1 else 0} 0 0" for i in range(n)]
-    (path / "chain.data").write_text("\n".join(lines) + "\n")
-    (path / "chain.bonds").write_text("".join(f"{i} {i + 1}\n" for i in range(1, n)))
 
 
 def chain_vars(n, **extra):

@@ -27,8 +27,20 @@ def replace(old, new):
     ("from net", "file nothere.txt", ["fix bond/parallel: cannot open bond file nothere.txt"]),
     ("from net", "", ["fix bond/parallel: no bonds"]),
     ("dtcheck ${dtcheck}", "dtcheck maybe", ["fix bond/parallel: 'dtcheck' expects error or warn, got 'maybe'"]),
+    ("${sub_key} ${sub_n} ${sub_group}", "substep often net_free",
+     ["fix bond/parallel: 'substep' expects auto or a positive integer, got 'often'"]),
+    ("${sub_key} ${sub_n} ${sub_group}", "substep 0 net_free",
+     ["fix bond/parallel: 'substep' expects auto or a positive integer, got '0'"]),
+    ("${sub_key} ${sub_n} ${sub_group}", "substep 4",
+     ["fix bond/parallel: 'substep' needs the group of atoms to integrate after its count"]),
+    ("${sub_key} ${sub_n} ${sub_group}", "substep 4 nosuchgroup",
+     ["fix bond/parallel: substep group 'nosuchgroup' does not exist"]),
+    ("${sub_key} ${sub_n} ${sub_group}", "substep auto net_free",
+     ["fix bond/parallel: 135 bonded atoms are also integrated by fix integr (nve/sphere); with "
+      "'substep' this fix integrates group net_free itself"]),
 ], ids=["missing-youngs", "missing-ks", "both-kinds", "unknown-keyword", "from-not-wirenet",
-        "missing-file", "no-source", "bad-dtcheck"])
+        "missing-file", "no-source", "bad-dtcheck", "substep-word", "substep-zero",
+        "substep-no-group", "substep-bad-group", "substep-twice-integrated"])
 def test_bad_bond_arguments(tmp_path, old, new, fragments):
     expect_error(tmp_path, {}, fragments, edit=replace(old, new))
 
@@ -38,11 +50,13 @@ def test_bad_bond_arguments(tmp_path, old, new, fragments):
     ({"G": 0}, ["fix bond/parallel: 'shear' must be > 0, got 0"]),
     ({"zeta": -0.1}, ["fix bond/parallel: 'damping' must be >= 0, got -0.1"]),
     ({"dt": 2e-5}, ["fix bond/parallel: time step 2e-05 s exceeds the bonds' critical time step"]),
+    ({"dt": 2e-5, "nsub": 3},
+     ["fix bond/parallel: sub-step 6.66667e-06 s (2e-05 s / 3) exceeds the bonds' critical time step"]),
     ({"mesh": 0.08}, ["fix wirenet: mesh size 0.08 is not a multiple of the particle spacing 0.015"]),
     ({"size": 0.8}, ["fix wirenet: the net does not fit in the simulation box"]),
     ({"anchor": "left middle"}, ["fix wirenet: unknown keyword 'middle'"]),
-], ids=["negative-youngs", "zero-shear", "negative-damping", "time-step", "mesh", "too-big",
-        "bad-edge"])
+], ids=["negative-youngs", "zero-shear", "negative-damping", "time-step", "sub-step", "mesh",
+        "too-big", "bad-edge"])
 def test_bad_values(tmp_path, variables, fragments):
     expect_error(tmp_path, variables, fragments)
 

@@ -1,0 +1,161 @@
+"""fix bond/parallel's sub-stepped integration of the net (keyword substep): the net's atoms and
+bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force held
+from the step before.
+
+- n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net; on 2 ranks to round-off).
+- An axial wave in a steel chain (root held, 20 free particles, started in its first mode) has
+  the period of the discrete chain integrated by velocity Verlet at the sub-step h:
+  omega = 2 sqrt(k/m) sin(pi / (2 (2N + 1))) (fixed-free chain of N masses, k = E A / L0) and
+  cos(omega_h h) = 1 - (omega h)^2 / 2; tolerance 1e-4, at a time step 8 times the bonds'
+  critical one (1 and 2 ranks: bonds across ranks need their ghosts in every sub-step).
+- A net hanging from its top edge, sub-stepped at 10 times the critical step with gravity and
+  viscous damping held over the sub-steps, comes to rest carrying its weight (1e-5).
+- A 1.4 kg ball dropped at 2 m/s onto a steel-wire net (critical step 6.3e-7 s): sub-stepped
+  at dt = 5e-6 s (10 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
+  The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
+  (measured on this machine: 0.013 %, 0.002 % and 0.05 %).
+- A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
+  1e-8 of the net's sag: round-off)."""
+import math
+
+import numpy as np
+import pytest
+
+from conftest import CHAIN_L0, CHAIN_R, CHAIN_RHO, run_deck, write_chain
+from test_bond_parallel_net import HANGING, assert_close, read_atoms
+
+STEEL = {"E": 200e9, "G": 80e9}
+
+
+def ball_run(path, nprocs=1, grid=(1, 1, 1), **variables):
+    values = dict(STEEL, ball=1, px=grid[0], py=grid[1], pz=grid[2])
+    values.update(variables)
+    return run_deck("in.net_gravity", path, values, nprocs=nprocs)
+
+
+def test_one_substep_is_fix_nve_sphere_bit_for_bit(tmp_path):
+    plain, sub = tmp_path / "nve", tmp_path / "substep1"
+    plain.mkdir()
+    sub.mkdir()
+    # the default (softer) wire, so that dt = 5e-6 s is a single stable step
+    for path, nsub in ((plain, 0), (sub, 1)):
+        ball_run(path, E=2e9, G=0.8e9, nsub=nsub, nsteps=12000, every=1000)
+    assert (sub / "atoms.dump").read_bytes() == (plain / "atoms.dump").read_bytes()
+    assert (sub / "bonds.dump").read_bytes() == (plain / "bonds.dump").read_bytes()
+
+
+def test_one_substep_is_fix_nve_sphere_on_two_ranks(tmp_path):
+    # Atoms migrate between the sub-steps (before re-neighboring) and post_force (after), so a
+    # step's bonds are summed in another order than fix nve/sphere's run sums them: round-off.
+    plain, sub = tmp_path / "nve", tmp_path / "substep1"
+    plain.mkdir()
+    sub.mkdir()
+    for path, nsub in ((plain, 0), (sub, 1)):
+        ball_run(path, 2, (1, 1, 2), E=2e9, G=0.8e9, nsub=nsub, nsteps=12000, every=1000)
+    a, b = read_atoms(plain / "atoms.dump"), read_atoms(sub / "atoms.dump")
+    np.testing.assert_array_equal(a[:, 0], b[:, 0])
+    assert_close(b[:, 1:4], a[:, 1:4], 1e-12)
+    assert_close(b[:, 4:], a[:, 4:], 1e-8)
+
+
+def axial_mode_velocities(n, amplitude):
+    """Velocities of the first mode of a fixed-free chain of n - 1 free masses: u_i ~
+    sin(i pi / (2N + 1)), i = 1..N from the root (atom 1, held)."""
+    big_n = n - 1
+    return [0.0] + [amplitude * math.sin(i * math.pi / (2 * big_n + 1)) for i in range(1, n)]
+
+
+def zero_crossings(t, u):
+    """Times where u changes sign, linearly interpolated."""
+    k = np.nonzero(np.sign(u[:-1]) * np.sign(u[1:]) < 0)[0]
+    return t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_axial_chain_vibrates_at_the_discrete_period(tmp_path, nprocs):
+    n, dt, nsteps = 21, 1e-5, 400
+    write_chain(tmp_path, n, vx=axial_mode_velocities(n, 0.04))
+    run = run_deck("in.bond_chain", tmp_path, dict(STEEL, tip=n, free=f"2:{n}", dt=dt, nsteps=nsteps,
+                                                   every=1, nsub=-1, px=nprocs), nprocs=nprocs)
+    line = next(l for l in run.output.splitlines() if "fix bond/parallel: critical time step" in l)
+    dt_critical = float(line.split("critical time step ")[1].split()[0])
+    nsub = int(line.split(" in ")[1].split()[0])
+    assert dt > 8 * dt_critical and dt / nsub <= 0.8 * dt_critical
+    rows = run.blocks[-1]
+    t = np.array([r["Step"] for r in rows]) * dt
+    u = np.array([r["tipx"] for r in rows]) - (n - 1) * CHAIN_L0
+    crossings = zero_crossings(t, u)
+    assert len(crossings) >= 40
+    period = 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+
+    mass = CHAIN_RHO * 4 / 3 * math.pi * CHAIN_R**3
+    k = STEEL["E"] * math.pi * CHAIN_R**2 / CHAIN_L0
+    omega = 2 * math.sqrt(k / mass) * math.sin(math.pi / (2 * (2 * (n - 1) + 1)))
+    h = dt / nsub
+    omega_h = math.acos(1 - (omega * h) ** 2 / 2) / h    # velocity Verlet's frequency
+    assert period == pytest.approx(2 * math.pi / omega_h, rel=1e-4)
+
+
+def test_hanging_net_substepped_comes_to_rest_and_carries_its_weight(tmp_path):
+    run = run_deck("in.net_gravity", tmp_path, dict(HANGING, gamma=0.3, zeta=0.2, dt=3e-5, nsub=-1,
+                                                    nsteps=10000, every=1000))
+    assert "(time step 3e-05 s in 12 sub-steps of 2.5e-06 s)" in run.output
+    rows = run.blocks[-1]
+    weight = rows[-1]["mass"] * 9.81
+    assert rows[-1]["fza"] == pytest.approx(-weight, rel=1e-5)
+    assert rows[-1]["KinEng"] < 1e-13          # J; the net's potential energy is ~1e-4 J
+
+
+# 60 ms: the ball falls onto the net, deflects it, rebounds and flies free
+BALL_TIME, SAMPLE = 0.06, 2.5e-4
+
+
+def ball_history(run, dt):
+    rows = run.blocks[-1]
+    t = np.array([r["Step"] for r in rows]) * dt
+    return t, {key: np.array([r[key] for r in rows]) for key in ("nzmin", "bz", "bvz", "fnmax")}
+
+
+@pytest.fixture(scope="module")
+def single_step_ball(tmp_path_factory):
+    dt = 5e-7
+    run = ball_run(tmp_path_factory.mktemp("ball_single_step"), nsub=0, dt=dt,
+                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt))
+    return ball_history(run, dt)
+
+
+@pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
+def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single_step_ball):
+    dt = 5e-6
+    run = ball_run(tmp_path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
+                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt))
+    assert "(time step 5e-06 s in 10 sub-steps of 5e-07 s)" in run.output
+    t, sub = ball_history(run, dt)
+    t_ref, ref = single_step_ball
+    np.testing.assert_allclose(t, t_ref, rtol=1e-12)
+    assert ref["nzmin"].min() < -5e-4           # the net bulged by most of a millimetre
+    assert ref["bvz"][-1] > 1.0                 # and threw the ball back
+    assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
+    assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
+    assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=5e-3)
+    assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
+    # and along the way: the net's deepest point within 2 % of its largest excursion
+    assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
+
+
+def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
+    whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
+    for path in (whole, first, second):
+        path.mkdir()
+    common = {"zeta": 0.0, "dt": 2e-5, "nsub": -1}
+    run_deck("in.net_gravity", whole, dict(common, nsteps=4000))
+    run_deck("in.net_gravity", first, dict(common, nsteps=2000, restart=1, pz=2), nprocs=2)
+    (second / "restart.net").write_bytes((first / "restart.net").read_bytes())
+    run = run_deck("in.net_gravity_restart", second, dict(common, nsteps=2000, px=3), nprocs=3)
+    assert "in 4 sub-steps of 5e-06 s" in run.output
+    a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
+    np.testing.assert_array_equal(a[:, 0], b[:, 0])
+    sag = np.abs(a[:, 3]).max()
+    assert sag > 1e-6
+    # round-off only: the held forces are totals less the bonds' share, re-evaluated at setup
+    assert_close(b[:, 1:4], a[:, 1:4], 1e-8 * sag)
