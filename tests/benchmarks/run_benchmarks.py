@@ -7,19 +7,30 @@ Compared runs alternate (a b a b ..., five of each) and a share is the median of
 ratios, so that it holds when the machine's speed drifts. Results go to
 tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
 
-  net   the flexible net's cost (decks/in.net_cost): step time of a 35,700-sphere dense flow
-        with and without the paper's full-scale net (3485 particles, 3835 bonds) on 1 and 2
-        ranks, and the bonds' cost per bond and step from the net alone at rest, bonded and
-        not.
+  net      the flexible net's cost (decks/in.net_cost): step time of a 35,700-sphere dense
+           flow with and without the paper's full-scale net (3485 particles, 3835 bonds) on 1
+           and 2 ranks, and the bonds' cost per bond and step from the net alone at rest,
+           bonded and not; once with the softened wire of the old decks in one step, once
+           with steel wires sub-stepped (substep auto: 10 sub-steps at dt = 5e-6 s).
+  rolling  the package's rolling model (cdt/own, Eq. 3) against stock LIGGGHTS's cdt on the
+           same flow and binary.
+  cases    the barrier decks: the demo run whole on 1 and 2 ranks (wall time, particle-steps
+           per second, speed-up), and, from a restart file of the full-scale case in its flow
+           (--restart), a piece of its run on 1 and 2 ranks: particle-steps per second, the
+           speed-up, the wall time to solution with the default settings (its steps times the
+           measured 2-rank step time) and with the paper's (Table 4: dt = 1.71e-7 s, every
+           step a bond step), extrapolated the same way from a piece run at that step.
 """
 import argparse
 import csv
+import math
 import os
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -81,41 +92,141 @@ def run_once(exe, deck, variables, nprocs, workdir):
     return seconds, steps, atoms
 
 
-def net_cost_figures(pairs, nbonds):
+NET_VARIANTS = {
+    # label: deck variables of the net, sub-steps per step
+    "softened wire, one step": ({"Ewire": 2e9, "Gwire": 0.8e9, "nsub": 0}, 1),
+    "steel wire, 10 sub-steps": ({"Ewire": 200e9, "Gwire": 80e9, "nsub": -1}, 10),
+}
+
+
+def net_cost_figures(pairs, nbonds, label="", nsub=1):
     """Derived figures of the 'net' benchmark. pairs[("flow", nprocs)] = (flow s/step,
     flow + net s/step, median ratio); pairs[("net", 1)] = (unbonded net s/step, bonded net
-    s/step, median ratio)."""
+    s/step, median ratio); nsub bond evaluations per step."""
     rows = []
+    tag = f" ({label})" if label else ""
     for (case, nprocs), (t_a, t_b, ratio) in sorted(pairs.items()):
         if case == "flow":
             rows += [{"figure": f"flow step time, {nprocs} rank(s)", "value": t_a * 1e3, "unit": "ms"},
-                     {"figure": f"flow + net step time, {nprocs} rank(s)", "value": t_b * 1e3,
+                     {"figure": f"flow + net step time{tag}, {nprocs} rank(s)", "value": t_b * 1e3,
                       "unit": "ms"},
-                     {"figure": f"net's share of the flow's step, {nprocs} rank(s)",
+                     {"figure": f"net's share of the flow's step{tag}, {nprocs} rank(s)",
                       "value": 100.0 * (ratio - 1.0), "unit": "%"}]
         elif case == "net":
-            rows.append({"figure": f"bond cost per bond and step, {nprocs} rank(s)",
-                         "value": (t_b - t_a) / nbonds * 1e9, "unit": "ns"})
+            per_step = (t_b - t_a) / nbonds
+            rows.append({"figure": f"bond cost per bond and step{tag}, {nprocs} rank(s)",
+                         "value": per_step * 1e9, "unit": "ns"})
+            if nsub > 1:
+                rows.append({"figure": f"bond cost per bond and sub-step{tag}, {nprocs} rank(s)",
+                             "value": per_step / nsub * 1e9, "unit": "ns"})
     return rows
 
 
 def bench_net(exe, quick):
     flow_steps, net_steps, repeat = (100, 1000, 1) if quick else (300, 5000, 5)
-    pairs = {}
-    for nprocs in (1, 2):
-        t_a, t_b, ratio, atoms = run_pairs(exe, "in.net_cost", {"net": 0, "nsteps": flow_steps},
-                                           {"net": 1, "nsteps": flow_steps}, nprocs, repeat)
-        pairs[("flow", nprocs)] = (t_a, t_b, ratio)
-        print(f"  flow {atoms['a']} atoms / with net {atoms['b']} atoms, {nprocs} rank(s): "
-              f"{t_a * 1e3:.4f} / {t_b * 1e3:.4f} ms/step, ratio {ratio:.4f}", flush=True)
-    # the net alone at rest (no gravity), unbonded and bonded: the difference is the bonds' cost
-    t_a, t_b, ratio, atoms = run_pairs(
-        exe, "in.net_cost", {"flow": 0, "g": 0, "bonds": 0, "nsteps": net_steps},
-        {"flow": 0, "g": 0, "bonds": 1, "nsteps": net_steps}, 1, repeat)
-    pairs[("net", 1)] = (t_a, t_b, ratio)
-    print(f"  net {atoms['a']} atoms, unbonded / bonded, 1 rank: {t_a * 1e6:.2f} / "
-          f"{t_b * 1e6:.2f} us/step", flush=True)
-    return net_cost_figures(pairs, nbonds=3835)
+    rows = []
+    for label, (net_vars, nsub) in NET_VARIANTS.items():
+        pairs = {}
+        for nprocs in (1, 2):
+            t_a, t_b, ratio, atoms = run_pairs(exe, "in.net_cost", {"net": 0, "nsteps": flow_steps},
+                                               dict(net_vars, net=1, nsteps=flow_steps), nprocs, repeat)
+            pairs[("flow", nprocs)] = (t_a, t_b, ratio)
+            print(f"  {label}: flow {atoms['a']} atoms / with net {atoms['b']} atoms, {nprocs} "
+                  f"rank(s): {t_a * 1e3:.4f} / {t_b * 1e3:.4f} ms/step, ratio {ratio:.4f}", flush=True)
+        # the net alone at rest (no gravity), unbonded and bonded: the difference is the bonds' cost
+        t_a, t_b, ratio, atoms = run_pairs(
+            exe, "in.net_cost", dict(net_vars, flow=0, g=0, bonds=0, nsteps=net_steps),
+            dict(net_vars, flow=0, g=0, bonds=1, nsteps=net_steps), 1, repeat)
+        pairs[("net", 1)] = (t_a, t_b, ratio)
+        print(f"  {label}: net {atoms['a']} atoms, unbonded / bonded, 1 rank: {t_a * 1e6:.2f} / "
+              f"{t_b * 1e6:.2f} us/step", flush=True)
+        rows += net_cost_figures(pairs, nbonds=3835, label=label, nsub=nsub)
+    return rows
+
+
+def bench_rolling(exe, quick):
+    steps, repeat = (100, 1) if quick else (300, 5)
+    t_a, t_b, ratio, atoms = run_pairs(exe, "in.net_cost", {"net": 0, "rolling": "cdt", "nsteps": steps},
+                                       {"net": 0, "rolling": "cdt/own", "nsteps": steps}, 1, repeat)
+    print(f"  flow {atoms['a']} atoms, 1 rank: cdt {t_a * 1e3:.4f} / cdt/own {t_b * 1e3:.4f} ms/step, "
+          f"ratio {ratio:.4f}", flush=True)
+    return [{"figure": "flow step time, stock cdt, 1 rank(s)", "value": t_a * 1e3, "unit": "ms"},
+            {"figure": "flow step time, cdt/own (Eq. 3), 1 rank(s)", "value": t_b * 1e3, "unit": "ms"},
+            {"figure": "cdt/own slower than cdt by", "value": 100.0 * (ratio - 1.0), "unit": "%"}]
+
+
+ROOT = HERE.parents[1]
+FULL_SCALE_TIME = 1.6 + 8.0     # settling and flow of cases/full_scale/in.barrier (s)
+PAPER_DT = 1.71e-7              # Table 4
+
+
+def particle_steps(runs):
+    """Particle-steps per second over the runs [(seconds, procs, steps, atoms), ...]."""
+    return sum(steps * atoms for _, _, steps, atoms in runs) / sum(t for t, _, _, _ in runs)
+
+
+def run_case(exe, deck, variables, nprocs):
+    """Runs a barrier deck from the repository root into a temporary output folder; returns
+    its loop times [(seconds, procs, steps, atoms), ...] and its wall time (s)."""
+    with tempfile.TemporaryDirectory() as out:
+        cmd = mpirun_prefix(nprocs) + [exe, "-in", deck, "-var", "out", out]
+        for key, value in variables.items():
+            cmd += ["-var", key, str(value)]
+        start = time.monotonic()
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace")
+        wall = time.monotonic() - start
+        log = Path(out, "log.liggghts")
+        runs = parse_loop_times(log.read_text(errors="replace")) if log.exists() else []
+    if proc.returncode != 0 or not runs:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
+    return runs, wall
+
+
+def case_figures(name, per_rank):
+    """per_rank[nprocs] = (loop times, wall s): particle-steps per second and speed-up."""
+    rows = []
+    for nprocs, (runs, wall) in sorted(per_rank.items()):
+        rows.append({"figure": f"{name}: particle-steps per second, {nprocs} rank(s)",
+                     "value": particle_steps(runs), "unit": "1/s"})
+    if 1 in per_rank and 2 in per_rank:
+        rows.append({"figure": f"{name}: speed-up on 2 ranks", "value":
+                     particle_steps(per_rank[2][0]) / particle_steps(per_rank[1][0]), "unit": "x"})
+    return rows
+
+
+def time_to_solution(seconds_per_step, dt, total_time):
+    """Wall time (h) of a run of total_time (s) at step dt and the measured cost per step."""
+    return math.ceil(total_time / dt) * seconds_per_step / 3600.0
+
+
+def bench_cases(exe, quick, restart=None):
+    rows = []
+    demo = {} if quick else {n: run_case(exe, "cases/demo/in.barrier", {"snap_every": 0}, n) for n in (1, 2)}
+    for nprocs, (runs, wall) in sorted(demo.items()):
+        rows.append({"figure": f"demo: wall time, {nprocs} rank(s)", "value": wall / 60.0, "unit": "min"})
+        print(f"  demo, {nprocs} rank(s): {wall:.1f} s", flush=True)
+    rows += case_figures("demo", demo)
+    if restart is None:
+        print("  full scale: skipped (give --restart with a restart file of its flow)", flush=True)
+        return rows
+    steps = 200 if quick else 2000
+    resumed = {"resume": 1, "restart_file": str(Path(restart).resolve()), "run_steps": steps,
+               "out_every": 10 * steps, "thermo_every": 10 * steps, "snap_every": 0,
+               "restart_every": 100 * steps}
+    full = {n: run_case(exe, "cases/full_scale/in.barrier", resumed, n) for n in (1, 2)}
+    rows += case_figures("full scale (from the restart file)", full)
+    per_step = {n: runs[-1][0] / runs[-1][2] for n, (runs, _) in full.items()}
+    for nprocs, value in sorted(per_step.items()):
+        print(f"  full scale, {nprocs} rank(s): {value * 1e3:.3f} ms/step", flush=True)
+    rows.append({"figure": "full scale: wall time to solution, defaults (dt 5e-6 s, 10 sub-steps), 2 ranks",
+                 "value": time_to_solution(per_step[2], 5e-6, FULL_SCALE_TIME), "unit": "h"})
+    # the same state at the paper's step: the door is long gone (t_settle 0)
+    paper = run_case(exe, "cases/full_scale/in.barrier",
+                     dict(resumed, dt=PAPER_DT, n_sub=1, t_settle=0), 2)[0]
+    paper_step = paper[-1][0] / paper[-1][2]
+    rows.append({"figure": "full scale: wall time to solution, the paper's dt 1.71e-7 s in one step, 2 ranks",
+                 "value": time_to_solution(paper_step, PAPER_DT, FULL_SCALE_TIME), "unit": "h"})
+    return rows
 
 
 def write_outputs(name, rows, outdir):
@@ -133,8 +244,10 @@ def write_outputs(name, rows, outdir):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("benchmarks", nargs="*", default=["net"], choices=["net"],
-                        help="which benchmarks to run (default: all)")
+    parser.add_argument("benchmarks", nargs="*", default=["net", "rolling", "cases"],
+                        choices=["net", "rolling", "cases"], help="which benchmarks to run (default: all)")
+    parser.add_argument("--restart", type=Path,
+                        help="cases: a restart file of cases/full_scale/in.barrier in its flow")
     parser.add_argument("--exe", default=os.environ.get("LMP_AUTO") or shutil.which("lmp_auto"),
                         help="the lmp_auto to time (default: $LMP_AUTO, else lmp_auto on PATH)")
     parser.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
@@ -146,7 +259,10 @@ def main(argv=None):
     args.exe = str(Path(args.exe).resolve())
     for name in args.benchmarks:
         print(f"benchmark {name}:", flush=True)
-        rows = {"net": bench_net}[name](args.exe, args.quick)
+        if name == "cases":
+            rows = bench_cases(args.exe, args.quick, args.restart)
+        else:
+            rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick)
         print(write_outputs(name, rows, args.outdir))
     return 0
 

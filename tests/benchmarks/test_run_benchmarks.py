@@ -2,7 +2,8 @@
 deriving the net's share and the cost per bond (the benchmarks themselves are not run here)."""
 import pytest
 
-from run_benchmarks import median, net_cost_figures, parse_loop_times
+from run_benchmarks import (case_figures, median, net_cost_figures, parse_loop_times,
+                            particle_steps, time_to_solution)
 
 LOG = """Setting up run ...
 Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
@@ -27,3 +28,24 @@ def test_net_cost_figures():
 def test_median():
     assert median([3.0, 1.0, 2.0]) == 2.0
     assert median([4.0, 1.0, 2.0, 3.0]) == 2.5
+
+
+def test_net_cost_figures_per_sub_step():
+    pairs = {("net", 1): (100e-6, 500e-6, 5.0)}
+    rows = {r["figure"]: r["value"] for r in net_cost_figures(pairs, nbonds=4000, label="steel", nsub=10)}
+    assert rows["bond cost per bond and step (steel), 1 rank(s)"] == pytest.approx(100.0)  # ns
+    assert rows["bond cost per bond and sub-step (steel), 1 rank(s)"] == pytest.approx(10.0)
+
+
+def test_particle_steps_and_speed_up():
+    one = [(1.0, 1, 100, 1000), (3.0, 1, 100, 1000)]        # 2e5 particle-steps in 4 s
+    two = [(2.0, 2, 200, 1000)]                              # 2e5 in 2 s
+    assert particle_steps(one) == pytest.approx(5e4)
+    rows = {r["figure"]: r["value"] for r in case_figures("demo", {1: (one, 5.0), 2: (two, 3.0)})}
+    assert rows["demo: particle-steps per second, 2 rank(s)"] == pytest.approx(1e5)
+    assert rows["demo: speed-up on 2 ranks"] == pytest.approx(2.0)
+
+
+def test_time_to_solution():
+    # 9.6 s at 5e-6 s: 1.92 million steps at 3 ms
+    assert time_to_solution(3e-3, 5e-6, 9.6) == pytest.approx(1.92e6 * 3e-3 / 3600)
