@@ -21,8 +21,12 @@ from plotting import command_line, pyplot, save
 
 
 def read_timeseries(path):
-    """The time series of one run as a DataFrame (columns as written by the deck)."""
-    frame = pd.read_csv(path)
+    """The time series of one run as a DataFrame (columns as written by the deck). A resumed
+    run appends to its predecessor's file (after a '#' line) from its restart file's time on,
+    so rows of the same time are replaced by the later ones."""
+    frame = pd.read_csv(path, comment="#")
+    frame = frame.drop_duplicates("time_s", keep="last").sort_values("time_s", kind="stable")
+    frame = frame.reset_index(drop=True)
     missing = {"time_s", "P_percent", "deposit_m", "deflection_m", "near_net",
                "door_open"} - set(frame.columns)
     if missing:

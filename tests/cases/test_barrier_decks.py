@@ -113,6 +113,29 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     assert summary["P_final_percent"].iloc[0] == pytest.approx(series["P_percent"].iloc[-1])
 
 
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_resumed_run_finishes_the_settling_and_the_flow(tmp_path, nprocs):
+    # a run stopped after 6000 steps (run_steps), in its settling, resumed from restart.end on
+    # nprocs ranks: it settles up to step 10000, opens the door and flows to step 20000
+    piece = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "snap_every": 0,
+             "thermo_every": 5000}
+    first = run_case("cases/demo/in.barrier", tmp_path, dict(piece, run_steps=6000))
+    assert "door removed" not in first
+    series = pd.read_csv(tmp_path / "timeseries.csv")
+    assert series["time_s"].iloc[-1] == pytest.approx(0.03) and series["door_open"].max() == 0
+    screen = run_case("cases/demo/in.barrier", tmp_path,
+                      dict(piece, resume=1, restart_file=tmp_path / "restart.end"), nprocs)
+    assert "443 bonds restored from the restart file" in screen
+    assert "door removed at t = 0.05 s" in screen
+    import barrier_plots
+    series = barrier_plots.read_timeseries(tmp_path / "timeseries.csv")
+    assert np.allclose(series["time_s"], np.arange(1, 21) * 0.005)   # one row per 1000 steps
+    assert list(series["door_open"][series["time_s"] > 0.0501].unique()) == [1]
+    assert (series["door_open"][series["time_s"] < 0.0499] == 0).all()
+    final = grading.read_dump(tmp_path / "grains.final.dump")
+    assert len(final) == 611
+
+
 def test_full_scale_deck_starts(tmp_path):
     screen = run_case("cases/full_scale/in.barrier", tmp_path,
                       {"mass": 300, "t_settle": 2e-6, "t_flow": 2e-6, "thermo_every": 1})

@@ -56,3 +56,22 @@ def test_command_line_writes_plots(tmp_path):
                     "--mark", "paper: simulation and test", "1.7"]) == 0
     for name in ("passing_ratio.png", "deposition.png", "summary.csv"):
         assert (tmp_path / "plots" / name).stat().st_size > 0
+
+
+def test_a_resumed_run_replaces_the_rows_it_repeats(tmp_path):
+    # the first run reached 2.9 s, its restart file was from 2.0 s: the resumed run appends
+    # (after fix print's '#' line) the rows from 2.0 s on, which replace the first run's
+    first = synthetic()
+    resumed = first[first["time_s"] >= 2.0].copy()
+    resumed["P_percent"] += 0.5
+    path = tmp_path / "timeseries.csv"
+    first.to_csv(path, index=False)
+    with open(path, "a") as handle:
+        handle.write("# Fix print output for fix series\n")
+        resumed.to_csv(handle, index=False, header=False)
+    frame = bp.read_timeseries(path)
+    assert len(frame) == len(first)
+    assert frame["time_s"].is_monotonic_increasing
+    late = frame["time_s"] >= 2.0
+    np.testing.assert_allclose(frame.loc[late, "P_percent"], first.loc[first["time_s"] >= 2.0, "P_percent"] + 0.5)
+    np.testing.assert_allclose(frame.loc[~late, "P_percent"], first.loc[first["time_s"] < 2.0, "P_percent"])
