@@ -7,9 +7,16 @@ Parts:
   sand_pile   the conical sand-pile test (Section 3.1) for the four (mu_r, mu_s) pairs of
               Table 1, each with several seeds; measured with postprocess/repose_angle.py.
 
+  invert      the inverse calibration: the mu_s that gives a sand pile of a target angle
+              (--target, deg) with a given mu_r (--mu-r), by bisection over --range to within
+              --tolerance degrees; each mu_s is measured as the mean over --seeds seeds.
+
 Run from the repository root:
   /usr/bin/python3 calibration/run_calibration.py sand_pile --seeds 2 --np 2
   /usr/bin/python3 calibration/run_calibration.py sand_pile --var ampl 1.0 --var lift_v 0.05
+  /usr/bin/python3 calibration/run_calibration.py invert --target 28 --mu-r 0.068 --seeds 1
+      (with the real-size settings: --var ampl 1.0 --var lift_v 0.05 --var tube_l 0.75
+      --var t_max 30)
 Each run goes to calibration/<part>/output/<case>_seed<seed>[_<var><value>...]/; a run whose
 result file exists is not run again unless --redo is given. --var settings (deck variables)
 apply to every run and are named in the summary.
@@ -59,27 +66,38 @@ def run_deck(exe, deck, out, variables, nprocs):
     return time.time() - start
 
 
+SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
+
+
+def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
+    """One sand pile (run unless its dump exists or redo): its angles (postprocess/
+    repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
+    tag = "".join(f"_{key}{value}" for key, value in settings)
+    out = ROOT / "calibration/sand_pile/output" / f"mur{mu_r}_mus{mu_s}_seed{seed}{tag}"
+    dump = out / "pile.dump"
+    if redo or not dump.exists():
+        print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed} ...", flush=True)
+        variables = dict(settings)
+        variables.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed})
+        wall = run_deck(exe, SAND_PILE_DECK, out, variables, nprocs)
+        print(f"  done in {wall:.0f} s", flush=True)
+    else:
+        print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}: done before", flush=True)
+    result = repose_angle.repose_angles(read_dump(dump), bin_width=SILHOUETTE_BIN)
+    result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
+                   "settings": " ".join(f"{key}={value}" for key, value in settings)})
+    return result
+
+
 def sand_pile(exe, seeds, nprocs, redo, settings):
     """Rows of the sand-pile part: one per Table 1 pair, with mean and spread over seeds."""
-    deck = "calibration/sand_pile/in.sand_pile"
-    tag = "".join(f"_{key}{value}" for key, value in settings)
+    deck = SAND_PILE_DECK
     label = " ".join(f"{key}={value}" for key, value in settings)
     rows, runs = [], []
     for mu_r, mu_s, paper in TABLE1:
         angles = []
         for seed in SEEDS[:seeds]:
-            out = ROOT / "calibration/sand_pile/output" / f"mur{mu_r}_mus{mu_s}_seed{seed}{tag}"
-            dump = out / "pile.dump"
-            if redo or not dump.exists():
-                print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed} ...", flush=True)
-                variables = dict(settings)
-                variables.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed})
-                wall = run_deck(exe, deck, out, variables, nprocs)
-                print(f"  done in {wall:.0f} s", flush=True)
-            else:
-                print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}: done before", flush=True)
-            result = repose_angle.repose_angles(read_dump(dump), bin_width=SILHOUETTE_BIN)
-            result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": label})
+            result = pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings)
             runs.append(result)
             angles.append(result["repose_deg"])
         series = pd.Series(angles)
@@ -94,6 +112,77 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
         previous = previous[previous["settings"].fillna("") != label]
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(angles, index=False)
     return rows
+
+
+def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):
+    """Bisection for x in [lo, hi] with measure(x) = target, for a measure that increases with
+    x (the angle of repose with the sliding friction): ends when a measurement is within
+    `tolerance` of the target or after max_runs measurements (the two ends included).
+    Returns {"x", "value", "converged", "bracketed", "history": [(x, value), ...]}; when the
+    target lies outside [measure(lo), measure(hi)] it stops there (bracketed False) and
+    returns the nearer end."""
+    history = []
+
+    def run(x):
+        value = measure(x)
+        history.append((x, value))
+        return value
+
+    f_lo, f_hi = run(lo), run(hi)
+    for x, value in ((lo, f_lo), (hi, f_hi)):
+        if abs(value - target) <= tolerance:
+            return {"x": x, "value": value, "converged": True, "bracketed": True, "history": history}
+    if not f_lo < target < f_hi:
+        x, value = (lo, f_lo) if abs(f_lo - target) <= abs(f_hi - target) else (hi, f_hi)
+        return {"x": x, "value": value, "converged": False, "bracketed": False, "history": history}
+    while len(history) < max_runs:
+        mid = 0.5 * (lo + hi)
+        value = run(mid)
+        if abs(value - target) <= tolerance:
+            return {"x": mid, "value": value, "converged": True, "bracketed": True, "history": history}
+        if value < target:
+            lo = mid
+        else:
+            hi = mid
+    x, value = min(history, key=lambda h: abs(h[1] - target))
+    return {"x": x, "value": value, "converged": False, "bracketed": True, "history": history}
+
+
+def invert(exe, target, mu_r, lo, hi, tolerance, max_runs, seeds, nprocs, redo, settings):
+    """The sliding friction mu_s that gives a pile of the target angle with this mu_r (the
+    mean over `seeds` seeds per mu_s); prints and returns the result, and writes every run to
+    calibration/sand_pile/inverse.csv."""
+    runs = []
+
+    def measure(mu_s):
+        mu_s = round(mu_s, 4)
+        angles = []
+        for seed in SEEDS[:seeds]:
+            result = pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings)
+            result["target_deg"] = target
+            runs.append(result)
+            angles.append(result["repose_deg"])
+        mean = sum(angles) / len(angles)
+        print(f"  mu_s {mu_s}: angle of repose {mean:.2f} deg (target {target})", flush=True)
+        return mean
+
+    result = invert_increasing(measure, target, lo, hi, tolerance, max_runs)
+    path = ROOT / "calibration/sand_pile/inverse.csv"
+    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
+    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+    if result["converged"]:
+        print(f"inverse calibration: mu_r {mu_r}, target {target} deg: mu_s = {result['x']:.4g} "
+              f"(angle {result['value']:.2f} deg, within {tolerance} deg, "
+              f"{len(result['history'])} measurements)")
+    elif not result["bracketed"]:
+        print(f"inverse calibration: mu_r {mu_r}, target {target} deg is outside the angles at "
+              f"mu_s {lo} and {hi} ({result['history'][0][1]:.2f} and {result['history'][1][1]:.2f} "
+              f"deg): no mu_s in that range gives it; nearest mu_s = {result['x']:.4g}")
+    else:
+        print(f"inverse calibration: mu_r {mu_r}, target {target} deg: not within {tolerance} deg "
+              f"after {max_runs} measurements; best mu_s = {result['x']:.4g} "
+              f"({result['value']:.2f} deg)")
+    return result
 
 
 def write_summary(rows, nprocs):
@@ -122,8 +211,17 @@ def write_summary(rows, nprocs):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("parts", nargs="*", default=["sand_pile"], choices=["sand_pile"],
-                        help="which parts to run (default: all there are)")
+    parser.add_argument("parts", nargs="*", default=["sand_pile"], choices=["sand_pile", "invert"],
+                        help="which parts to run (default: all there are); invert: the inverse "
+                             "calibration of mu_s for --target and --mu-r")
+    parser.add_argument("--target", type=float, help="invert: the angle of repose wanted (deg)")
+    parser.add_argument("--mu-r", type=float, default=0.068, help="invert: rolling friction (-)")
+    parser.add_argument("--range", nargs=2, type=float, default=[0.1, 1.0], metavar=("LO", "HI"),
+                        help="invert: the mu_s searched (default 0.1 1.0)")
+    parser.add_argument("--tolerance", type=float, default=1.0,
+                        help="invert: stop within this many degrees of the target (default 1)")
+    parser.add_argument("--max-runs", type=int, default=8,
+                        help="invert: most mu_s values measured (default 8)")
     parser.add_argument("--seeds", type=int, default=3, help="repetitions per case (1-5)")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--redo", action="store_true", help="run again what is done")
@@ -133,6 +231,12 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if not 1 <= args.seeds <= len(SEEDS):
         parser.error(f"--seeds must be between 1 and {len(SEEDS)}")
+    if "invert" in args.parts:
+        if args.target is None:
+            parser.error("invert needs --target (deg)")
+        result = invert(args.exe, args.target, args.mu_r, args.range[0], args.range[1],
+                        args.tolerance, args.max_runs, args.seeds, args.np, args.redo, args.var)
+        return 0 if result["converged"] else 1
     rows = []
     if "sand_pile" in args.parts:
         rows += sand_pile(args.exe, args.seeds, args.np, args.redo, args.var)

@@ -25,3 +25,34 @@ def test_summary_merges_by_quantity_and_deck(tmp_path, monkeypatch):
     assert sorted(zip(table["deck"], table["ours"])) == [("pile", 13.0), ("pile ampl=1.0", 27.5)]
     text = (tmp_path / "calibration" / "summary.md").read_text()
     assert "| 27.5 |" in text and "| 13.0 |" in text and "29.0" not in text
+
+
+def test_bisection_finds_the_friction_of_a_target_angle():
+    # a smooth increasing angle(mu_s) = 20 + 15 mu_s: 29 deg at mu_s = 0.6
+    result = rc.invert_increasing(lambda x: 20.0 + 15.0 * x, 29.0, 0.1, 1.0, tolerance=0.05,
+                                  max_runs=20)
+    assert result["converged"] and result["bracketed"]
+    assert abs(result["value"] - 29.0) <= 0.05
+    assert abs(result["x"] - 0.6) <= 0.05 / 15.0
+    xs = [x for x, _ in result["history"]]
+    assert xs[:3] == [0.1, 1.0, 0.55]          # the ends, then halves
+
+
+def test_bisection_reports_a_target_out_of_reach():
+    # the measured piles stood at 26-30 deg whatever mu_s: 19 deg is not bracketed
+    result = rc.invert_increasing(lambda x: 26.0 + 4.0 * x, 19.0, 0.1, 1.0, tolerance=1.0)
+    assert not result["bracketed"] and not result["converged"]
+    assert result["x"] == 0.1 and len(result["history"]) == 2
+
+
+def test_bisection_stops_after_its_budget():
+    calls = []
+
+    def noisy(x):
+        calls.append(x)
+        return 20.0 + 10.0 * x + (0.7 if len(calls) % 2 else -0.7)   # +-0.7 deg of scatter
+
+    result = rc.invert_increasing(noisy, 25.0, 0.0, 1.0, tolerance=0.1, max_runs=6)
+    assert len(calls) == 6 and not result["converged"] and result["bracketed"]
+    best = min(abs(v - 25.0) for _, v in result["history"])
+    assert abs(result["value"] - 25.0) == best
