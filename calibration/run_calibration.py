@@ -7,6 +7,12 @@ Parts:
   sand_pile   the conical sand-pile test (Section 3.1) for the four (mu_r, mu_s) pairs of
               Table 1, each with several seeds; measured with postprocess/repose_angle.py.
 
+  amplification  the particle/mesh amplification tests of Table 2 (Section 3.3) on the
+              scale-down domain of cases/demo/in.barrier: C1-1, C1-2 (original sizes, 50 mm
+              mesh) and C2-1 ... C2-4 (amplified 1.5-1.8 times, 75 mm mesh), their final P and
+              which amplified case retains like the original system (the paper: C2-3);
+              P(t) of all six in calibration/amplification/passing_ratio.png.
+
   invert      the inverse calibration: the mu_s that gives a sand pile of a target angle
               (--target, deg) with a given mu_r (--mu-r), by bisection over --range to within
               --tolerance degrees; each mu_s is measured as the mean over --seeds seeds.
@@ -185,6 +191,71 @@ def invert(exe, target, mu_r, lo, hi, tolerance, max_runs, seeds, nprocs, redo, 
     return result
 
 
+# Table 2: test, mesh size (m), grain mass (kg), particle amplification factor. The 50 mm
+# mesh is 4 spacings of 12.5 mm (not a multiple of the default 15 mm); the others 5 of 15 mm.
+TABLE2 = [("C1-1", 0.05, 100, 1.0), ("C1-2", 0.05, 120, 1.0), ("C2-1", 0.075, 120, 1.5),
+          ("C2-2", 0.075, 120, 1.7), ("C2-3", 0.075, 120, 1.8), ("C2-4", 0.075, 100, 1.8)]
+AMPLIFICATION_DECK = "cases/demo/in.barrier"
+
+
+def amplification_variables(mesh, mass, ampl):
+    """Deck variables of one Table 2 case on the scale-down domain (cases/demo/in.barrier)."""
+    spacing = 0.0125 if abs(mesh - 0.05) < 1e-9 else 0.015
+    return {"mesh": mesh, "spacing": spacing, "mass": mass, "ampl": ampl, "snap_every": 0}
+
+
+def closest_to_original(final_p):
+    """final_p: {test: final P (%)}. For each amplified case (C2-*), the difference of its
+    final P from the original system's of the same mass (C1-2 for 120 kg, C1-1 for 100 kg),
+    as the paper compares them in its Fig. 6; and the 120 kg case that comes closest."""
+    mass = {test: m for test, _, m, _ in TABLE2}
+    reference = {100: final_p.get("C1-1"), 120: final_p.get("C1-2")}
+    differences = {}
+    for test, value in final_p.items():
+        ref = reference.get(mass[test])
+        if test.startswith("C2") and ref is not None:
+            differences[test] = value - ref
+    candidates = {t: d for t, d in differences.items() if mass[t] == 120}
+    best = min(candidates, key=lambda t: abs(candidates[t])) if candidates else None
+    return differences, best
+
+
+def amplification(exe, nprocs, redo, settings):
+    """Rows of the amplification part: the final P of each Table 2 case and its difference from
+    the original-size system's; P(t) of all of them in amplification/passing_ratio.png."""
+    import barrier_plots
+    base = ROOT / "calibration/amplification/output"
+    final_p, series, labels = {}, [], []
+    for test, mesh, mass, ampl in TABLE2:
+        out = base / test
+        variables = dict(settings)
+        variables.update(amplification_variables(mesh, mass, ampl))
+        if redo or not (out / "restart.end").exists():
+            print(f"amplification: {test} (mesh {mesh} m, {mass} kg, factor {ampl}) ...", flush=True)
+            wall = run_deck(exe, AMPLIFICATION_DECK, out, variables, nprocs)
+            print(f"  done in {wall:.0f} s", flush=True)
+        else:
+            print(f"amplification: {test}: done before", flush=True)
+        frame = barrier_plots.read_timeseries(out / "timeseries.csv")
+        final_p[test] = float(frame["P_percent"].iloc[-1])
+        series.append(barrier_plots.since_contact(frame))
+        labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
+    barrier_plots.plot_passing_ratio(list(zip(labels, series)), base.parent / "passing_ratio.png")
+    differences, best = closest_to_original(final_p)
+    label = " ".join(f"{key}={value}" for key, value in settings)
+    rows = []
+    for test, mesh, mass, ampl in TABLE2:
+        rows.append({"quantity": f"final P of {test} ({mesh * 1000:.0f} mm, {mass} kg, x{ampl}) (%)",
+                     "paper": float("nan"), "ours": final_p[test], "spread": float("nan"), "runs": 1,
+                     "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
+                     "seeds": dict(settings).get("seed_grains", "1000003")})
+    for test, difference in differences.items():
+        print(f"amplification: {test} final P differs from the original system's by {difference:+.2f} points")
+    if best:
+        print(f"amplification: closest to the original 120 kg system: {best} (the paper: C2-3, x1.8)")
+    return rows
+
+
 def write_summary(rows, nprocs):
     """Writes summary.csv and summary.md: these rows, plus earlier rows of other decks or
     settings (a row is identified by its quantity and deck)."""
@@ -202,7 +273,8 @@ def write_summary(rows, nprocs):
              "", "| quantity | paper | ours | spread | runs | deck | seeds |",
              "|---|---|---|---|---|---|---|"]
     for _, r in table.iterrows():
-        lines.append(f"| {r['quantity']} | {r['paper']:g} | {r['ours']:.1f} | {r['spread']:.1f} "
+        paper = "-" if pd.isna(r["paper"]) else f"{r['paper']:g}"
+        lines.append(f"| {r['quantity']} | {paper} | {r['ours']:.1f} | {r['spread']:.1f} "
                      f"| {r['runs']} | `{r['deck']}` | {r['seeds']} |")
     (ROOT / "calibration/summary.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -211,7 +283,7 @@ def write_summary(rows, nprocs):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("parts", nargs="*", default=["sand_pile"], choices=["sand_pile", "invert"],
+    parser.add_argument("parts", nargs="*", default=["sand_pile"], choices=["sand_pile", "invert", "amplification"],
                         help="which parts to run (default: all there are); invert: the inverse "
                              "calibration of mu_s for --target and --mu-r")
     parser.add_argument("--target", type=float, help="invert: the angle of repose wanted (deg)")
@@ -240,6 +312,8 @@ def main(argv=None):
     rows = []
     if "sand_pile" in args.parts:
         rows += sand_pile(args.exe, args.seeds, args.np, args.redo, args.var)
+    if "amplification" in args.parts:
+        rows += amplification(args.exe, args.np, args.redo, args.var)
     write_summary(rows, args.np)
     return 0
 

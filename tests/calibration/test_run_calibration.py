@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "calibration"))
@@ -56,3 +57,20 @@ def test_bisection_stops_after_its_budget():
     assert len(calls) == 6 and not result["converged"] and result["bracketed"]
     best = min(abs(v - 25.0) for _, v in result["history"])
     assert abs(result["value"] - 25.0) == best
+
+
+def test_amplification_cases_are_table_2():
+    assert [t for t, *_ in rc.TABLE2] == ["C1-1", "C1-2", "C2-1", "C2-2", "C2-3", "C2-4"]
+    # the 50 mm mesh is 4 spacings of 12.5 mm; 75 mm is 5 of the default 15 mm
+    v = rc.amplification_variables(0.05, 100, 1.0)
+    assert v["spacing"] == 0.0125 and round(v["mesh"] / v["spacing"], 9) == 4
+    v = rc.amplification_variables(0.075, 120, 1.8)
+    assert v["spacing"] == 0.015 and v["mass"] == 120 and v["ampl"] == 1.8
+
+
+def test_closest_amplified_case_to_the_original_system():
+    final_p = {"C1-1": 4.0, "C1-2": 5.0, "C2-1": 9.0, "C2-2": 6.5, "C2-3": 5.4, "C2-4": 3.0}
+    differences, best = rc.closest_to_original(final_p)
+    assert differences["C2-1"] == 4.0 and differences["C2-3"] == pytest.approx(0.4)
+    assert differences["C2-4"] == -1.0        # 100 kg: against C1-1
+    assert best == "C2-3"                     # of the 120 kg cases
