@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The default demo (README's first command): set-up if needed, then the scale-down barrier
 # case (cases/demo/in.barrier) on all cores, then its plots and grading table, all into
-# cases/demo/output/. Extra arguments go to lmp_auto (e.g. -var t_flow 1.0).
+# cases/demo/output/ (or $DEMO_OUT). Extra arguments go to lmp_auto (e.g. -var t_flow 1.0;
+# not -var out: LIGGGHTS keeps the first -var of a name, and this script gives out first).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 python="$(bash "$root/src_plugin/setup.sh")"
 cd "$root"
-out=cases/demo/output
+out="${DEMO_OUT:-cases/demo/output}"
 mkdir -p "$out"
 nprocs="$(nproc)"
 mpi=()
