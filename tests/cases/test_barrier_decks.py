@@ -4,7 +4,7 @@ with -var, on 1 and 2 ranks:
   in.barrier_grading), that mass within one largest sphere, and the grading of Table 3
   (postprocess/grading.py: D10, D30, D60, D90 within 0.6 mm, Cu and Cc within 0.02) even for a
   few hundred spheres, because the counts per size group are exact;
-- the same grains (IDs, sizes, positions) on 1 and 2 ranks;
+- the same grains (sizes at the same positions) on 1 and 2 ranks;
 - the net: the topology's counts for the full-scale net (3485 particles, 3835 bonds);
 - a short run in which grains pass (30 kg, 105 mm mesh, the net 1 m below the tank): no grain
   lost or created (thermo_modify lost error stops a run that loses one; the final dump holds
@@ -76,9 +76,11 @@ def test_demo_grains_make_the_mass_and_the_grading(demo_runs):
 
 
 def test_demo_same_grains_on_two_ranks(demo_runs):
-    one = grading.read_dump(demo_runs[1][0] / "grains.initial.dump").sort_values("id")
-    two = grading.read_dump(demo_runs[2][0] / "grains.initial.dump").sort_values("id")
-    np.testing.assert_array_equal(one.to_numpy(), two.to_numpy())
+    # the same sizes at the same places (each rank numbers its own sites, so IDs differ)
+    columns = ["x", "y", "z", "type", "radius", "mass"]
+    one = grading.read_dump(demo_runs[1][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
+    two = grading.read_dump(demo_runs[2][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
+    np.testing.assert_array_equal(one[columns].to_numpy(), two[columns].to_numpy())
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
