@@ -42,10 +42,8 @@ inline double eq3_rolling_torque(const double omega[3], double mu_r, double fn, 
   if (wmag <= 0.0 || fn <= 0.0 || mu_r <= 0.0) return 0.0;
 
   double mag = mu_r * fn * lever;
-  if (stop_limit) {
-    const double stopping = inertia * wmag / dt;
-    if (stopping < mag) mag = stopping;
-  }
+  // I |omega| / dt < mag, compared without the division, which most contacts do not need
+  if (stop_limit && inertia * wmag < mag * dt) mag = inertia * wmag / dt;
   const double scale = -mag / wmag;
   torque[0] = scale * omega[0];
   torque[1] = scale * omega[1];

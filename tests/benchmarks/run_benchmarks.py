@@ -122,8 +122,9 @@ def net_cost_figures(pairs, nbonds, label="", nsub=1):
     return rows
 
 
-def bench_net(exe, quick):
-    flow_steps, net_steps, repeat = (100, 1000, 1) if quick else (300, 5000, 5)
+def bench_net(exe, quick, repeat=5):
+    flow_steps, net_steps = (100, 1000) if quick else (300, 5000)
+    repeat = 1 if quick else repeat
     rows = []
     for label, (net_vars, nsub) in NET_VARIANTS.items():
         pairs = {}
@@ -144,8 +145,9 @@ def bench_net(exe, quick):
     return rows
 
 
-def bench_rolling(exe, quick):
-    steps, repeat = (100, 1) if quick else (300, 5)
+def bench_rolling(exe, quick, repeat=5):
+    steps = 100 if quick else 300
+    repeat = 1 if quick else repeat
     t_a, t_b, ratio, atoms = run_pairs(exe, "in.net_cost", {"net": 0, "rolling": "cdt", "nsteps": steps},
                                        {"net": 0, "rolling": "cdt/own", "nsteps": steps}, 1, repeat)
     print(f"  flow {atoms['a']} atoms, 1 rank: cdt {t_a * 1e3:.4f} / cdt/own {t_b * 1e3:.4f} ms/step, "
@@ -251,6 +253,7 @@ def main(argv=None):
     parser.add_argument("--exe", default=os.environ.get("LMP_AUTO") or shutil.which("lmp_auto"),
                         help="the lmp_auto to time (default: $LMP_AUTO, else lmp_auto on PATH)")
     parser.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
+    parser.add_argument("--repeat", type=int, default=5, help="net, rolling: pairs of runs (default 5)")
     parser.add_argument("--outdir", type=Path, default=HERE / "output",
                         help="where the CSV and Markdown tables go")
     args = parser.parse_args(argv)
@@ -262,7 +265,7 @@ def main(argv=None):
         if name == "cases":
             rows = bench_cases(args.exe, args.quick, args.restart)
         else:
-            rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick)
+            rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick, args.repeat)
         print(write_outputs(name, rows, args.outdir))
     return 0
 
