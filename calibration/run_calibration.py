@@ -75,6 +75,11 @@ def run_deck(exe, deck, out, variables, nprocs):
 SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
 
 
+def settings_label(settings):
+    """The --var settings as the summary names them: "name=value name=value"."""
+    return " ".join(f"{key}={value}" for key, value in settings)
+
+
 def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     """One sand pile (run unless its dump exists or redo): its angles (postprocess/
     repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
@@ -91,14 +96,14 @@ def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
         print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}: done before", flush=True)
     result = repose_angle.repose_angles(read_dump(dump), bin_width=SILHOUETTE_BIN)
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
-                   "settings": " ".join(f"{key}={value}" for key, value in settings)})
+                   "settings": settings_label(settings)})
     return result
 
 
 def sand_pile(exe, seeds, nprocs, redo, settings):
     """Rows of the sand-pile part: one per Table 1 pair, with mean and spread over seeds."""
     deck = SAND_PILE_DECK
-    label = " ".join(f"{key}={value}" for key, value in settings)
+    label = settings_label(settings)
     rows, runs = [], []
     for mu_r, mu_s, paper in TABLE1:
         angles = []
@@ -242,7 +247,7 @@ def amplification(exe, nprocs, redo, settings):
         labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
     barrier_plots.plot_passing_ratio(list(zip(labels, series)), base.parent / "passing_ratio.png")
     differences, best = closest_to_original(final_p)
-    label = " ".join(f"{key}={value}" for key, value in settings)
+    label = settings_label(settings)
     rows = []
     for test, mesh, mass, ampl in TABLE2:
         rows.append({"quantity": f"final P of {test} ({mesh * 1000:.0f} mm, {mass} kg, x{ampl}) (%)",

@@ -426,7 +426,7 @@ void FixBondParallel::setup(int)
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
   build_bond_list();
-  compute_bonds(0.0, false, true, update->atime);
+  compute_bonds(0.0, true, update->atime);
   add_bond_forces();
   end_of_step();
 }
@@ -441,7 +441,7 @@ void FixBondParallel::post_force(int)
 {
   stats_step = -1;
   if (substep_request == 0) {
-    compute_bonds(update->dt, true, update->ntimestep == output->next_dump_any, step_end_time());
+    compute_bonds(update->dt, update->ntimestep == output->next_dump_any, step_end_time());
     log_breaks();
   }
   // with sub-stepping the bonds were evaluated in the last sub-step, at these positions
@@ -508,7 +508,7 @@ void FixBondParallel::initial_integrate(int)
       }
     }
     comm->forward_comm_variable_fix(this);
-    compute_bonds(h, true, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h);
+    compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h);
   }
   log_breaks();
 }
@@ -677,15 +677,16 @@ void FixBondParallel::pre_exchange()
 
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
    does it, so that the two copies of its state and the breakage decision stay identical.
-   The bonds advance by dt (0 at setup: no time has passed) and their forces and torques on
-   the local atoms go to bond_ft; a bond that breaks is recorded with the given time. */
-void FixBondParallel::compute_bonds(double dt, bool advance, bool want_rows, double time)
+   The bonds advance by dt (0 at setup: no time has passed, nothing breaks) and their forces
+   and torques on the local atoms go to bond_ft; a bond that breaks is recorded with the given
+   time. */
+void FixBondParallel::compute_bonds(double dt, bool want_rows, double time)
 {
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius;
-  const bool breakable = sigma_c > 0.0 || tau_c > 0.0;
+  const bool breakable = this->breakable();
   std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
 
   for (size_t m = 0; m < members_here.size(); ++m)
@@ -737,7 +738,7 @@ void FixBondParallel::compute_bonds(double dt, bool advance, bool want_rows, dou
         ref.p, s, g, dv, omega[lo], omega[hi], radius[lo], radius[hi], dt, breakable || want_rows);
 
     // A bond that breaks in this step exerts no force in it: it is gone.
-    if (advance && breakable && flexnet::parallel_bond_breaks(ref.p, r)) {
+    if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(ref.p, r)) {
       if (lo < nlocal) {
         const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
                                           time,
@@ -797,7 +798,7 @@ void FixBondParallel::compute_bonds(double dt, bool advance, bool want_rows, dou
    rank 0 and printed in time and ID order, so the log is the same on any number of ranks. */
 void FixBondParallel::log_breaks()
 {
-  if (!(sigma_c > 0.0 || tau_c > 0.0)) return;
+  if (!breakable()) return;
   std::vector<double> records;
   records.swap(pending_breaks);
   int mine = static_cast<int>(records.size()), total = 0;

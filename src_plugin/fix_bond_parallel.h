@@ -118,7 +118,8 @@ private:
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
   void build_bond_list();
   void sync_partner_copies();
-  void compute_bonds(double dt, bool advance, bool want_rows, double time);
+  void compute_bonds(double dt, bool want_rows, double time);
+  bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   void add_bond_forces();
   void check_integrators();
   double step_end_time() const;

@@ -78,16 +78,26 @@ def median(values):
     return ordered[mid] if len(ordered) % 2 else 0.5 * (ordered[mid - 1] + ordered[mid])
 
 
-def run_once(exe, deck, variables, nprocs, workdir):
-    """Runs a deck once; returns the last run's (seconds, steps, atoms)."""
-    cmd = mpirun_prefix(nprocs) + [exe, "-in", str(DECKS / deck), "-log", "log.lammps"]
+def run_lmp(exe, args, variables, nprocs, cwd, log):
+    """Runs lmp_auto with args and -var settings in cwd; returns the loop times read from the
+    log file [(seconds, procs, steps, atoms), ...] and the wall time (s)."""
+    cmd = mpirun_prefix(nprocs) + [exe] + list(args)
     for key, value in variables.items():
         cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, errors="replace")
-    log = (Path(workdir) / "log.lammps").read_text(errors="replace")
-    runs = parse_loop_times(log)
+    start = time.monotonic()
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace")
+    wall = time.monotonic() - start
+    log = Path(log)
+    runs = parse_loop_times(log.read_text(errors="replace")) if log.exists() else []
     if proc.returncode != 0 or not runs:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
+    return runs, wall
+
+
+def run_once(exe, deck, variables, nprocs, workdir):
+    """Runs a benchmark deck once; returns the last run's (seconds, steps, atoms)."""
+    runs, _ = run_lmp(exe, ["-in", str(DECKS / deck), "-log", "log.lammps"], variables, nprocs,
+                      workdir, Path(workdir) / "log.lammps")
     seconds, _, steps, atoms = runs[-1]
     return seconds, steps, atoms
 
@@ -171,17 +181,8 @@ def run_case(exe, deck, variables, nprocs):
     """Runs a barrier deck from the repository root into a temporary output folder; returns
     its loop times [(seconds, procs, steps, atoms), ...] and its wall time (s)."""
     with tempfile.TemporaryDirectory() as out:
-        cmd = mpirun_prefix(nprocs) + [exe, "-in", deck, "-var", "out", out]
-        for key, value in variables.items():
-            cmd += ["-var", key, str(value)]
-        start = time.monotonic()
-        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace")
-        wall = time.monotonic() - start
-        log = Path(out, "log.liggghts")
-        runs = parse_loop_times(log.read_text(errors="replace")) if log.exists() else []
-    if proc.returncode != 0 or not runs:
-        raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
-    return runs, wall
+        return run_lmp(exe, ["-in", deck, "-var", "out", out], variables, nprocs, ROOT,
+                       Path(out, "log.liggghts"))
 
 
 def case_figures(name, per_rank):
