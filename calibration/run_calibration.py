@@ -7,19 +7,27 @@ Parts:
   sand_pile   the conical sand-pile test (Section 3.1) for the four (mu_r, mu_s) pairs of
               Table 1, each with several seeds; measured with postprocess/repose_angle.py.
 
+  sliding     the column sliding test (Section 3.2): the tilt at which a column of grains
+              slides continuously on the steel plate with the paper's mu_sc = 0.488 (the paper
+              measured 21 deg), several seeds; measured with postprocess/sliding_angle.py.
+
   amplification  the particle/mesh amplification tests of Table 2 (Section 3.3) on the
               scale-down domain of cases/demo/in.barrier: C1-1, C1-2 (original sizes, 50 mm
               mesh) and C2-1 ... C2-4 (amplified 1.5-1.8 times, 75 mm mesh), their final P and
               which amplified case retains like the original system (the paper: C2-3);
               P(t) of all six in calibration/amplification/passing_ratio.png.
 
-  invert      the inverse calibration: the mu_s that gives a sand pile of a target angle
-              (--target, deg) with a given mu_r (--mu-r), by bisection over --range to within
-              --tolerance degrees; each mu_s is measured as the mean over --seeds seeds.
+  invert      the inverse calibration, by bisection over --range to within --tolerance
+              degrees, each value measured as the mean over --seeds seeds: with --test
+              sand_pile (default) the mu_s that gives a sand pile of the target angle
+              (--target, deg) with a given mu_r (--mu-r); with --test sliding the mu_sc whose
+              column slides at the target tilt.
 
 Run from the repository root:
   /usr/bin/python3 calibration/run_calibration.py sand_pile --seeds 2 --np 2
   /usr/bin/python3 calibration/run_calibration.py sand_pile --var ampl 1.0 --var lift_v 0.05
+  /usr/bin/python3 calibration/run_calibration.py sliding --seeds 3
+  /usr/bin/python3 calibration/run_calibration.py invert --test sliding --target 21 --range 0.2 0.6
   /usr/bin/python3 calibration/run_calibration.py invert --target 28 --mu-r 0.068 --seeds 1
       (with the real-size settings: --var ampl 1.0 --var lift_v 0.05 --var tube_l 0.75
       --var t_max 30)
@@ -39,6 +47,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "postprocess"))
 import repose_angle  # noqa: E402
+import sliding_angle  # noqa: E402
 from grading import read_dump  # noqa: E402
 
 # Table 1 of the paper: (mu_r, mu_s) and the angle of repose the paper's piles gave
@@ -80,21 +89,30 @@ def settings_label(settings):
     return " ".join(f"{key}={value}" for key, value in settings)
 
 
+def run_unless_done(exe, deck, out, marker, what, variables, nprocs, redo):
+    """Runs a deck into `out` unless out/marker exists (or redo), saying which."""
+    if redo or not (out / marker).exists():
+        print(f"{what} ...", flush=True)
+        wall = run_deck(exe, deck, out, variables, nprocs)
+        print(f"  done in {wall:.0f} s", flush=True)
+    else:
+        print(f"{what}: done before", flush=True)
+
+
+def run_folder(part, name, settings):
+    """calibration/<part>/output/<name>[_<var><value>...]: one run's folder."""
+    tag = "".join(f"_{key}{value}" for key, value in settings)
+    return ROOT / "calibration" / part / "output" / f"{name}{tag}"
+
+
 def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     """One sand pile (run unless its dump exists or redo): its angles (postprocess/
     repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
-    tag = "".join(f"_{key}{value}" for key, value in settings)
-    out = ROOT / "calibration/sand_pile/output" / f"mur{mu_r}_mus{mu_s}_seed{seed}{tag}"
-    dump = out / "pile.dump"
-    if redo or not dump.exists():
-        print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed} ...", flush=True)
-        variables = dict(settings)
-        variables.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed})
-        wall = run_deck(exe, SAND_PILE_DECK, out, variables, nprocs)
-        print(f"  done in {wall:.0f} s", flush=True)
-    else:
-        print(f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}: done before", flush=True)
-    result = repose_angle.repose_angles(read_dump(dump), bin_width=SILHOUETTE_BIN)
+    out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", settings)
+    variables = dict(settings, mu_r=mu_r, mu_s=mu_s, seed=seed)
+    run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump",
+                    f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}", variables, nprocs, redo)
+    result = repose_angle.repose_angles(read_dump(out / "pile.dump"), bin_width=SILHOUETTE_BIN)
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                    "settings": settings_label(settings)})
     return result
@@ -123,6 +141,48 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
         previous = previous[previous["settings"].fillna("") != label]
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(angles, index=False)
     return rows
+
+
+SLIDING_DECK = "calibration/column_sliding/in.column_sliding"
+# the paper's column sliding test: mu_sc and the interface friction angle it gave (deg)
+PAPER_SLIDING = (0.488, 21.0)
+
+
+def sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings):
+    """One column sliding test (run unless its final dump exists or redo): the tilts of first
+    slip and of continuous sliding (postprocess/sliding_angle.py), with mu_r, mu_sc, seed and
+    the settings' label. A column that never slid continuously has sliding_deg NaN."""
+    out = run_folder("column_sliding", f"mur{mu_r}_musc{mu_sc}_seed{seed}", settings)
+    variables = dict(settings, mu_r=mu_r, mu_sc=mu_sc, seed=seed)
+    run_unless_done(exe, SLIDING_DECK, out, "column.dump",
+                    f"column sliding: mu_r {mu_r}, mu_sc {mu_sc}, seed {seed}", variables, nprocs, redo)
+    result = sliding_angle.sliding_angle(sliding_angle.read_record(out / "sliding.csv"))
+    result.update({"mu_r": mu_r, "mu_sc": mu_sc, "seed": seed,
+                   "settings": settings_label(settings)})
+    return result
+
+
+def sliding(exe, seeds, nprocs, redo, settings):
+    """The row of the sliding part: the continuous-sliding tilt with the paper's mu_sc, mean
+    and spread over seeds (a column that never slid counts as missing and is named)."""
+    mu_sc, paper = PAPER_SLIDING
+    mu_r = float(dict(settings).get("mu_r", 0.068))
+    runs = [sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings) for seed in SEEDS[:seeds]]
+    angles = pd.Series([r["sliding_deg"] for r in runs]).dropna()
+    for r in runs:
+        print(f"column sliding: seed {r['seed']}: first slip {r['first_slip_deg']:.1f} deg, "
+              f"continuous sliding {r['sliding_deg']:.1f} deg")
+    path = ROOT / "calibration/column_sliding/angles.csv"
+    label = settings_label(settings)
+    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
+    if not previous.empty and "settings" in previous:
+        previous = previous[previous["settings"].fillna("") != label]
+    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+    return [{"quantity": f"interface friction angle, mu_sc {mu_sc} (deg)", "paper": paper,
+             "ours": angles.mean() if len(angles) else float("nan"),
+             "spread": angles.std() if len(angles) > 1 else float("nan"),
+             "runs": len(angles), "deck": f"{SLIDING_DECK} {label}".strip(),
+             "seeds": " ".join(str(r["seed"]) for r in runs if not pd.isna(r["sliding_deg"]))}]
 
 
 def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):
@@ -159,40 +219,49 @@ def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):
     return {"x": x, "value": value, "converged": False, "bracketed": True, "history": history}
 
 
-def invert(exe, target, mu_r, lo, hi, tolerance, max_runs, seeds, nprocs, redo, settings):
-    """The sliding friction mu_s that gives a pile of the target angle with this mu_r (the
-    mean over `seeds` seeds per mu_s); prints and returns the result, and writes every run to
-    calibration/sand_pile/inverse.csv."""
+# what `invert` varies and measures, per test: (deck variable, result key, inverse.csv)
+INVERSIONS = {"sand_pile": ("mu_s", "repose_deg", "calibration/sand_pile/inverse.csv"),
+              "sliding": ("mu_sc", "sliding_deg", "calibration/column_sliding/inverse.csv")}
+
+
+def invert(exe, test, target, mu_r, lo, hi, tolerance, max_runs, seeds, nprocs, redo, settings):
+    """The friction (mu_s of a sand pile, or mu_sc of the column sliding test) that gives the
+    target angle with this mu_r (the mean over `seeds` seeds per value); prints and returns
+    the result and appends every run to the test's inverse.csv. A column that never slid
+    continuously counts as sliding at an infinite angle (its mu_sc is too high)."""
+    name, key, csv = INVERSIONS[test]
     runs = []
 
-    def measure(mu_s):
-        mu_s = round(mu_s, 4)
+    def measure(x):
+        x = round(x, 4)
         angles = []
         for seed in SEEDS[:seeds]:
-            result = pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings)
+            if test == "sand_pile":
+                result = pile_angles(exe, mu_r, x, seed, nprocs, redo, settings)
+            else:
+                result = sliding_run(exe, mu_r, x, seed, nprocs, redo, settings)
             result["target_deg"] = target
             runs.append(result)
-            angles.append(result["repose_deg"])
+            angles.append(float("inf") if pd.isna(result[key]) else result[key])
         mean = sum(angles) / len(angles)
-        print(f"  mu_s {mu_s}: angle of repose {mean:.2f} deg (target {target})", flush=True)
+        print(f"  {name} {x}: angle {mean:.2f} deg (target {target})", flush=True)
         return mean
 
     result = invert_increasing(measure, target, lo, hi, tolerance, max_runs)
-    path = ROOT / "calibration/sand_pile/inverse.csv"
+    path = ROOT / csv
     previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+    what = f"inverse calibration ({test}): mu_r {mu_r}, target {target} deg"
     if result["converged"]:
-        print(f"inverse calibration: mu_r {mu_r}, target {target} deg: mu_s = {result['x']:.4g} "
-              f"(angle {result['value']:.2f} deg, within {tolerance} deg, "
-              f"{len(result['history'])} measurements)")
+        print(f"{what}: {name} = {result['x']:.4g} (angle {result['value']:.2f} deg, within "
+              f"{tolerance} deg, {len(result['history'])} measurements)")
     elif not result["bracketed"]:
-        print(f"inverse calibration: mu_r {mu_r}, target {target} deg is outside the angles at "
-              f"mu_s {lo} and {hi} ({result['history'][0][1]:.2f} and {result['history'][1][1]:.2f} "
-              f"deg): no mu_s in that range gives it; nearest mu_s = {result['x']:.4g}")
+        print(f"{what} is outside the angles at {name} {lo} and {hi} "
+              f"({result['history'][0][1]:.2f} and {result['history'][1][1]:.2f} deg): no {name} "
+              f"in that range gives it; nearest {name} = {result['x']:.4g}")
     else:
-        print(f"inverse calibration: mu_r {mu_r}, target {target} deg: not within {tolerance} deg "
-              f"after {max_runs} measurements; best mu_s = {result['x']:.4g} "
-              f"({result['value']:.2f} deg)")
+        print(f"{what}: not within {tolerance} deg after {max_runs} measurements; best {name} = "
+              f"{result['x']:.4g} ({result['value']:.2f} deg)")
     return result
 
 
@@ -235,12 +304,9 @@ def amplification(exe, nprocs, redo, settings):
         out = base / test
         variables = dict(settings)
         variables.update(amplification_variables(mesh, mass, ampl))
-        if redo or not (out / "restart.end").exists():
-            print(f"amplification: {test} (mesh {mesh} m, {mass} kg, factor {ampl}) ...", flush=True)
-            wall = run_deck(exe, AMPLIFICATION_DECK, out, variables, nprocs)
-            print(f"  done in {wall:.0f} s", flush=True)
-        else:
-            print(f"amplification: {test}: done before", flush=True)
+        run_unless_done(exe, AMPLIFICATION_DECK, out, "restart.end",
+                        f"amplification: {test} (mesh {mesh} m, {mass} kg, factor {ampl})",
+                        variables, nprocs, redo)
         frame = barrier_plots.read_timeseries(out / "timeseries.csv")
         final_p[test] = float(frame["P_percent"].iloc[-1])
         series.append(barrier_plots.since_contact(frame))
@@ -288,13 +354,18 @@ def write_summary(rows, nprocs):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("parts", nargs="*", default=["sand_pile"], choices=["sand_pile", "invert", "amplification"],
-                        help="which parts to run (default: all there are); invert: the inverse "
-                             "calibration of mu_s for --target and --mu-r")
-    parser.add_argument("--target", type=float, help="invert: the angle of repose wanted (deg)")
+    parser.add_argument("parts", nargs="*",
+                        default=["sand_pile", "sliding", "amplification"],
+                        choices=["sand_pile", "sliding", "invert", "amplification"],
+                        help="which parts to run (default: sand_pile sliding amplification); "
+                             "invert: the inverse calibration of --test's friction for --target")
+    parser.add_argument("--test", choices=sorted(INVERSIONS), default="sand_pile",
+                        help="invert: which test's friction to find (default sand_pile: mu_s; "
+                             "sliding: mu_sc)")
+    parser.add_argument("--target", type=float, help="invert: the angle wanted (deg)")
     parser.add_argument("--mu-r", type=float, default=0.068, help="invert: rolling friction (-)")
     parser.add_argument("--range", nargs=2, type=float, default=[0.1, 1.0], metavar=("LO", "HI"),
-                        help="invert: the mu_s searched (default 0.1 1.0)")
+                        help="invert: the friction searched (default 0.1 1.0)")
     parser.add_argument("--tolerance", type=float, default=1.0,
                         help="invert: stop within this many degrees of the target (default 1)")
     parser.add_argument("--max-runs", type=int, default=8,
@@ -311,12 +382,14 @@ def main(argv=None):
     if "invert" in args.parts:
         if args.target is None:
             parser.error("invert needs --target (deg)")
-        result = invert(args.exe, args.target, args.mu_r, args.range[0], args.range[1],
+        result = invert(args.exe, args.test, args.target, args.mu_r, args.range[0], args.range[1],
                         args.tolerance, args.max_runs, args.seeds, args.np, args.redo, args.var)
         return 0 if result["converged"] else 1
     rows = []
     if "sand_pile" in args.parts:
         rows += sand_pile(args.exe, args.seeds, args.np, args.redo, args.var)
+    if "sliding" in args.parts:
+        rows += sliding(args.exe, args.seeds, args.np, args.redo, args.var)
     if "amplification" in args.parts:
         rows += amplification(args.exe, args.np, args.redo, args.var)
     write_summary(rows, args.np)

@@ -74,3 +74,26 @@ def test_closest_amplified_case_to_the_original_system():
     assert differences["C2-1"] == 4.0 and differences["C2-3"] == pytest.approx(0.4)
     assert differences["C2-4"] == -1.0        # 100 kg: against C1-1
     assert best == "C2-3"                     # of the 120 kg cases
+
+
+def test_inverse_sliding_calibration_finds_mu_sc(tmp_path, monkeypatch):
+    # a fake column sliding test: the column slides at 5 + 32 mu_sc deg, and not at all (NaN)
+    # for mu_sc above 0.7 (it would pass theta_max)
+    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    (tmp_path / "calibration/column_sliding").mkdir(parents=True)
+    seen = []
+
+    def fake_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings):
+        seen.append((mu_r, mu_sc, seed))
+        angle = float("nan") if mu_sc > 0.7 else 5.0 + 32.0 * mu_sc
+        return {"sliding_deg": angle, "first_slip_deg": angle, "slid_m": 0.2, "mu_r": mu_r,
+                "mu_sc": mu_sc, "seed": seed, "settings": ""}
+
+    monkeypatch.setattr(rc, "sliding_run", fake_run)
+    result = rc.invert("lmp_auto", "sliding", 21.0, 0.068, 0.2, 1.0, 0.1, 20, 2, 1, False, [])
+    assert result["converged"] and abs(result["x"] - 0.5) <= 0.1 / 32.0
+    # the upper end never slid: counted as too steep, so the bisection went down from it
+    assert result["history"][1][1] == float("inf")
+    assert {s for _, _, s in seen} == set(rc.SEEDS[:2]) and all(m == 0.068 for m, _, _ in seen)
+    runs = pd.read_csv(tmp_path / "calibration/column_sliding/inverse.csv")
+    assert len(runs) == len(seen) and (runs["target_deg"] == 21.0).all()
