@@ -1,0 +1,364 @@
+#!/usr/bin/env python3
+"""Runs the parametric study of Table 5 (cases/parametric/in.<case>), or a chosen subset, one
+case after another on this machine or as one Slurm job per case, and writes
+cases/parametric/output/summary.csv.
+
+Resumable: a finished case (its time series reaches the end of the flow) is skipped unless
+--redo; an interrupted one continues from the newest of its restart files (restart.end,
+restart.a, restart.b). While a case runs, a progress line every --every seconds gives the
+case, simulated time, P so far and the estimated wall time left.
+
+Cases (Table 5; 2-1 has the settings of 1-2 and is the same run):
+  1-1 1-2 1-3 1-4      Group 1: angle of repose 35, 30, 24, 19 deg, 75 mm flexible net
+  2-2 2-3 150_flexible Group 2: 105, 135, 150 mm flexible nets, 30 deg
+  150_rnb              Group 2: 150 mm rigid netting barrier (RNB), 30 deg
+
+Summary columns: case, tests (Table 5 numbers), phi_deg, mu_s, mu_r, mesh_mm, rigid,
+d90_mm (of the grains the run generated), D_rm = d_m/d90 (Eq. 5) with that d90 and
+D_rm_paper with the paper's d90 of 43 mm, t_contact_s, P_final_percent, t_stable_s (time from
+first contact until P grows by less than STABLE_RATE percentage points per second over every
+later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end of the run),
+deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the runs' time-stepping wall time).
+
+  /usr/bin/python3 cases/parametric/run_sweep.py                    # all, 1 rank each
+  /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
+  /usr/bin/python3 cases/parametric/run_sweep.py --slurm --np 16    # one sbatch job per case
+  /usr/bin/python3 cases/parametric/run_sweep.py --summary-only     # collect what is there
+"""
+import argparse
+import os
+import re
+import shlex
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT / "postprocess"))
+import barrier_plots  # noqa: E402
+import grading  # noqa: E402
+
+CASES = ["1-1", "1-2", "1-3", "1-4", "2-2", "2-3", "150_flexible", "150_rnb"]
+TESTS = {"1-2": "1-2 2-1"}          # Table 5 numbers of a case, where not its name
+PAPER_D90 = 0.043                   # m: d90 of Table 3's simulation grading, the paper's D_rm
+STABLE_RATE = 0.1                   # percentage points per second
+STABLE_WINDOW = 0.5                 # s
+VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)")
+INCLUDE = re.compile(r"^\s*include\s+(\S+)")
+
+
+def deck_variables(deck, overrides=(), root=ROOT):
+    """The index-style variables of a deck and the decks it includes, as LIGGGHTS sets them:
+    command-line overrides first, then the first definition met (later ones are ignored)."""
+    values = dict(overrides)
+
+    def read(path):
+        for line in Path(path).read_text().splitlines():
+            line = line.split("#", 1)[0]
+            match = VARIABLE.match(line)
+            if match:
+                values.setdefault(match.group(1), match.group(2).strip('"'))
+                continue
+            match = INCLUDE.match(line)
+            if match:
+                target = match.group(1).replace("${root}", str(root))
+                if "$" not in target:
+                    read(target)
+
+    values.setdefault("root", str(root))
+    read(deck)
+    return values
+
+
+def t_end(values):
+    """Simulated end time (s) of a barrier run: settling plus flow, in whole steps."""
+    dt = float(values["dt"])
+    return dt * (np.ceil(float(values["t_settle"]) / dt) + np.ceil(float(values["t_flow"]) / dt))
+
+
+def output_dir(case, values):
+    return ROOT / values.get("out", f"cases/parametric/output/{case}").replace("${test}", case)
+
+
+def latest(out):
+    """(simulated time, P) of the last row of a run's time series; NaNs while there is none
+    (no file yet, or one the run has only just opened)."""
+    try:
+        frame = barrier_plots.read_timeseries(Path(out) / "timeseries.csv")
+    except (FileNotFoundError, pd.errors.EmptyDataError, ValueError):
+        return float("nan"), float("nan")
+    if not len(frame):
+        return float("nan"), float("nan")
+    return float(frame["time_s"].iloc[-1]), float(frame["P_percent"].iloc[-1])
+
+
+def last_time(out):
+    return latest(out)[0]
+
+
+def case_state(out, values):
+    """'done' (restart.end written and the time series at the end of the flow), 'interrupted'
+    (a restart file to continue from) or 'new'."""
+    out = Path(out)
+    step = float(values["dt"]) * float(values["out_every"])
+    if (out / "restart.end").exists() and last_time(out) >= t_end(values) - 1.5 * step:
+        return "done"
+    if any((out / name).exists() for name in ("restart.end", "restart.a", "restart.b")):
+        return "interrupted"
+    return "new"
+
+
+def resume_file(out):
+    """The newest restart file of an interrupted run."""
+    files = [Path(out) / n for n in ("restart.end", "restart.a", "restart.b")]
+    files = [f for f in files if f.exists()]
+    return max(files, key=lambda f: f.stat().st_mtime) if files else None
+
+
+def mpirun(nprocs):
+    if nprocs <= 1:
+        return []
+    cmd = ["mpirun", "-np", str(nprocs)]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd
+
+
+def case_command(case, nprocs, exe, state, out, overrides):
+    """The command line that runs (or continues) one case from the repository root."""
+    cmd = mpirun(nprocs) + [exe, "-in", f"cases/parametric/in.{case}"]
+    for key, value in overrides:
+        cmd += ["-var", key, str(value)]
+    if state == "interrupted":
+        restart = resume_file(out)
+        cmd += ["-var", "resume", "1", "-var", "restart_file", os.path.relpath(restart, ROOT)]
+    return cmd
+
+
+def progress_line(case, t_now, t_stop, p_now, elapsed, t_start):
+    """'case: t = .. of .. s, P = .. %, .. min so far, about .. min left' (the estimate from
+    this run's simulated time per wall second)."""
+    text = f"{case}: t = {t_now:.2f} of {t_stop:.2f} s, P = {p_now:.2f} %, {elapsed / 60:.1f} min so far"
+    if t_now > t_start and elapsed > 0:
+        left = (t_stop - t_now) / ((t_now - t_start) / elapsed)
+        text += f", about {left / 60:.0f} min left"
+    return text
+
+
+def run_local(case, nprocs, exe, redo, overrides, every):
+    values = deck_variables(HERE / f"in.{case}", overrides)
+    out = output_dir(case, values)
+    state = "new" if redo else case_state(out, values)
+    if state == "done":
+        print(f"{case}: done before", flush=True)
+        return
+    if redo:
+        for name in ("timeseries.csv", "restart.end", "restart.a", "restart.b"):
+            (out / name).unlink(missing_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = case_command(case, nprocs, exe, state, out, overrides)
+    print(f"{case}: {'continuing' if state == 'interrupted' else 'starting'}: {shlex.join(cmd)}",
+          flush=True)
+    t_start = last_time(out)
+    t_start = 0.0 if np.isnan(t_start) else t_start
+    t_stop = t_end(values)
+    start = time.time()
+    with open(out / "screen.txt", "a") as screen:
+        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
+        while proc.poll() is None:
+            time.sleep(every)
+            t_now, p_now = latest(out)
+            if not np.isnan(t_now):
+                print(progress_line(case, t_now, t_stop, p_now, time.time() - start, t_start),
+                      flush=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{case}: {shlex.join(cmd)} failed (exit {proc.returncode}); "
+                           f"see {out / 'screen.txt'}")
+    print(f"{case}: finished in {(time.time() - start) / 60:.1f} min", flush=True)
+
+
+def job_script(case, nprocs, cmd, out):
+    """An sbatch script that runs one case's command from the repository root."""
+    return "\n".join([
+        "#!/bin/sh",
+        f"#SBATCH --job-name=flexnet-{case}",
+        f"#SBATCH --ntasks={nprocs}",
+        f"#SBATCH --output={out / 'slurm.out'}",
+        f"cd {shlex.quote(str(ROOT))}",
+        shlex.join(cmd),
+        ""])
+
+
+def slurm_active(job_id):
+    """Whether a Slurm job is still pending or running."""
+    proc = subprocess.run(["squeue", "-h", "-j", job_id, "-o", "%T"], capture_output=True, text=True)
+    return proc.returncode == 0 and proc.stdout.strip() != ""
+
+
+def submit_slurm(case, nprocs, exe, redo, overrides):
+    """Submits one case as an sbatch job (unless it is done or its job still runs); returns
+    the job id or None."""
+    values = deck_variables(HERE / f"in.{case}", overrides)
+    out = output_dir(case, values)
+    out.mkdir(parents=True, exist_ok=True)
+    id_file = out / "slurm_job_id"
+    if id_file.exists() and slurm_active(id_file.read_text().strip()):
+        print(f"{case}: Slurm job {id_file.read_text().strip()} still queued or running", flush=True)
+        return id_file.read_text().strip()
+    state = "new" if redo else case_state(out, values)
+    if state == "done":
+        print(f"{case}: done before", flush=True)
+        return None
+    # inside the allocation, Open MPI's mpirun places its ranks on the job's nodes
+    cmd = case_command(case, nprocs, exe, state, out, overrides)
+    script = out / "job.sh"
+    script.write_text(job_script(case, nprocs, cmd, out))
+    proc = subprocess.run(["sbatch", "--parsable", str(script)], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{case}: sbatch failed: {proc.stderr.strip()}")
+    job_id = proc.stdout.strip().split(";")[0]
+    id_file.write_text(job_id + "\n")
+    print(f"{case}: submitted as Slurm job {job_id} ({nprocs} ranks)", flush=True)
+    return job_id
+
+
+def wait_slurm(jobs, every):
+    """Progress lines until every submitted job has left the queue."""
+    start = time.time()
+    while True:
+        active = {case: job for case, (job, _) in jobs.items() if slurm_active(job)}
+        for case, (job, values) in jobs.items():
+            t_now, p_now = latest(output_dir(case, values))
+            if not np.isnan(t_now):
+                state = "running" if case in active else "ended"
+                print(f"[{state}] " + progress_line(case, t_now, t_end(values), p_now,
+                                                    time.time() - start, 0.0), flush=True)
+        if not active:
+            return
+        time.sleep(every)
+
+
+def stabilisation_time(frame, rate=STABLE_RATE, window=STABLE_WINDOW):
+    """Time (s) from first contact until the deposit is stable: the first time t after which
+    P(t' + window) - P(t') < rate * window for every t' >= t with t' + window in the record.
+    NaN if no contact, or if P still grows faster than that over the record's last window
+    (a net that keeps leaking)."""
+    t0 = barrier_plots.first_contact_time(frame)
+    if np.isnan(t0):
+        return float("nan")
+    after = frame[frame["time_s"] >= t0]
+    t = after["time_s"].to_numpy()
+    p = after["P_percent"].to_numpy()
+    ahead = np.interp(t + window, t, p)
+    valid = t + window <= t[-1] + 1e-12
+    growing = (ahead - p >= rate * window) & valid
+    if not valid.any() or growing[valid][-1]:
+        return float("nan")
+    last = np.nonzero(growing)[0]
+    index = last[-1] + 1 if len(last) else 0
+    return float(t[index] - t0)
+
+
+def wall_seconds(log):
+    """Wall time (s) of a run's time stepping: the sum of the 'Loop time of T on N procs'
+    lines of its (possibly appended) LIGGGHTS log; setup and output between runs not counted."""
+    if not Path(log).exists():
+        return 0.0
+    return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", Path(log).read_text(), re.M))
+
+
+def d90_of_run(out, values):
+    """d90 (m) of the grains a run generated (grains.initial.dump), NaN without the dump."""
+    dump = Path(out) / "grains.initial.dump"
+    if not dump.exists():
+        return float("nan")
+    atoms = grading.read_dump(dump)
+    ampl = float(values["ampl"])
+    result = grading.grading(2.0 * atoms["radius"].to_numpy(), float(values["rho_grain"]), ampl)
+    return ampl * result["D90"] / 1e3
+
+
+def summary_row(case, values, frame, d90, wall):
+    mesh = float(values["mesh"])
+    basic = barrier_plots.summary_row(case, frame)
+    return {"case": case, "tests": TESTS.get(case, case), "phi_deg": float(values["phi_deg"]),
+            "mu_s": float(values["mu_s"]), "mu_r": float(values["mu_r"]), "mesh_mm": 1e3 * mesh,
+            "rigid": int(values["rigid"]), "d90_mm": 1e3 * d90, "D_rm": mesh / d90,
+            "D_rm_paper": mesh / PAPER_D90, "t_contact_s": basic["t_contact_s"],
+            "P_final_percent": basic["P_final_percent"],
+            "t_stable_s": stabilisation_time(frame),
+            "deflection_max_m": basic["deflection_max_m"],
+            "deposit_final_m": basic["deposit_final_m"],
+            "t_end_s": float(frame["time_s"].iloc[-1]), "wall_s": wall,
+            "finished": bool(frame["time_s"].iloc[-1] >= t_end(values) - 1e-6)}
+
+
+def summary(cases, overrides, path):
+    rows = []
+    for case in cases:
+        values = deck_variables(HERE / f"in.{case}", overrides)
+        out = output_dir(case, values)
+        if not (out / "timeseries.csv").exists():
+            continue
+        frame = barrier_plots.read_timeseries(out / "timeseries.csv")
+        rows.append(summary_row(case, values, frame, d90_of_run(out, values),
+                                wall_seconds(out / "log.liggghts")))
+    table = pd.DataFrame(rows)
+    if rows:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        table.to_csv(path, index=False)
+        print(table.to_string(index=False))
+    return table
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("cases", nargs="*", default=CASES,
+                        help="cases to run (default: all of Table 5); 2-1 means 1-2")
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks per case (default 1)")
+    parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                        help="a deck variable for every case (repeatable)")
+    parser.add_argument("--redo", action="store_true", help="start finished cases again")
+    parser.add_argument("--slurm", action="store_true",
+                        help="submit one sbatch job per case instead of running here")
+    parser.add_argument("--no-wait", action="store_true",
+                        help="with --slurm: submit and return (collect later with --summary-only)")
+    parser.add_argument("--summary-only", action="store_true", help="only collect the summary")
+    parser.add_argument("--every", type=float, default=60.0,
+                        help="seconds between progress lines (default 60)")
+    parser.add_argument("--summary", default=str(HERE / "output" / "summary.csv"),
+                        help="summary CSV (default cases/parametric/output/summary.csv)")
+    args = parser.parse_args(argv)
+    cases = []
+    for case in args.cases:
+        case = "1-2" if case == "2-1" else case
+        if case not in CASES:
+            parser.error(f"unknown case {case}: choose from {' '.join(CASES)} (or 2-1)")
+        if case not in cases:
+            cases.append(case)
+    if not args.summary_only:
+        if args.slurm:
+            jobs = {}
+            for case in cases:
+                job = submit_slurm(case, args.np, args.exe, args.redo, args.var)
+                if job:
+                    jobs[case] = (job, deck_variables(HERE / f"in.{case}", args.var))
+            if args.no_wait:
+                return 0
+            wait_slurm(jobs, args.every)
+        else:
+            for case in cases:
+                run_local(case, args.np, args.exe, args.redo, args.var, args.every)
+    summary(cases, args.var, args.summary)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

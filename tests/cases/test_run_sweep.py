@@ -1,0 +1,147 @@
+"""cases/parametric/run_sweep.py without simulations: the case decks' variables as LIGGGHTS
+sets them (Table 5's settings, the halved mass and 2/3 net), the stabilisation time on
+synthetic P(t) records with known answers, the resume decisions from the files a run leaves,
+the progress estimate, the Slurm job script, the wall-time sum and the summary row."""
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "cases/parametric"))
+import run_sweep as rs  # noqa: E402
+
+# Table 5 and Table 1: case -> (phi, mu_s, mu_r, mesh, rigid)
+TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.068, 0.075, 0),
+          "1-3": (24, 0.364, 0.068, 0.075, 0), "1-4": (19, 0.233, 0.068, 0.075, 0),
+          "2-2": (30, 0.6, 0.068, 0.105, 0), "2-3": (30, 0.6, 0.068, 0.135, 0),
+          "150_flexible": (30, 0.6, 0.068, 0.150, 0), "150_rnb": (30, 0.6, 0.068, 0.150, 1)}
+
+
+@pytest.mark.parametrize("case", rs.CASES)
+def test_case_decks_are_table_5(case):
+    v = rs.deck_variables(rs.HERE / f"in.{case}")
+    phi, mu_s, mu_r, mesh, rigid = TABLE5[case]
+    assert (float(v["phi_deg"]), float(v["mu_s"]), float(v["mu_r"]), float(v["mesh"]),
+            int(v["rigid"])) == (phi, mu_s, mu_r, mesh, rigid)
+    # Section 5: half the particles, the net 2/3 as high; the rest as the full-scale case
+    assert float(v["mass"]) == pytest.approx(6025 / 2)
+    assert float(v["net_h"]) == pytest.approx(1.45 * 2 / 3, abs=1e-4)
+    full = rs.deck_variables(ROOT / "cases/full_scale/in.barrier")
+    for key in ("slope_deg", "width", "x_net", "gap", "dt", "ampl", "mu_sc", "E_scale"):
+        assert v[key] == full[key]
+    # every mesh is a whole number of particle spacings (the net generator's rule)
+    assert abs(mesh / float(v["spacing"]) - round(mesh / float(v["spacing"]))) < 1e-9
+    assert rs.output_dir(case, v) == ROOT / "cases/parametric/output" / case
+    assert rs.t_end(v) == pytest.approx(9.6)
+
+
+def test_overrides_come_first():
+    v = rs.deck_variables(rs.HERE / "in.1-3", [("mu_s", "0.5"), ("t_flow", "2.0")])
+    assert v["mu_s"] == "0.5" and rs.t_end(v) == pytest.approx(3.6)
+
+
+def record(p_of_t, t_contact=2.0, t_end=8.0, dt=0.01):
+    t = np.arange(0.0, t_end + dt / 2, dt)
+    return pd.DataFrame({"time_s": t, "P_percent": [p_of_t(x) for x in t],
+                         "deposit_m": 0.0, "deflection_m": 0.0,
+                         "near_net": (t >= t_contact).astype(int), "door_open": 1})
+
+
+def test_stabilisation_of_a_deposit_that_clogs():
+    # P rises at 2 points/s for 1.5 s after contact, then stays: stable 1.5 s after contact,
+    # less the window over which the last growth still shows (P(t + 0.5) - P(t) < 0.05 from
+    # t = 3.5 - 0.025 s on)
+    frame = record(lambda t: 2.0 * min(max(t - 2.0, 0.0), 1.5))
+    assert rs.stabilisation_time(frame) == pytest.approx(1.5 - 0.025, abs=0.011)
+
+
+def test_stabilisation_of_an_exponential_approach():
+    # P = 5 (1 - exp(-(t - 2)/0.4)): growth rate 12.5 exp(-s/0.4) points/s; the window's
+    # growth 5 exp(-s/0.4)(1 - exp(-1.25)) falls below 0.05 at s = 0.4 ln(100 (1 - e^-1.25))
+    frame = record(lambda t: 5.0 * (1.0 - math.exp(-max(t - 2.0, 0.0) / 0.4)))
+    expected = 0.4 * math.log(100.0 * (1.0 - math.exp(-1.25)))
+    assert rs.stabilisation_time(frame) == pytest.approx(expected, abs=0.011)
+
+
+def test_a_net_that_keeps_leaking_never_stabilises():
+    frame = record(lambda t: 0.3 * max(t - 2.0, 0.0))      # 0.3 points/s to the end
+    assert math.isnan(rs.stabilisation_time(frame))
+    assert rs.stabilisation_time(frame, rate=0.5) == pytest.approx(0.0)
+    no_contact = record(lambda t: 0.0, t_contact=99.0)
+    assert math.isnan(rs.stabilisation_time(no_contact))
+
+
+def write_series(out, times):
+    out.mkdir(parents=True, exist_ok=True)
+    frame = record(lambda t: 0.0, t_end=float(np.max(times)))
+    frame = frame[frame["time_s"].round(6).isin(np.round(times, 6))]
+    frame.to_csv(out / "timeseries.csv", index=False)
+
+
+def test_resume_decisions(tmp_path):
+    values = {"dt": "5e-6", "out_every": "2000", "t_settle": "1.6", "t_flow": "8.0"}
+    out = tmp_path / "case"
+    assert rs.case_state(out, values) == "new"
+    write_series(out, np.arange(0.0, 3.0, 0.01))
+    (out / "restart.a").write_text("a")
+    assert rs.case_state(out, values) == "interrupted"
+    assert rs.resume_file(out) == out / "restart.a"
+    (out / "restart.end").write_text("end of a piece")        # run_steps pieces write it too
+    os.utime(out / "restart.a", (1000, 1000))
+    assert rs.case_state(out, values) == "interrupted"
+    assert rs.resume_file(out) == out / "restart.end"
+    write_series(out, np.arange(0.0, 9.6 + 0.005, 0.01))
+    assert rs.case_state(out, values) == "done"
+    cmd = rs.case_command("1-3", 2, "lmp_auto", "new", out, [])
+    assert cmd[:3] == ["mpirun", "-np", "2"] and "-var" not in cmd
+
+
+def test_resume_command_names_the_newest_restart(tmp_path, monkeypatch):
+    monkeypatch.setattr(rs, "ROOT", tmp_path)
+    out = tmp_path / "cases/parametric/output/1-3"
+    out.mkdir(parents=True)
+    for i, name in enumerate(("restart.b", "restart.a")):
+        (out / name).write_text(name)
+        os.utime(out / name, (1000 + i, 1000 + i))
+    cmd = rs.case_command("1-3", 1, "lmp_auto", "interrupted", out, [("mu_s", "0.5")])
+    assert cmd == ["lmp_auto", "-in", "cases/parametric/in.1-3", "-var", "mu_s", "0.5",
+                   "-var", "resume", "1", "-var", "restart_file",
+                   "cases/parametric/output/1-3/restart.a"]
+
+
+def test_progress_estimate():
+    # 1 s of simulated time in 10 min: 4.6 s left take 46 min
+    line = rs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 4.0)
+    assert line == "1-3: t = 5.00 of 9.60 s, P = 1.23 %, 10.0 min so far, about 46 min left"
+    assert "left" not in rs.progress_line("1-3", 4.0, 9.6, 0.0, 0.0, 4.0)
+
+
+def test_job_script(tmp_path):
+    text = rs.job_script("2-3", 8, ["mpirun", "-np", "8", "lmp_auto", "-in", "x y"], tmp_path)
+    lines = text.splitlines()
+    assert lines[0] == "#!/bin/sh" and "#SBATCH --ntasks=8" in lines
+    assert "#SBATCH --job-name=flexnet-2-3" in lines
+    assert lines[-1] == "mpirun -np 8 lmp_auto -in 'x y'"
+
+
+def test_wall_time_of_an_appended_log(tmp_path):
+    log = tmp_path / "log.liggghts"
+    log.write_text("Loop time of 605.5 on 2 procs for 1000 steps with 10 atoms\n...\n"
+                   "Loop time of 3600 on 2 procs for 9000 steps with 10 atoms\n")
+    assert rs.wall_seconds(log) == pytest.approx(605.5 + 3600)
+    assert rs.wall_seconds(tmp_path / "none") == 0.0
+
+
+def test_summary_row_uses_the_generated_d90():
+    values = rs.deck_variables(rs.HERE / "in.2-3")
+    frame = record(lambda t: 2.0 * min(max(t - 2.0, 0.0), 1.0), t_end=9.6)
+    row = rs.summary_row("2-3", values, frame, 0.0774, 3600.0)
+    assert row["mesh_mm"] == pytest.approx(135) and row["D_rm"] == pytest.approx(0.135 / 0.0774)
+    assert row["D_rm_paper"] == pytest.approx(3.14, abs=0.01)     # the paper's value, Eq. 5
+    assert row["P_final_percent"] == pytest.approx(2.0) and row["finished"]
+    assert row["t_contact_s"] == pytest.approx(2.0)
