@@ -1,0 +1,183 @@
+#!/usr/bin/env python3
+"""Force chains and arches behind the net's openings (the paper's Fig. 12) from the contact
+dumps a barrier deck writes with -var contacts_every N (output/contacts.<step>.local: both
+particles' positions and IDs and the contact force of every particle-particle contact, see
+cases/common/in.barrier_outputs).
+
+Per dump it keeps the contacts whose midpoint lies in a band upstream of the net plane
+(x_net - band <= x <= x_net + margin, slope coordinates) and splits them, after Radjai et al.
+(1998, Phys. Rev. Lett. 80, 61), into a strong network (force above the band's mean) and a
+weak one. It then measures arching:
+  arch            a connected set of grains joined by strong contacts that presses on the net
+                  through strong contacts at two or more net particles at least one clear
+                  opening (mesh - wire diameter) apart: the set bridges an opening
+  arching share   the part of the strong grain-net contact force carried by arches (0: every
+                  grain presses on the net by itself, nothing spans an opening; near 1: the
+                  load reaches the net through arches)
+and draws a front view (the net's plane, y across the channel and z up from the bed) of the
+band's contacts: line width and colour by force, strong network dark, weak network light.
+
+Net particles are told from grains by their atom IDs (a range), read from the run's log
+(the "fix wirenet: created ... atom IDs A-B" line) or given with --net-ids.
+
+  /usr/bin/python3 postprocess/force_chains.py cases/parametric/output/2-3/contacts.*.local \
+      --x-net 6.5 --mesh 0.135 --log cases/parametric/output/2-3/log.liggghts \
+      --out-dir cases/parametric/output/2-3
+"""
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from plotting import command_line, pyplot, save
+
+COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz"]
+WIRE_D = 0.010   # m: net particle (wire) diameter of the barrier decks
+
+
+def read_contacts(path):
+    """The contacts of one local dump as a DataFrame (COLUMNS plus f = |force|), with the
+    dump's step in frame.attrs["step"]."""
+    lines = Path(path).read_text().splitlines()
+    try:
+        start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ENTRIES"))
+    except StopIteration:
+        raise ValueError(f"{path}: not a LIGGGHTS local dump (no ITEM: ENTRIES)") from None
+    if len(lines[start].split()) - 2 != len(COLUMNS):
+        raise ValueError(f"{path}: expected {len(COLUMNS)} columns (pos id force)")
+    rows = [line.split() for line in lines[start + 1:] if line.strip()]
+    frame = pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(COLUMNS)), columns=COLUMNS)
+    for key in ("id1", "id2"):
+        frame[key] = frame[key].astype(np.int64)
+    frame["f"] = np.sqrt(frame["fx"] ** 2 + frame["fy"] ** 2 + frame["fz"] ** 2)
+    frame.attrs["step"] = int(lines[lines.index("ITEM: TIMESTEP") + 1])
+    return frame
+
+
+def net_ids_from_log(path):
+    """(first, last) atom ID of the net's particles, from the fix wirenet line of a log."""
+    match = re.search(r"fix wirenet: created .*atom IDs (\d+)-(\d+)", Path(path).read_text())
+    if not match:
+        raise ValueError(f"{path}: no 'fix wirenet: created ... atom IDs A-B' line")
+    return int(match.group(1)), int(match.group(2))
+
+
+def near_net(contacts, x_net, band, margin=0.05):
+    """The contacts whose midpoint lies between x_net - band and x_net + margin."""
+    mid = 0.5 * (contacts["x1"] + contacts["x2"])
+    return contacts[(mid >= x_net - band) & (mid <= x_net + margin)].copy()
+
+
+def arches(contacts, net_ids, mesh, wire_d=WIRE_D):
+    """Arching in one band of contacts: {"strong_threshold_N", "n_arches", "arching_share",
+    "largest_span_m"} (spans measured in the net's y-z plane) and the arches as lists of grain
+    IDs. net_ids: (first, last) atom ID of the net's particles."""
+    lo, hi = net_ids
+    is_net1 = contacts["id1"].between(lo, hi)
+    is_net2 = contacts["id2"].between(lo, hi)
+    threshold = float(contacts["f"].mean()) if len(contacts) else 0.0
+    strong = contacts[contacts["f"] > threshold]
+    s1, s2 = is_net1[strong.index], is_net2[strong.index]
+    # components of grains joined by strong grain-grain contacts (union-find)
+    parent = {}
+
+    def find(a):
+        parent.setdefault(a, a)
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for a, b in strong.loc[~s1 & ~s2, ["id1", "id2"]].itertuples(index=False):
+        parent[find(a)] = find(b)
+    # each strong grain-net contact: the grain's component, the net particle's position
+    touching = {}
+    for row in strong[s1 ^ s2].itertuples(index=False):
+        if lo <= row.id1 <= hi:
+            grain, y, z = row.id2, row.y1, row.z1
+        else:
+            grain, y, z = row.id1, row.y2, row.z2
+        touching.setdefault(find(grain), []).append((y, z, row.f))
+    clear = mesh - wire_d
+    found, carried, total, largest = [], 0.0, 0.0, 0.0
+    for root, points in touching.items():
+        pts = np.array(points)
+        force = float(pts[:, 2].sum())
+        total += force
+        if len(pts) < 2:
+            continue
+        d = np.hypot(pts[:, None, 0] - pts[None, :, 0], pts[:, None, 1] - pts[None, :, 1])
+        span = float(d.max())
+        largest = max(largest, span)
+        if span >= clear:
+            carried += force
+            found.append(sorted(g for g in parent if find(g) == root) or [root])
+    return ({"strong_threshold_N": threshold, "n_arches": len(found),
+             "arching_share": carried / total if total > 0 else float("nan"),
+             "largest_span_m": largest}, found)
+
+
+def plot_front_view(contacts, threshold, path, title=""):
+    """Contacts of the band seen along the slope (y across, z up): width and colour by force."""
+    from matplotlib.collections import LineCollection
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fmax = float(contacts["f"].max()) if len(contacts) else 1.0
+    for subset, alpha in ((contacts[contacts["f"] <= threshold], 0.35),
+                          (contacts[contacts["f"] > threshold], 1.0)):
+        segments = np.stack([subset[["y1", "z1"]].to_numpy(), subset[["y2", "z2"]].to_numpy()], axis=1)
+        lines = LineCollection(segments, linewidths=0.3 + 3.0 * subset["f"].to_numpy() / fmax,
+                               cmap="inferno_r", alpha=alpha)
+        lines.set_array(subset["f"].to_numpy())
+        lines.set_clim(0.0, fmax)
+        ax.add_collection(lines)
+    if len(contacts):
+        ax.set_xlim(min(contacts["y1"].min(), contacts["y2"].min()) - 0.02,
+                    max(contacts["y1"].max(), contacts["y2"].max()) + 0.02)
+        ax.set_ylim(0.0, max(contacts["z1"].max(), contacts["z2"].max()) + 0.02)
+    ax.set_aspect("equal")
+    ax.set_xlabel("across the channel y (m)")
+    ax.set_ylabel("above the bed z (m)")
+    ax.set_title(title, fontsize=9)
+    mappable = plt.cm.ScalarMappable(cmap="inferno_r", norm=plt.Normalize(0.0, fmax))
+    fig.colorbar(mappable, ax=ax, label="contact force (N)")
+    save(fig, path)
+
+
+def main(argv=None):
+    parser = command_line(__doc__)
+    parser.add_argument("dumps", nargs="+", type=Path, help="contacts.<step>.local files")
+    parser.add_argument("--x-net", type=float, required=True, help="net plane position x (m)")
+    parser.add_argument("--mesh", type=float, required=True, help="mesh size d_m (m)")
+    parser.add_argument("--band", type=float, default=0.15,
+                        help="depth of the band upstream of the net (m, default 0.15)")
+    group = parser.add_mutually_exclusive_group(required=True)
+    group.add_argument("--log", type=Path, help="the run's log.liggghts (for the net's IDs)")
+    group.add_argument("--net-ids", nargs=2, type=int, metavar=("FIRST", "LAST"))
+    parser.add_argument("--out-dir", type=Path, required=True,
+                        help="where force_chains.csv and the front views go")
+    parser.add_argument("--dt", type=float, default=5e-6, help="time step (s), for the time column")
+    args = parser.parse_args(argv)
+    net_ids = tuple(args.net_ids) if args.net_ids else net_ids_from_log(args.log)
+    args.out_dir.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for path in args.dumps:
+        contacts = read_contacts(path)
+        step = contacts.attrs["step"]
+        band = near_net(contacts, args.x_net, args.band)
+        measures, _ = arches(band, net_ids, args.mesh)
+        rows.append({"step": step, "time_s": step * args.dt, "contacts": len(band), **measures})
+        plot_front_view(band, measures["strong_threshold_N"],
+                        args.out_dir / f"force_chains.{step}.png",
+                        f"t = {step * args.dt:.2f} s: {measures['n_arches']} arches, arching share "
+                        f"{measures['arching_share']:.2f}")
+    table = pd.DataFrame(rows).sort_values("step")
+    table.to_csv(args.out_dir / "force_chains.csv", index=False)
+    print(table.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,91 @@
+"""postprocess/force_chains.py on a synthetic contact dump with known arches: a chain of
+grains resting on two net particles 0.10 m apart (an arch across a 75 mm mesh's 65 mm clear
+opening), a chain resting on two net particles only 0.03 m apart (no arch), two grains each
+pressing on the net alone, and weak contacts that set the mean; plus the band selection, the
+net IDs from a log line and the command line."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import force_chains as fc  # noqa: E402
+
+X_NET = 6.5
+NET = (1000, 1099)
+
+
+def contact(a, pa, b, pb, f):
+    return (*pa, *pb, a, b, 0, -f, 0.0, 0.0)
+
+
+def synthetic_dump(path, step=400000):
+    rows = []
+    # arch: net 1000 (y 0) - grains 1..4 - net 1001 (y 0.10), all strong (10 N)
+    chain = [(X_NET - 0.03, 0.02 * i + 0.02, 0.10) for i in range(4)]
+    rows.append(contact(1000, (X_NET, 0.0, 0.10), 1, chain[0], 10.0))
+    for i in range(3):
+        rows.append(contact(i + 1, chain[i], i + 2, chain[i + 1], 10.0))
+    rows.append(contact(4, chain[3], 1001, (X_NET, 0.10, 0.10), 10.0))
+    # short bridge: net 1002 (y 0.30) - grains 5, 6 - net 1003 (y 0.33): 0.03 m < 0.065 m
+    rows.append(contact(1002, (X_NET, 0.30, 0.20), 5, (X_NET - 0.03, 0.31, 0.20), 10.0))
+    rows.append(contact(5, (X_NET - 0.03, 0.31, 0.20), 6, (X_NET - 0.03, 0.32, 0.20), 10.0))
+    rows.append(contact(6, (X_NET - 0.03, 0.32, 0.20), 1003, (X_NET, 0.33, 0.20), 10.0))
+    # two grains pressing alone, 10 N each
+    rows.append(contact(7, (X_NET - 0.03, 0.5, 0.3), 1004, (X_NET, 0.5, 0.3), 10.0))
+    rows.append(contact(1005, (X_NET, 0.6, 0.3), 8, (X_NET - 0.03, 0.6, 0.3), 10.0))
+    # weak contacts (0.1 N) among other grains in the band, and strong ones far upstream
+    for i in range(40):
+        rows.append(contact(100 + i, (X_NET - 0.1, 0.01 * i, 0.05), 200 + i, (X_NET - 0.1, 0.01 * i + 0.005, 0.06), 0.1))
+    rows.append(contact(300, (X_NET - 1.0, 0.0, 0.1), 301, (X_NET - 1.0, 0.05, 0.1), 500.0))
+    lines = ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ENTRIES", str(len(rows)),
+             "ITEM: BOX BOUNDS ff ff mm", "0 8", "-1 1", "0 1",
+             "ITEM: ENTRIES " + " ".join(f"c_contacts[{i}]" for i in range(1, 13))]
+    lines += [" ".join(str(v) for v in row) for row in rows]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_reading_and_band(tmp_path):
+    frame = fc.read_contacts(synthetic_dump(tmp_path / "contacts.400000.local"))
+    assert frame.attrs["step"] == 400000 and len(frame) == 51
+    assert frame["f"].max() == pytest.approx(500.0) and frame["id2"].dtype.kind == "i"
+    band = fc.near_net(frame, X_NET, 0.15)
+    assert len(band) == 50 and 300 not in set(band["id1"])
+
+
+def test_arches(tmp_path):
+    band = fc.near_net(fc.read_contacts(synthetic_dump(tmp_path / "c.local")), X_NET, 0.15)
+    measures, found = fc.arches(band, NET, mesh=0.075)
+    assert measures["n_arches"] == 1 and found == [[1, 2, 3, 4]]
+    # strong grain-net force: arch 20 N, short bridge 20 N, lone grains 20 N
+    assert measures["arching_share"] == pytest.approx(20.0 / 60.0)
+    assert measures["largest_span_m"] == pytest.approx(0.10)
+    assert 0.1 < measures["strong_threshold_N"] < 10.0
+    # with a 30 mm mesh (20 mm clear) the short bridge spans an opening too
+    assert fc.arches(band, NET, mesh=0.03)[0]["n_arches"] == 2
+    # a 150 mm mesh's 140 mm opening is wider than the arch
+    assert fc.arches(band, NET, mesh=0.15)[0]["n_arches"] == 0
+
+
+def test_net_ids_from_log(tmp_path):
+    log = tmp_path / "log.liggghts"
+    log.write_text("fix wirenet: created 546 particles (39 knots, 26 anchored in group "
+                   "mesh_anchored), 567 wire segments between neighbours, atom IDs 42-587\n")
+    assert fc.net_ids_from_log(log) == (42, 587)
+    (tmp_path / "other").write_text("nothing")
+    with pytest.raises(ValueError, match="wirenet"):
+        fc.net_ids_from_log(tmp_path / "other")
+
+
+def test_command_line(tmp_path):
+    dump = synthetic_dump(tmp_path / "contacts.400000.local")
+    out = tmp_path / "plots"
+    proc = subprocess.run([sys.executable, str(ROOT / "postprocess/force_chains.py"), str(dump),
+                           "--x-net", str(X_NET), "--mesh", "0.075", "--net-ids", "1000", "1099",
+                           "--out-dir", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert (out / "force_chains.400000.png").stat().st_size > 10000
+    assert "arching_share" in (out / "force_chains.csv").read_text()
