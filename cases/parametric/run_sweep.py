@@ -52,6 +52,11 @@ VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)")
 INCLUDE = re.compile(r"^\s*include\s+(\S+)")
 
 
+def case_overrides(case, overrides):
+    """The --var settings for one case: ${test} in a value stands for the case's name."""
+    return [(key, str(value).replace("${test}", case)) for key, value in overrides]
+
+
 def deck_variables(deck, overrides=(), root=ROOT):
     """The index-style variables of a deck and the decks it includes, as LIGGGHTS sets them:
     command-line overrides first, then the first definition met (later ones are ignored)."""
@@ -151,6 +156,7 @@ def progress_line(case, t_now, t_stop, p_now, elapsed, t_start):
 
 
 def run_local(case, nprocs, exe, redo, overrides, every):
+    overrides = case_overrides(case, overrides)
     values = deck_variables(HERE / f"in.{case}", overrides)
     out = output_dir(case, values)
     state = "new" if redo else case_state(out, values)
@@ -203,6 +209,7 @@ def slurm_active(job_id):
 def submit_slurm(case, nprocs, exe, redo, overrides):
     """Submits one case as an sbatch job (unless it is done or its job still runs); returns
     the job id or None."""
+    overrides = case_overrides(case, overrides)
     values = deck_variables(HERE / f"in.{case}", overrides)
     out = output_dir(case, values)
     out.mkdir(parents=True, exist_ok=True)
@@ -301,7 +308,7 @@ def summary_row(case, values, frame, d90, wall):
 def summary(cases, overrides, path):
     rows = []
     for case in cases:
-        values = deck_variables(HERE / f"in.{case}", overrides)
+        values = deck_variables(HERE / f"in.{case}", case_overrides(case, overrides))
         out = output_dir(case, values)
         if not (out / "timeseries.csv").exists():
             continue
@@ -324,7 +331,8 @@ def main(argv=None):
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per case (default 1)")
     parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
-                        help="a deck variable for every case (repeatable)")
+                        help="a deck variable for every case (repeatable; ${test} in VALUE "
+                             "is the case's name)")
     parser.add_argument("--redo", action="store_true", help="start finished cases again")
     parser.add_argument("--slurm", action="store_true",
                         help="submit one sbatch job per case instead of running here")
@@ -349,7 +357,8 @@ def main(argv=None):
             for case in cases:
                 job = submit_slurm(case, args.np, args.exe, args.redo, args.var)
                 if job:
-                    jobs[case] = (job, deck_variables(HERE / f"in.{case}", args.var))
+                    jobs[case] = (job, deck_variables(HERE / f"in.{case}",
+                                                      case_overrides(case, args.var)))
             if args.no_wait:
                 return 0
             wait_slurm(jobs, args.every)

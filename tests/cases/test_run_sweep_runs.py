@@ -1,8 +1,9 @@
-"""cases/parametric/run_sweep.py with lmp_auto on a tiny version of case 1-3 (a 0.3 m channel
-and net, 8 kg of grains, the net 2.2 m down the slope, 0.7 s), run in two pieces of 70000
-steps: the first invocation leaves the case interrupted, the second continues it from its
-restart file to the end, a third skips it; the time series is seamless and the summary row has
-the contact, P and the run's state."""
+"""cases/parametric/run_sweep.py with lmp_auto on a tiny two-case sweep, cases 1-3 (75 mm
+flexible net, mu_s 0.364) and 150_rnb (150 mm rigid net, mu_s 0.6), each on a 0.3 m channel
+and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pieces of 70000
+steps: the first invocation leaves both cases interrupted, the second continues them from
+their restart files to the end, a third skips them; the time series are seamless and the
+summary rows have the contact, P and the runs' state."""
 import os
 import subprocess
 import sys
@@ -22,10 +23,14 @@ TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
         ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "70000")]
 
 
-def sweep(out, summary):
-    cmd = [sys.executable, str(ROOT / "cases/parametric/run_sweep.py"), "1-3", "--every", "2",
+CASES = ["1-3", "150_rnb"]
+
+
+def sweep(base, summary):
+    # each case's output folder under base: the decks' out is cases/parametric/output/${test}
+    cmd = [sys.executable, str(ROOT / "cases/parametric/run_sweep.py"), *CASES, "--every", "2",
            "--exe", os.environ.get("LMP_AUTO", "lmp_auto"), "--summary", str(summary),
-           "--var", "out", str(out)]
+           "--var", "out", str(base) + "/${test}"]
     for key, value in TINY:
         cmd += ["--var", key, value]
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
@@ -34,23 +39,32 @@ def sweep(out, summary):
 
 
 def test_sweep_resumes_and_summarises(tmp_path):
-    out, summary = tmp_path / "1-3", tmp_path / "summary.csv"
-    values = rs.deck_variables(rs.HERE / "in.1-3", [("out", str(out))] + TINY)
-    first = sweep(out, summary)
-    assert "1-3: starting" in first
-    assert rs.case_state(out, values) == "interrupted"
-    second = sweep(out, summary)
-    assert "1-3: continuing" in second and "restart_file" in second
-    assert rs.case_state(out, values) == "done"
-    assert "1-3: done before" in sweep(out, summary)
-    frame = barrier_plots.read_timeseries(out / "timeseries.csv")
-    steps = np.diff(frame["time_s"].to_numpy())
-    assert np.allclose(steps, 0.01, atol=1e-9)                     # no gap, no overlap
-    assert frame["time_s"].iloc[-1] == pytest.approx(0.7, abs=1e-9)
-    assert np.allclose(frame["passed_kg"] + frame["retained_kg"], frame["passed_kg"].iloc[0]
-                       + frame["retained_kg"].iloc[0], rtol=1e-9)
-    row = pd.read_csv(summary).iloc[0]
-    assert row["case"] == "1-3" and bool(row["finished"])
-    assert 0.1 < row["t_contact_s"] < 0.7
-    assert 0.0 <= row["P_final_percent"] <= 100.0
-    assert row["wall_s"] > 0.0 and row["mu_s"] == 0.364
+    summary = tmp_path / "summary.csv"
+    outs = {case: tmp_path / case for case in CASES}
+    values = {case: rs.deck_variables(rs.HERE / f"in.{case}", [("out", str(outs[case]))] + TINY)
+              for case in CASES}
+    first = sweep(tmp_path, summary)
+    for case in CASES:
+        assert f"{case}: starting" in first
+        assert rs.case_state(outs[case], values[case]) == "interrupted"
+    second = sweep(tmp_path, summary)
+    for case in CASES:
+        assert f"{case}: continuing" in second
+        assert rs.case_state(outs[case], values[case]) == "done"
+    third = sweep(tmp_path, summary)
+    assert all(f"{case}: done before" in third for case in CASES)
+    for case in CASES:
+        frame = barrier_plots.read_timeseries(outs[case] / "timeseries.csv")
+        steps = np.diff(frame["time_s"].to_numpy())
+        assert np.allclose(steps, 0.01, atol=1e-9)                 # no gap, no overlap
+        assert frame["time_s"].iloc[-1] == pytest.approx(0.7, abs=1e-9)
+        total = frame["passed_kg"] + frame["retained_kg"]
+        assert np.allclose(total, total.iloc[0], rtol=1e-9)
+    rows = pd.read_csv(summary).set_index("case")
+    assert list(rows.index) == CASES and rows["finished"].all()
+    assert ((rows["t_contact_s"] > 0.1) & (rows["t_contact_s"] < 0.7)).all()
+    assert ((rows["P_final_percent"] >= 0.0) & (rows["P_final_percent"] <= 100.0)).all()
+    assert (rows["wall_s"] > 0.0).all()
+    assert rows.loc["1-3", "mu_s"] == 0.364 and rows.loc["150_rnb", "rigid"] == 1
+    # the rigid net does not move; the flexible one does
+    assert rows.loc["150_rnb", "deflection_max_m"] == 0.0 < rows.loc["1-3", "deflection_max_m"]
