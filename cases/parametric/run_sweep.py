@@ -134,9 +134,16 @@ def mpirun(nprocs):
     return cmd
 
 
+def case_deck(case):
+    """The deck of a Table 5 case; any other name runs the study's in.barrier (with the
+    settings given as overrides, as the mesh advisor does)."""
+    deck = HERE / f"in.{case}"
+    return deck if deck.exists() else HERE / "in.barrier"
+
+
 def case_command(case, nprocs, exe, state, out, overrides):
     """The command line that runs (or continues) one case from the repository root."""
-    cmd = mpirun(nprocs) + [exe, "-in", f"cases/parametric/in.{case}"]
+    cmd = mpirun(nprocs) + [exe, "-in", os.path.relpath(case_deck(case), HERE.parents[1])]
     for key, value in overrides:
         cmd += ["-var", key, str(value)]
     if state == "interrupted":
@@ -157,7 +164,7 @@ def progress_line(case, t_now, t_stop, p_now, elapsed, t_start):
 
 def run_local(case, nprocs, exe, redo, overrides, every):
     overrides = case_overrides(case, overrides)
-    values = deck_variables(HERE / f"in.{case}", overrides)
+    values = deck_variables(case_deck(case), overrides)
     out = output_dir(case, values)
     state = "new" if redo else case_state(out, values)
     if state == "done":
@@ -210,7 +217,7 @@ def submit_slurm(case, nprocs, exe, redo, overrides):
     """Submits one case as an sbatch job (unless it is done or its job still runs); returns
     the job id or None."""
     overrides = case_overrides(case, overrides)
-    values = deck_variables(HERE / f"in.{case}", overrides)
+    values = deck_variables(case_deck(case), overrides)
     out = output_dir(case, values)
     out.mkdir(parents=True, exist_ok=True)
     id_file = out / "slurm_job_id"
@@ -308,7 +315,7 @@ def summary_row(case, values, frame, d90, wall):
 def summary(cases, overrides, path):
     rows = []
     for case in cases:
-        values = deck_variables(HERE / f"in.{case}", case_overrides(case, overrides))
+        values = deck_variables(case_deck(case), case_overrides(case, overrides))
         out = output_dir(case, values)
         if not (out / "timeseries.csv").exists():
             continue
@@ -357,7 +364,7 @@ def main(argv=None):
             for case in cases:
                 job = submit_slurm(case, args.np, args.exe, args.redo, args.var)
                 if job:
-                    jobs[case] = (job, deck_variables(HERE / f"in.{case}",
+                    jobs[case] = (job, deck_variables(case_deck(case),
                                                       case_overrides(case, args.var)))
             if args.no_wait:
                 return 0

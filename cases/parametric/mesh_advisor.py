@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""Mesh-size advisor: for a grading of your own (a CSV of four sizes and their mass fractions)
+and a friction angle, runs the parametric study's reduced case (cases/parametric/in.barrier:
+the full-scale channel with 3012.5 kg and a 0.9667 m net) with a flexible net of each mesh size
+asked for, and reports P and the stabilisation time of each and the largest mesh that still
+clogs (stable) with a final P at or below the target.
+
+  /usr/bin/python3 cases/parametric/mesh_advisor.py my_gravel.csv --phi 30 --target 5 \
+      --meshes 75 105 135 150 --np 2 --label my_gravel
+
+The grading CSV has the columns diameter_mm and mass_fraction, four rows (the decks' four size
+groups; the diameters are those of the real material: the deck multiplies them by its
+amplification factor, 1.8 by default, --var ampl 1.0 to simulate them as they are), fractions
+summing to 1. The friction angle gives (mu_s, mu_r) by linear interpolation between the four
+pairs of the paper's Table 1 (19-35 deg; outside that range the advisor refuses). D_rm = d_m /
+d90 uses the d90 of the simulated grains (the smallest group diameter, times the amplification,
+with 90 % of the mass at or below it).
+
+Cost and limits, honestly: every mesh size is one full run of the reduced case (about half the
+full-scale case's grains for 8 s of flow); runs are resumable and skipped when done, exactly as
+run_sweep.py's. The answer is as good as the model's calibration: our own sand piles do not
+reproduce Table 1's angles (calibration/README.md), so --phi names the paper's friction pairs,
+not a measured property of your material; one run per mesh size is one realisation of a
+chaotic flow (the demo's P varied by about 2 points between seeds); mesh sizes must be whole
+multiples of the net's particle spacing (15 mm); the geometry, slope and barrier height are the
+study's, not your site's.
+
+Output: cases/parametric/output/advisor_<label>/advice.csv (one row per mesh size) and the
+advice printed.
+"""
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import run_sweep  # noqa: E402
+
+# Table 1 of the paper: angle of repose (deg) -> (mu_s, mu_r)
+TABLE1 = [(19.0, 0.233, 0.068), (24.0, 0.364, 0.068), (30.0, 0.6, 0.068), (35.0, 0.8, 0.1)]
+
+
+def read_grading(path):
+    """[(diameter in m, mass fraction)] of a grading CSV, smallest first; four rows whose
+    fractions sum to 1 within 1e-3."""
+    frame = pd.read_csv(path)
+    missing = {"diameter_mm", "mass_fraction"} - set(frame.columns)
+    if missing:
+        raise ValueError(f"{path}: missing columns {sorted(missing)} (need diameter_mm, mass_fraction)")
+    if len(frame) != 4:
+        raise ValueError(f"{path}: {len(frame)} rows; the decks have four size groups")
+    frame = frame.sort_values("diameter_mm")
+    if (frame["diameter_mm"] <= 0).any() or (frame["mass_fraction"] <= 0).any():
+        raise ValueError(f"{path}: diameters and mass fractions must be positive")
+    total = float(frame["mass_fraction"].sum())
+    if abs(total - 1.0) > 1e-3:
+        raise ValueError(f"{path}: mass fractions sum to {total:g}, not 1")
+    return [(d / 1e3, w) for d, w in zip(frame["diameter_mm"], frame["mass_fraction"])]
+
+
+def friction_pair(phi):
+    """(mu_s, mu_r) for an angle of repose, linear between Table 1's pairs."""
+    if not TABLE1[0][0] <= phi <= TABLE1[-1][0]:
+        raise ValueError(f"phi {phi} deg is outside Table 1's {TABLE1[0][0]:g}-{TABLE1[-1][0]:g} deg")
+    for (p0, s0, r0), (p1, s1, r1) in zip(TABLE1, TABLE1[1:]):
+        if phi <= p1:
+            a = (phi - p0) / (p1 - p0)
+            return s0 + a * (s1 - s0), r0 + a * (r1 - r0)
+    raise AssertionError("unreachable")
+
+
+def d90(grading, ampl):
+    """The smallest group diameter (m, times ampl) with 90 % of the mass at or below it."""
+    cumulative = 0.0
+    for diameter, fraction in grading:
+        cumulative += fraction
+        if cumulative >= 0.9 - 1e-12:
+            return ampl * diameter
+    return ampl * grading[-1][0]
+
+
+def advice(rows, target):
+    """The largest mesh (mm) whose run reached its end, stabilised and passed at most target
+    percent; None if none did."""
+    good = [r for r in rows if r["finished"] and not math.isnan(r["t_stable_s"])
+            and r["P_final_percent"] <= target]
+    return max((r["mesh_mm"] for r in good), default=None)
+
+
+def overrides_for(grading, phi, mesh, label):
+    mu_s, mu_r = friction_pair(phi)
+    values = [("test", f"advisor_{label}_mesh{round(mesh * 1e3)}"), ("mesh", mesh),
+              ("rigid", 0), ("mu_s", round(mu_s, 6)), ("mu_r", round(mu_r, 6)), ("phi_deg", phi),
+              ("out", f"cases/parametric/output/advisor_{label}/mesh{round(mesh * 1e3)}")]
+    for k, (diameter, fraction) in enumerate(grading, start=1):
+        values += [(f"g{k}", diameter), (f"w{k}", fraction)]
+    return [(key, str(value)) for key, value in values]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("grading", type=Path, help="CSV: diameter_mm, mass_fraction (4 rows)")
+    parser.add_argument("--phi", type=float, required=True, help="angle of repose (deg, 19-35)")
+    parser.add_argument("--target", type=float, required=True, help="largest acceptable final P (%%)")
+    parser.add_argument("--meshes", nargs="+", type=float, default=[75, 105, 135, 150],
+                        help="mesh sizes to try (mm, multiples of 15; default 75 105 135 150)")
+    parser.add_argument("--label", default="custom", help="name of this study's output folder")
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                        help="another deck variable for every run (repeatable; ${test} in VALUE "
+                             "is the run's name)")
+    parser.add_argument("--every", type=float, default=60.0, help="seconds between progress lines")
+    args = parser.parse_args(argv)
+    try:
+        grading = read_grading(args.grading)
+        friction_pair(args.phi)
+    except ValueError as err:
+        parser.error(str(err))
+    for mesh_mm in args.meshes:
+        if abs(mesh_mm / 15.0 - round(mesh_mm / 15.0)) > 1e-9:
+            parser.error(f"mesh {mesh_mm:g} mm is not a whole number of 15 mm spacings")
+    rows = []
+    for mesh_mm in sorted(args.meshes):
+        # the user's --var first: LIGGGHTS keeps the first definition of a variable
+        mine = overrides_for(grading, args.phi, mesh_mm / 1e3, args.label)
+        user = [(key, value) for key, value in args.var]
+        overrides = user + [(k, v) for k, v in mine if k not in dict(user)]
+        name = dict(overrides)["test"]
+        run_sweep.run_local(name, args.np, args.exe, False, overrides, args.every)
+        values = run_sweep.deck_variables(run_sweep.case_deck(name),
+                                          run_sweep.case_overrides(name, overrides))
+        out = run_sweep.output_dir(name, values)
+        frame = run_sweep.barrier_plots.read_timeseries(out / "timeseries.csv")
+        rows.append(run_sweep.summary_row(name, values, frame, d90(grading, float(values["ampl"])),
+                                          run_sweep.wall_seconds(out / "log.liggghts")))
+    table = pd.DataFrame(rows)
+    path = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}" / "advice.csv"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    table.to_csv(path, index=False)
+    print(table[["mesh_mm", "D_rm", "P_final_percent", "t_stable_s", "deflection_max_m",
+                 "wall_s"]].to_string(index=False))
+    best = advice(rows, args.target)
+    if best is None:
+        print(f"advice: none of the meshes clogged with P <= {args.target} %")
+    else:
+        print(f"advice: the largest mesh that clogged with P <= {args.target} % is {best:g} mm")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

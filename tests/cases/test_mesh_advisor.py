@@ -1,0 +1,86 @@
+"""cases/parametric/mesh_advisor.py: the grading CSV's checks, the friction pair interpolated
+in Table 1, the d90 of a four-group grading, the choice of the largest clogging mesh, and a
+tiny advisor run with lmp_auto (two meshes, 75 and 150 mm, on the tiny channel of
+test_run_sweep_runs.py) that writes advice.csv with the grading and friction it was given."""
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "cases/parametric"))
+import mesh_advisor as ma  # noqa: E402
+
+
+def write(path, sizes, fractions):
+    pd.DataFrame({"diameter_mm": sizes, "mass_fraction": fractions}).to_csv(path, index=False)
+    return path
+
+
+def test_grading_csv(tmp_path):
+    g = ma.read_grading(write(tmp_path / "g.csv", [30, 10, 20, 40], [0.3, 0.1, 0.2, 0.4]))
+    assert g == [(0.01, 0.1), (0.02, 0.2), (0.03, 0.3), (0.04, 0.4)]     # sorted, in m
+    with pytest.raises(ValueError, match="four size groups"):
+        ma.read_grading(write(tmp_path / "three.csv", [10, 20, 30], [0.2, 0.3, 0.5]))
+    with pytest.raises(ValueError, match="sum to 0.9"):
+        ma.read_grading(write(tmp_path / "sum.csv", [10, 20, 30, 40], [0.1, 0.2, 0.3, 0.3]))
+    bad = tmp_path / "cols.csv"
+    pd.DataFrame({"d": [1, 2, 3, 4], "w": [0.25] * 4}).to_csv(bad, index=False)
+    with pytest.raises(ValueError, match="missing columns"):
+        ma.read_grading(bad)
+
+
+def test_friction_pairs_of_table_1():
+    assert ma.friction_pair(30.0) == pytest.approx((0.6, 0.068))
+    assert ma.friction_pair(19.0) == pytest.approx((0.233, 0.068))
+    # halfway between 30 (0.6, 0.068) and 35 (0.8, 0.1)
+    assert ma.friction_pair(32.5) == pytest.approx((0.7, 0.084))
+    with pytest.raises(ValueError, match="outside Table 1"):
+        ma.friction_pair(40.0)
+
+
+def test_d90_and_advice():
+    grading = [(0.01, 0.1), (0.02, 0.2), (0.03, 0.3), (0.04, 0.4)]
+    assert ma.d90(grading, 1.8) == pytest.approx(0.072)           # 60 % below 30 mm
+    assert ma.d90([(0.01, 0.5), (0.02, 0.4), (0.03, 0.05), (0.04, 0.05)], 1.0) == pytest.approx(0.02)
+    rows = [{"mesh_mm": 75, "finished": True, "t_stable_s": 1.5, "P_final_percent": 2.0},
+            {"mesh_mm": 105, "finished": True, "t_stable_s": 2.0, "P_final_percent": 4.0},
+            {"mesh_mm": 135, "finished": True, "t_stable_s": 3.5, "P_final_percent": 7.0},
+            {"mesh_mm": 150, "finished": True, "t_stable_s": math.nan, "P_final_percent": 3.0}]
+    assert ma.advice(rows, 5.0) == 105       # 150 mm never stabilised, 135 passed too much
+    assert ma.advice(rows, 10.0) == 135
+    assert ma.advice(rows, 1.0) is None
+
+
+def test_tiny_advisor_run(tmp_path):
+    grading = write(tmp_path / "g.csv", [20, 25, 31, 40], [0.1, 0.2, 0.3, 0.4])
+    label = f"test{os.getpid()}"
+    cmd = [sys.executable, str(ROOT / "cases/parametric/mesh_advisor.py"), str(grading),
+           "--phi", "27", "--target", "50", "--meshes", "150", "75", "--label", label,
+           "--every", "5", "--exe", os.environ.get("LMP_AUTO", "lmp_auto"),
+           "--var", "out", str(tmp_path) + "/${test}"]
+    for key, value in [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
+                       ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0")]:
+        cmd += ["--var", key, value]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    advice = ROOT / "cases/parametric/output" / f"advisor_{label}" / "advice.csv"
+    try:
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+        table = pd.read_csv(advice)
+        assert list(table["mesh_mm"]) == [75, 150]
+        mu_s, mu_r = ma.friction_pair(27.0)
+        assert table["mu_s"].tolist() == pytest.approx([mu_s] * 2)
+        assert table["mu_r"].tolist() == pytest.approx([mu_r] * 2)
+        assert table["d90_mm"].tolist() == pytest.approx([1.8 * 40] * 2)
+        assert table["finished"].all() and (table["t_contact_s"] > 0).all()
+        # the grains are the CSV's: four groups 1.8 x 20, 25, 31, 40 mm
+        log = (tmp_path / f"advisor_{label}_mesh75" / "log.liggghts").read_text()
+        assert "of 0.036, 0.045, 0.0558, 0.072 m" in log
+        assert "advice:" in proc.stdout
+    finally:
+        advice.unlink(missing_ok=True)
+        advice.parent.rmdir()
