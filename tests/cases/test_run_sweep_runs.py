@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "cases/parametric"))
 sys.path.insert(0, str(ROOT / "postprocess"))
 import barrier_plots  # noqa: E402
+from grading import read_dump  # noqa: E402
 import run_sweep as rs  # noqa: E402
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
@@ -68,3 +69,12 @@ def test_sweep_resumes_and_summarises(tmp_path):
     assert rows.loc["1-3", "mu_s"] == 0.364 and rows.loc["150_rnb", "rigid"] == 1
     # the rigid net does not move; the flexible one does
     assert rows.loc["150_rnb", "deflection_max_m"] == 0.0 < rows.loc["1-3", "deflection_max_m"]
+    # cases/common/in.restart_to_dump writes from a restart file the dump the run ends with
+    out = outs["1-3"]
+    subprocess.run([os.environ.get("LMP_AUTO", "lmp_auto"), "-in", "cases/common/in.restart_to_dump",
+                    "-var", "restart_file", str(out / "restart.end"), "-var", "dump",
+                    str(out / "grains.restart.dump"), "-log", str(out / "log.restart_to_dump")],
+                   cwd=ROOT, check=True, capture_output=True)
+    a = read_dump(out / "grains.final.dump").sort_values("id").reset_index(drop=True)
+    b = read_dump(out / "grains.restart.dump").sort_values("id").reset_index(drop=True)
+    assert len(a) == len(b) > 0 and (a.to_numpy() == b.to_numpy()).all()
