@@ -207,10 +207,17 @@ def job_script(case, nprocs, cmd, out):
         ""])
 
 
+def slurm_state(job_id):
+    """A Slurm job's state and reason as squeue gives them ("PENDING (Priority)"), or "" once
+    it has left the queue."""
+    proc = subprocess.run(["squeue", "-h", "-j", job_id, "-o", "%T (%r)"], capture_output=True,
+                          text=True)
+    return proc.stdout.strip() if proc.returncode == 0 else ""
+
+
 def slurm_active(job_id):
     """Whether a Slurm job is still pending or running."""
-    proc = subprocess.run(["squeue", "-h", "-j", job_id, "-o", "%T"], capture_output=True, text=True)
-    return proc.returncode == 0 and proc.stdout.strip() != ""
+    return slurm_state(job_id) != ""
 
 
 def submit_slurm(case, nprocs, exe, redo, overrides):
@@ -245,13 +252,17 @@ def wait_slurm(jobs, every):
     """Progress lines until every submitted job has left the queue."""
     start = time.time()
     while True:
-        active = {case: job for case, (job, _) in jobs.items() if slurm_active(job)}
+        states = {case: slurm_state(job) for case, (job, _) in jobs.items()}
+        active = {case for case, state in states.items() if state}
         for case, (job, values) in jobs.items():
             t_now, p_now = latest(output_dir(case, values))
             if not np.isnan(t_now):
                 state = "running" if case in active else "ended"
                 print(f"[{state}] " + progress_line(case, t_now, t_end(values), p_now,
                                                     time.time() - start, 0.0), flush=True)
+            elif case in active:
+                # not started yet, or held: say why, as squeue does
+                print(f"[queued] {case}: Slurm job {job} {states[case]}", flush=True)
         if not active:
             return
         time.sleep(every)

@@ -8,6 +8,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -32,7 +33,9 @@ def slurm(tmp_path):
     for tool in ("slurmctld", "slurmd", "sbatch", "munged"):
         assert shutil.which(tool), f"{tool} missing: apt-get install slurm-wlm munge"
     host = socket.gethostname()
-    base = tmp_path / "slurm"
+    # slurmd's step sockets live in its spool and a Unix socket path has at most 108
+    # characters: a short folder, not pytest's deep one
+    base = Path(tempfile.mkdtemp(prefix="slurm", dir="/tmp"))
     for sub in ("state", "spool", "log"):
         (base / sub).mkdir(parents=True)
     conf = base / "slurm.conf"
@@ -71,6 +74,8 @@ def slurm(tmp_path):
             pid = base / name
             if pid.exists():
                 subprocess.run(["kill", pid.read_text().strip()], capture_output=True)
+        time.sleep(1)
+        shutil.rmtree(base, ignore_errors=True)
 
 
 def test_sweep_through_slurm(slurm, tmp_path):
@@ -80,7 +85,7 @@ def test_sweep_through_slurm(slurm, tmp_path):
            "--summary", str(summary), "--var", "out", str(out)]
     for key, value in TINY:
         cmd += ["--var", key, value]
-    proc = subprocess.run(cmd, cwd=ROOT, env=slurm, capture_output=True, text=True, timeout=900)
+    proc = subprocess.run(cmd, cwd=ROOT, env=slurm, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "submitted as Slurm job" in proc.stdout and "[ended] 1-3" in proc.stdout
     job_id = (out / "slurm_job_id").read_text().strip()
