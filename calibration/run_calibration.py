@@ -105,6 +105,15 @@ def run_folder(part, name, settings):
     return ROOT / "calibration" / part / "output" / f"{name}{tag}"
 
 
+def save_runs(path, runs, replace_label=None):
+    """Appends these runs to a runs CSV; with replace_label, earlier runs of the same
+    settings label are replaced by them."""
+    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
+    if replace_label is not None and not previous.empty and "settings" in previous:
+        previous = previous[previous["settings"].fillna("") != replace_label]
+    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+
+
 def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     """One sand pile (run unless its dump exists or redo): its angles (postprocess/
     repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
@@ -135,11 +144,7 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
                      "spread": series.std() if len(series) > 1 else float("nan"),
                      "runs": len(series), "deck": f"{deck} {label}".strip(),
                      "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
-    angles = ROOT / "calibration/sand_pile/angles.csv"
-    previous = pd.read_csv(angles) if angles.exists() else pd.DataFrame()
-    if not previous.empty and "settings" in previous:
-        previous = previous[previous["settings"].fillna("") != label]
-    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(angles, index=False)
+    save_runs(ROOT / "calibration/sand_pile/angles.csv", runs, label)
     return rows
 
 
@@ -172,12 +177,8 @@ def sliding(exe, seeds, nprocs, redo, settings):
     for r in runs:
         print(f"column sliding: seed {r['seed']}: first slip {r['first_slip_deg']:.1f} deg, "
               f"continuous sliding {r['sliding_deg']:.1f} deg")
-    path = ROOT / "calibration/column_sliding/angles.csv"
     label = settings_label(settings)
-    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
-    if not previous.empty and "settings" in previous:
-        previous = previous[previous["settings"].fillna("") != label]
-    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+    save_runs(ROOT / "calibration/column_sliding/angles.csv", runs, label)
     return [{"quantity": f"interface friction angle, mu_sc {mu_sc} (deg)", "paper": paper,
              "ours": angles.mean() if len(angles) else float("nan"),
              "spread": angles.std() if len(angles) > 1 else float("nan"),
@@ -248,9 +249,7 @@ def invert(exe, test, target, mu_r, lo, hi, tolerance, max_runs, seeds, nprocs, 
         return mean
 
     result = invert_increasing(measure, target, lo, hi, tolerance, max_runs)
-    path = ROOT / csv
-    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
-    pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
+    save_runs(ROOT / csv, runs)
     what = f"inverse calibration ({test}): mu_r {mu_r}, target {target} deg"
     if result["converged"]:
         print(f"{what}: {name} = {result['x']:.4g} (angle {result['value']:.2f} deg, within "

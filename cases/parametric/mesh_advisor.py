@@ -132,12 +132,8 @@ def main(argv=None):
         overrides = user + [(k, v) for k, v in mine if k not in dict(user)]
         name = dict(overrides)["test"]
         run_sweep.run_local(name, args.np, args.exe, False, overrides, args.every)
-        values = run_sweep.deck_variables(run_sweep.case_deck(name),
-                                          run_sweep.case_overrides(name, overrides))
-        out = run_sweep.output_dir(name, values)
-        frame = run_sweep.barrier_plots.read_timeseries(out / "timeseries.csv")
-        rows.append(run_sweep.summary_row(name, values, frame, d90(grading, float(values["ampl"])),
-                                          run_sweep.wall_seconds(out / "log.liggghts")))
+        ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), overrides)["ampl"])
+        rows.append(run_sweep.case_row(name, overrides, d90(grading, ampl)))
     table = pd.DataFrame(rows)
     path = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}" / "advice.csv"
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -323,16 +323,20 @@ def summary_row(case, values, frame, d90, wall):
             "finished": bool(frame["time_s"].iloc[-1] >= t_end(values) - 1e-6)}
 
 
+def case_row(case, overrides, d90=None):
+    """The summary row of one run from its output folder, None if it has no time series yet;
+    d90 (m) defaults to that of the grains it generated."""
+    values = deck_variables(case_deck(case), case_overrides(case, overrides))
+    out = output_dir(case, values)
+    if not (out / "timeseries.csv").exists():
+        return None
+    frame = barrier_plots.read_timeseries(out / "timeseries.csv")
+    return summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
+                       wall_seconds(out / "log.liggghts"))
+
+
 def summary(cases, overrides, path):
-    rows = []
-    for case in cases:
-        values = deck_variables(case_deck(case), case_overrides(case, overrides))
-        out = output_dir(case, values)
-        if not (out / "timeseries.csv").exists():
-            continue
-        frame = barrier_plots.read_timeseries(out / "timeseries.csv")
-        rows.append(summary_row(case, values, frame, d90_of_run(out, values),
-                                wall_seconds(out / "log.liggghts")))
+    rows = [row for row in (case_row(case, overrides) for case in cases) if row is not None]
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
