@@ -17,6 +17,11 @@ Parts:
               which amplified case retains like the original system (the paper: C2-3);
               P(t) of all six in calibration/amplification/passing_ratio.png.
 
+  stiffness   the sand pile of one Table 1 pair (--mu-r, --mu-s) at the deck's grain stiffness
+              (E_scale, the barrier cases' reduced moduli) and at --stiffer times it (the time
+              step shortened by the Hertz contact time's factor stiffer**-0.4), several seeds
+              each: the angles' means must agree within --stiffness-tolerance degrees.
+
   invert      the inverse calibration, by bisection over --range to within --tolerance
               degrees, each value measured as the mean over --seeds seeds: with --test
               sand_pile (default) the mu_s that gives a sand pile of the target angle
@@ -28,6 +33,8 @@ Run from the repository root:
   /usr/bin/python3 calibration/run_calibration.py sand_pile --var ampl 1.0 --var lift_v 0.05
   /usr/bin/python3 calibration/run_calibration.py sliding --seeds 3
   /usr/bin/python3 calibration/run_calibration.py invert --test sliding --target 21 --range 0.2 0.6
+  /usr/bin/python3 calibration/run_calibration.py stiffness --var ampl 1.0 --var lift_v 0.05 \
+      --var tube_l 0.75 --var t_max 30
   /usr/bin/python3 calibration/run_calibration.py invert --target 28 --mu-r 0.068 --seeds 1
       (with the real-size settings: --var ampl 1.0 --var lift_v 0.05 --var tube_l 0.75
       --var t_max 30)
@@ -89,6 +96,15 @@ def settings_label(settings):
     return " ".join(f"{key}={value}" for key, value in settings)
 
 
+def deck_default(deck, name):
+    """The default of a deck's `variable <name> index <value>` line (as a string)."""
+    for line in (ROOT / deck).read_text().splitlines():
+        words = line.split()
+        if words[:4:2] == ["variable", "index"] and len(words) > 3 and words[1] == name:
+            return words[3]
+    raise KeyError(f"{deck} has no index variable {name}")
+
+
 def run_unless_done(exe, deck, out, marker, what, variables, nprocs, redo):
     """Runs a deck into `out` unless out/marker exists (or redo), saying which."""
     if redo or not (out / marker).exists():
@@ -145,6 +161,48 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
                      "runs": len(series), "deck": f"{deck} {label}".strip(),
                      "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
     save_runs(ROOT / "calibration/sand_pile/angles.csv", runs, label)
+    return rows
+
+
+def stiffer_settings(settings, factor):
+    """The settings with the grains' moduli times factor (E_scale) and the time step shortened
+    as the Hertz contact time, t_c ~ E**-0.4, so the step stays the same fraction of a contact."""
+    given = dict(settings)
+    e_scale = float(given.get("E_scale", deck_default(SAND_PILE_DECK, "E_scale")))
+    dt = float(given.get("dt", deck_default(SAND_PILE_DECK, "dt")))
+    rest = [(k, v) for k, v in settings if k not in ("E_scale", "dt")]
+    return rest + [("E_scale", f"{e_scale * factor:.3g}"), ("dt", f"{dt * factor ** -0.4:.3g}")]
+
+
+def stiffness(exe, mu_r, mu_s, factor, tolerance, seeds, nprocs, redo, settings):
+    """Rows of the stiffness part: the angle of repose of one (mu_r, mu_s) pair at the settings'
+    stiffness and at `factor` times it, and the difference of their means, which passes when
+    within `tolerance` degrees."""
+    paper = {(r, s): a for r, s, a in TABLE1}.get((mu_r, mu_s), float("nan"))
+    stiff = stiffer_settings(settings, factor)
+    means, rows = {}, []
+    for which in (settings, stiff):
+        angles = pd.Series([pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, which)["repose_deg"]
+                            for seed in SEEDS[:seeds]])
+        e_scale = dict(which).get("E_scale", deck_default(SAND_PILE_DECK, "E_scale"))
+        means[e_scale] = angles.mean()
+        rows.append({"quantity": f"angle of repose, mu_r {mu_r}, mu_s {mu_s}, E_scale {e_scale} (deg)",
+                     "paper": paper, "ours": angles.mean(),
+                     "spread": angles.std() if len(angles) > 1 else float("nan"),
+                     "runs": len(angles), "deck": f"{SAND_PILE_DECK} {settings_label(which)}".strip(),
+                     "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
+        print(f"stiffness: E_scale {e_scale}: angles {', '.join(f'{a:.2f}' for a in angles)} deg, "
+              f"mean {angles.mean():.2f}", flush=True)
+    (soft, soft_mean), (hard, hard_mean) = means.items()
+    difference = hard_mean - soft_mean
+    verdict = "within" if abs(difference) <= tolerance else "NOT within"
+    print(f"stiffness: E_scale {hard} minus {soft}: {difference:+.2f} deg, {verdict} the "
+          f"tolerance of {tolerance} deg")
+    rows.append({"quantity": f"angle of repose at E_scale {hard} minus at {soft}, mu_s {mu_s} "
+                             f"(deg; tolerance {tolerance:g})",
+                 "paper": float("nan"), "ours": difference, "spread": float("nan"),
+                 "runs": 2 * seeds, "deck": f"{SAND_PILE_DECK} {settings_label(settings)}".strip(),
+                 "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
     return rows
 
 
@@ -355,14 +413,21 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("parts", nargs="*",
                         default=["sand_pile", "sliding", "amplification"],
-                        choices=["sand_pile", "sliding", "invert", "amplification"],
+                        choices=["sand_pile", "sliding", "stiffness", "invert", "amplification"],
                         help="which parts to run (default: sand_pile sliding amplification); "
                              "invert: the inverse calibration of --test's friction for --target")
     parser.add_argument("--test", choices=sorted(INVERSIONS), default="sand_pile",
                         help="invert: which test's friction to find (default sand_pile: mu_s; "
                              "sliding: mu_sc)")
     parser.add_argument("--target", type=float, help="invert: the angle wanted (deg)")
-    parser.add_argument("--mu-r", type=float, default=0.068, help="invert: rolling friction (-)")
+    parser.add_argument("--mu-r", type=float, default=0.068,
+                        help="invert, stiffness: rolling friction (-)")
+    parser.add_argument("--mu-s", type=float, default=0.6, help="stiffness: sliding friction (-)")
+    parser.add_argument("--stiffer", type=float, default=10.0,
+                        help="stiffness: the stiffer run's moduli times this (default 10)")
+    parser.add_argument("--stiffness-tolerance", type=float, default=2.0,
+                        help="stiffness: largest accepted difference of the mean angles "
+                             "(default 2 deg, the seeds' spread)")
     parser.add_argument("--range", nargs=2, type=float, default=[0.1, 1.0], metavar=("LO", "HI"),
                         help="invert: the friction searched (default 0.1 1.0)")
     parser.add_argument("--tolerance", type=float, default=1.0,
@@ -389,6 +454,9 @@ def main(argv=None):
         rows += sand_pile(args.exe, args.seeds, args.np, args.redo, args.var)
     if "sliding" in args.parts:
         rows += sliding(args.exe, args.seeds, args.np, args.redo, args.var)
+    if "stiffness" in args.parts:
+        rows += stiffness(args.exe, args.mu_r, args.mu_s, args.stiffer, args.stiffness_tolerance,
+                          args.seeds, args.np, args.redo, args.var)
     if "amplification" in args.parts:
         rows += amplification(args.exe, args.np, args.redo, args.var)
     write_summary(rows, args.np)

@@ -97,3 +97,32 @@ def test_inverse_sliding_calibration_finds_mu_sc(tmp_path, monkeypatch):
     assert {s for _, _, s in seen} == set(rc.SEEDS[:2]) and all(m == 0.068 for m, _, _ in seen)
     runs = pd.read_csv(tmp_path / "calibration/column_sliding/inverse.csv")
     assert len(runs) == len(seen) and (runs["target_deg"] == 21.0).all()
+
+
+def test_stiffer_settings_scale_the_moduli_and_the_step_as_the_contact_time():
+    stiff = dict(rc.stiffer_settings([["ampl", "1.0"], ["dt", "4e-6"]], 10.0))
+    # the deck's E_scale (0.01) times 10; the step times 10**-0.4 (Hertz: t_c ~ E**-0.4)
+    assert float(stiff["E_scale"]) == pytest.approx(10 * float(rc.deck_default(rc.SAND_PILE_DECK, "E_scale")))
+    assert float(stiff["dt"]) == pytest.approx(4e-6 / 10 ** 0.4, rel=2e-3)
+    assert stiff["ampl"] == "1.0"
+    with pytest.raises(KeyError):
+        rc.deck_default(rc.SAND_PILE_DECK, "no_such_variable")
+
+
+@pytest.mark.parametrize("shift, verdict", [(1.5, "within"), (2.5, "NOT within")])
+def test_stiffness_part_compares_the_mean_angles(monkeypatch, capsys, shift, verdict):
+    # a fake sand pile: 28 deg at the deck's stiffness and 28 + shift at the stiffer one, with a
+    # seed-dependent scatter of +-1 deg that cancels in the means
+    scatter = dict(zip(rc.SEEDS, [-1.0, 1.0, 0.0]))
+
+    def fake_pile(exe, mu_r, mu_s, seed, nprocs, redo, settings):
+        stiff = "E_scale" in dict(settings)
+        return {"repose_deg": 28.0 + (shift if stiff else 0.0) + scatter[seed]}
+
+    monkeypatch.setattr(rc, "pile_angles", fake_pile)
+    rows = rc.stiffness("lmp_auto", 0.068, 0.6, 10.0, 2.0, 3, 1, False, [["ampl", "1.0"]])
+    soft, stiff, difference = rows
+    assert soft["ours"] == pytest.approx(28.0) and soft["paper"] == 30.0 and soft["runs"] == 3
+    assert stiff["ours"] == pytest.approx(28.0 + shift) and "E_scale=0.1" in stiff["deck"]
+    assert difference["ours"] == pytest.approx(shift) and "tolerance 2" in difference["quantity"]
+    assert f"{shift:+.2f} deg, {verdict} the tolerance of 2.0 deg" in capsys.readouterr().out
