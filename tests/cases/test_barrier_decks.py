@@ -9,7 +9,8 @@ with -var, on 1 and 2 ranks:
 - a short run in which grains pass (30 kg, 105 mm mesh, the net 1 m below the tank): no grain
   lost or created (thermo_modify lost error stops a run that loses one; the final dump holds
   them all), passed plus retained mass equals the total in every row, P within [0, 100] % and
-  non-decreasing, some grains passed, and the postprocessing scripts read the output."""
+  non-decreasing, some grains passed, every passed grain crossed the counting plane in the
+  crossings dump, and the postprocessing scripts read the output."""
 import math
 import os
 import subprocess
@@ -50,7 +51,8 @@ def expected_count(mass):
 SHORT = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "thermo_every": 5000,
          "snap_every": 0}
 PASSING = {"mass": 30, "x_tank": 0.3, "x_net": 1.5, "x_catch": 2.5, "t_settle": 0.5,
-           "t_flow": 1.2, "mesh": 0.105, "snap_every": 0, "thermo_every": 50000}
+           "t_flow": 1.2, "mesh": 0.105, "snap_every": 0, "thermo_every": 50000,
+           "crossings_every": 200}
 
 
 @pytest.fixture(scope="module")
@@ -113,6 +115,13 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
                                  "--out-dir", str(tmp_path / "plots")]) == 0
     summary = pd.read_csv(tmp_path / "plots" / "summary.csv")
     assert summary["P_final_percent"].iloc[0] == pytest.approx(series["P_percent"].iloc[-1])
+    # every grain past x_pass at the end crossed it in the crossings dump, with a route
+    import crossings
+    routes = crossings.classify(crossings.first_crossings(
+        crossings.read_frames(tmp_path / "crossings.dump"), 1.7), 0.05, 0.55)
+    passed = set(final["id"][final["x"] >= 1.7].astype(int))
+    assert passed and passed <= set(routes["id"])
+    assert set(routes["route"]) <= set(crossings.ROUTES)
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])

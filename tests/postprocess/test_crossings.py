@@ -1,0 +1,93 @@
+"""postprocess/crossings.py on a synthetic crossings dump with known answers: grains on straight
+paths at known heights cross x_pass between two snapshots (the interpolated height and step are
+checked), one through the basal gap, two through the net, one over its top, one that never
+crosses and one first seen already past the plane; masses and shares by route; the command
+line writes its CSV and plot."""
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+import crossings  # noqa: E402
+
+X_PASS = 6.7
+RADIUS = 0.03
+# id: (z at x_pass, rise of z per snapshot, x at step 0, x per snapshot, y)
+GRAINS = {1: (0.02, 0.0, 6.68, 0.008, 0.3),     # under the net, crosses between snapshots 2 and 3
+          2: (0.70, -0.002, 6.675, 0.01, 0.7),  # through, falling while it crosses
+          3: (1.20, 0.0, 6.69, 0.004, 1.0),     # through
+          4: (1.80, 0.003, 6.672, 0.012, 1.2),  # over the top
+          5: (0.50, 0.0, 6.671, 0.0, 0.5),      # at rest upstream of x_pass: never crosses
+          6: (0.40, 0.0, 6.71, 0.005, 0.2)}     # already past x_pass when first seen
+STEPS = [0, 200, 400, 600, 800]
+
+
+def z_at(grain, x):
+    z_cross, rise, x0, dx, _ = GRAINS[grain]
+    return z_cross + (rise / dx * (x - X_PASS) if dx else 0.0)
+
+
+def write_dump(path):
+    lines = []
+    for n, step in enumerate(STEPS):
+        atoms = []
+        for grain, (_, _, x0, dx, y) in GRAINS.items():
+            x = x0 + n * dx
+            atoms.append(f"{grain} 1 {RADIUS} {x:.9f} {y} {z_at(grain, x):.9f}")
+        lines += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(atoms)),
+                  "ITEM: BOX BOUNDS ff ff ff", "0 8", "0 1.5", "0 5",
+                  "ITEM: ATOMS id type radius x y z"] + atoms
+    path.write_text("\n".join(lines) + "\n")
+
+
+def expected_step(grain):
+    _, _, x0, dx, _ = GRAINS[grain]
+    return next(s for n, s in enumerate(STEPS) if x0 + n * dx >= X_PASS)
+
+
+def test_first_crossings_interpolate_to_the_plane(tmp_path):
+    write_dump(tmp_path / "crossings.dump")
+    frames = crossings.read_frames(tmp_path / "crossings.dump")
+    assert len(frames) == len(STEPS) * len(GRAINS) and set(frames["step"]) == set(STEPS)
+    found = crossings.first_crossings(frames, X_PASS).set_index("id")
+    assert sorted(found.index) == [1, 2, 3, 4, 6]
+    for grain in (1, 2, 3, 4):
+        assert found.loc[grain, "step"] == expected_step(grain)
+        assert found.loc[grain, "z"] == pytest.approx(GRAINS[grain][0], abs=1e-9)
+        assert found.loc[grain, "y"] == pytest.approx(GRAINS[grain][4])
+    # no snapshot upstream: its first snapshot is taken as it is
+    assert found.loc[6, "step"] == 0 and found.loc[6, "z"] == pytest.approx(0.40)
+
+
+def test_routes_and_their_shares():
+    frames = crossings.pd.DataFrame(
+        {"id": [1, 2, 3, 4], "step": [200] * 4, "y": [0.5] * 4, "z": [0.01, 0.6, 1.49, 1.51],
+         "radius": [0.02, 0.03, 0.03, 0.04], "type": [1] * 4})
+    routed = crossings.with_mass(crossings.classify(frames, 0.05, 1.5), 2650.0)
+    assert list(routed["route"]) == ["under", "through", "through", "over"]
+    table = crossings.route_shares(routed, 100.0).set_index("route")
+    mass = lambda r: 2650.0 * 4.0 / 3.0 * math.pi * r ** 3  # noqa: E731
+    assert table.loc["through", "mass_kg"] == pytest.approx(2 * mass(0.03))
+    assert table.loc["over", "count"] == 1 and table.loc["all", "count"] == 4
+    assert table.loc["all", "percent_of_total"] == pytest.approx(
+        (mass(0.02) + 2 * mass(0.03) + mass(0.04)) / 100.0 * 100.0)
+
+
+def test_command_line(tmp_path):
+    write_dump(tmp_path / "crossings.dump")
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "postprocess/crossings.py"), str(tmp_path / "crossings.dump"),
+         "--x-pass", str(X_PASS), "--total-kg", "10", "--csv", str(tmp_path / "c.csv"),
+         "--plot", str(tmp_path / "c.png")], capture_output=True, text=True, check=True)
+    assert "through" in result.stdout and "over" in result.stdout
+    table = crossings.pd.read_csv(tmp_path / "c.csv")
+    assert sorted(table["route"]) == ["over", "through", "through", "through", "under"]
+    assert table.loc[table["id"] == 1, "time_s"].iloc[0] == pytest.approx(expected_step(1) * 5e-6)
+    assert (tmp_path / "c.png").stat().st_size > 0
+    help_text = subprocess.run([sys.executable, str(ROOT / "postprocess/crossings.py"), "--help"],
+                               capture_output=True, text=True, check=True).stdout
+    assert "basal gap" in help_text
