@@ -31,7 +31,8 @@ ROUTES = ("under", "through", "over")
 
 
 def read_frames(path):
-    """Every snapshot of a LIGGGHTS custom dump as one DataFrame with a `step` column."""
+    """Every snapshot of a LIGGGHTS custom dump as one DataFrame with a `step` column; a step
+    written twice (a resumed run repeats its first) is kept once."""
     frames, step, columns, rows = [], None, None, []
     lines = iter(open(path).read().splitlines())
 
@@ -55,7 +56,7 @@ def read_frames(path):
         raise ValueError(f"{path}: no ITEM: ATOMS section")
     table = pd.concat(frames, ignore_index=True)
     table["id"] = table["id"].astype(int)
-    return table
+    return table.drop_duplicates(["id", "step"], keep="last").reset_index(drop=True)
 
 
 def first_crossings(frames, x_pass):

@@ -41,6 +41,7 @@ ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "postprocess"))
 import barrier_plots  # noqa: E402
+import crossings  # noqa: E402
 import grading  # noqa: E402
 
 CASES = ["1-1", "1-2", "1-3", "1-4", "2-2", "2-3", "150_flexible", "150_rnb"]
@@ -323,16 +324,34 @@ def summary_row(case, values, frame, d90, wall):
             "finished": bool(frame["time_s"].iloc[-1] >= t_end(values) - 1e-6)}
 
 
+def route_percentages(path, values, total_kg):
+    """P split by where the grains passed (postprocess/crossings.py: under the net, through it,
+    over its top), in % of the total grain mass, from a run's crossings.dump."""
+    x_pass = float(values["x_net"]) + float(values["pass_margin"])
+    bottom = float(values["gap"])
+    routed = crossings.classify(crossings.first_crossings(crossings.read_frames(path), x_pass),
+                                bottom, bottom + float(values["net_h"]))
+    shares = crossings.route_shares(crossings.with_mass(routed, float(values["rho_grain"])),
+                                    total_kg).set_index("route")
+    return {f"P_{route}_percent": float(shares.loc[route, "percent_of_total"])
+            for route in crossings.ROUTES}
+
+
 def case_row(case, overrides, d90=None):
     """The summary row of one run from its output folder, None if it has no time series yet;
-    d90 (m) defaults to that of the grains it generated."""
+    d90 (m) defaults to that of the grains it generated. A run with -var crossings_every N
+    also gets P split by route (route_percentages)."""
     values = deck_variables(case_deck(case), case_overrides(case, overrides))
     out = output_dir(case, values)
     if not (out / "timeseries.csv").exists():
         return None
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
-    return summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
-                       wall_seconds(out / "log.liggghts"))
+    row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
+                      wall_seconds(out / "log.liggghts"))
+    if (out / "crossings.dump").exists():
+        total = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
+        row.update(route_percentages(out / "crossings.dump", values, total))
+    return row
 
 
 def summary(cases, overrides, path):

@@ -3,7 +3,8 @@ flexible net, mu_s 0.364) and 150_rnb (150 mm rigid net, mu_s 0.6), each on a 0.
 and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pieces of 70000
 steps: the first invocation leaves both cases interrupted, the second continues them from
 their restart files to the end, a third skips them; the time series are seamless and the
-summary rows have the contact, P and the runs' state."""
+summary rows have the contact, P (split by where the grains passed the net) and the runs'
+state."""
 import os
 import subprocess
 import sys
@@ -21,7 +22,8 @@ from grading import read_dump  # noqa: E402
 import run_sweep as rs  # noqa: E402
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
-        ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "70000")]
+        ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "70000"),
+        ("crossings_every", "200")]
 
 
 CASES = ["1-3", "150_rnb"]
@@ -67,6 +69,10 @@ def test_sweep_resumes_and_summarises(tmp_path):
     assert ((rows["P_final_percent"] >= 0.0) & (rows["P_final_percent"] <= 100.0)).all()
     assert (rows["wall_s"] > 0.0).all()
     assert rows.loc["1-3", "mu_s"] == 0.364 and rows.loc["150_rnb", "rigid"] == 1
+    # P split by route from the crossings dump, which the second piece appended to: the routes
+    # add up to the grains past the plane at the end (none of those went back upstream)
+    routes = rows[[f"P_{route}_percent" for route in ("under", "through", "over")]].sum(axis=1)
+    assert np.allclose(routes, rows["P_final_percent"], rtol=1e-6, atol=1e-9)
     # the rigid net does not move; the flexible one does
     assert rows.loc["150_rnb", "deflection_max_m"] == 0.0 < rows.loc["1-3", "deflection_max_m"]
     # cases/common/in.restart_to_dump writes from a restart file the dump the run ends with
