@@ -12,8 +12,8 @@ gap, above its top edge over the top, else through the net. Grains move at most 
 millimetres between snapshots 1 ms apart, so the interpolation is good to that.
 
 Writes a CSV of the crossings (id, step, time_s, y, z, radius, mass_kg, route), prints the
-mass by route as a share of the grains' total mass (the routes' P contributions) and plots the
-crossing points over the net's outline, front view.
+mass by route as a share of the grains' total mass (the routes' P contributions), writes P(t)
+split by route (--by-time) and plots the crossing points over the net's outline, front view.
 
 Example (from the repository root, after a full-scale run with -var crossings_every 200):
   /usr/bin/python3 postprocess/crossings.py cases/full_scale/output/crossings.dump \\
@@ -100,6 +100,19 @@ def route_shares(crossings, total_kg):
     return table
 
 
+def cumulative_by_time(crossings, total_kg, interval):
+    """The mass that has crossed by each route up to each multiple of `interval` (s), as a
+    share of the total grain mass (%): P(t) split by route."""
+    ends = np.arange(np.floor(crossings["time_s"].min() / interval),
+                     np.ceil(crossings["time_s"].max() / interval) + 1) * interval
+    table = pd.DataFrame({"time_s": np.round(ends, 9)})
+    for route in ROUTES:
+        part = crossings[crossings["route"] == route]
+        table[f"P_{route}_percent"] = [100.0 * part["mass_kg"][part["time_s"] <= t + 1e-12].sum()
+                                       / total_kg for t in ends]
+    return table
+
+
 def plot_crossings(crossings, width, net_bottom, net_top, path):
     """Front view (looking down the slope) of the crossing points over the net's outline; the
     channel's centre line is y = 0."""
@@ -135,6 +148,10 @@ def main(argv=None):
     parser.add_argument("--dt", type=float, default=5e-6, help="time step (s), for time_s")
     parser.add_argument("--csv", help="write the crossings here")
     parser.add_argument("--plot", help="write the front-view PNG here")
+    parser.add_argument("--by-time", metavar="CSV",
+                        help="write P(t) split by route (every --interval seconds) here")
+    parser.add_argument("--interval", type=float, default=0.1,
+                        help="time interval of --by-time (s; default 0.1)")
     args = parser.parse_args(argv)
     crossings = classify(first_crossings(read_frames(args.dump), args.x_pass),
                          args.net_bottom, args.net_top)
@@ -143,6 +160,8 @@ def main(argv=None):
     print(shares.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if args.csv:
         crossings.to_csv(args.csv, index=False)
+    if args.by_time:
+        cumulative_by_time(crossings, args.total_kg, args.interval).to_csv(args.by_time, index=False)
     if args.plot:
         plot_crossings(crossings, args.width, args.net_bottom, args.net_top, args.plot)
     return 0

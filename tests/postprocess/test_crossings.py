@@ -77,17 +77,32 @@ def test_routes_and_their_shares():
         (mass(0.02) + 2 * mass(0.03) + mass(0.04)) / 100.0 * 100.0)
 
 
+def test_cumulative_shares_by_time():
+    frames = crossings.pd.DataFrame({"time_s": [0.05, 0.12, 0.18, 0.31], "mass_kg": [1.0, 2.0, 3.0, 4.0],
+                                     "route": ["through", "over", "through", "under"]})
+    table = crossings.cumulative_by_time(frames, 50.0, 0.1)
+    assert list(table["time_s"].round(9)) == [0.0, 0.1, 0.2, 0.3, 0.4]
+    assert list(table["P_through_percent"]) == [0.0, 2.0, 8.0, 8.0, 8.0]
+    assert list(table["P_over_percent"]) == [0.0, 0.0, 4.0, 4.0, 4.0]
+    assert list(table["P_under_percent"]) == [0.0, 0.0, 0.0, 0.0, 8.0]
+
+
 def test_command_line(tmp_path):
     write_dump(tmp_path / "crossings.dump")
     result = subprocess.run(
         [sys.executable, str(ROOT / "postprocess/crossings.py"), str(tmp_path / "crossings.dump"),
          "--x-pass", str(X_PASS), "--total-kg", "10", "--csv", str(tmp_path / "c.csv"),
-         "--plot", str(tmp_path / "c.png")], capture_output=True, text=True, check=True)
+         "--plot", str(tmp_path / "c.png"), "--by-time", str(tmp_path / "t.csv"), "--interval", "0.001"],
+        capture_output=True, text=True, check=True)
     assert "through" in result.stdout and "over" in result.stdout
     table = crossings.pd.read_csv(tmp_path / "c.csv")
     assert sorted(table["route"]) == ["over", "through", "through", "through", "under"]
     assert table.loc[table["id"] == 1, "time_s"].iloc[0] == pytest.approx(expected_step(1) * 5e-6)
     assert (tmp_path / "c.png").stat().st_size > 0
+    by_time = crossings.pd.read_csv(tmp_path / "t.csv")
+    shares = crossings.route_shares(crossings.with_mass(table, 2650.0), 10.0).set_index("route")
+    for route in crossings.ROUTES:
+        assert by_time[f"P_{route}_percent"].iloc[-1] == pytest.approx(shares.loc[route, "percent_of_total"])
     help_text = subprocess.run([sys.executable, str(ROOT / "postprocess/crossings.py"), "--help"],
                                capture_output=True, text=True, check=True).stdout
     assert "basal gap" in help_text
