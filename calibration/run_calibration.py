@@ -56,6 +56,8 @@ sys.path.insert(0, str(ROOT / "postprocess"))
 import repose_angle  # noqa: E402
 import sliding_angle  # noqa: E402
 from grading import read_dump  # noqa: E402
+sys.path.insert(0, str(ROOT / "cases/parametric"))
+from run_sweep import deck_variables  # noqa: E402
 
 # Table 1 of the paper: (mu_r, mu_s) and the angle of repose the paper's piles gave
 TABLE1 = [(0.068, 0.233, 19.0), (0.068, 0.364, 24.0), (0.068, 0.6, 30.0), (0.1, 0.8, 35.0)]
@@ -94,15 +96,6 @@ SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
 def settings_label(settings):
     """The --var settings as the summary names them: "name=value name=value"."""
     return " ".join(f"{key}={value}" for key, value in settings)
-
-
-def deck_default(deck, name):
-    """The default of a deck's `variable <name> index <value>` line (as a string)."""
-    for line in (ROOT / deck).read_text().splitlines():
-        words = line.split()
-        if words[:4:2] == ["variable", "index"] and len(words) > 3 and words[1] == name:
-            return words[3]
-    raise KeyError(f"{deck} has no index variable {name}")
 
 
 def run_unless_done(exe, deck, out, marker, what, variables, nprocs, redo):
@@ -167,9 +160,8 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
 def stiffer_settings(settings, factor):
     """The settings with the grains' moduli times factor (E_scale) and the time step shortened
     as the Hertz contact time, t_c ~ E**-0.4, so the step stays the same fraction of a contact."""
-    given = dict(settings)
-    e_scale = float(given.get("E_scale", deck_default(SAND_PILE_DECK, "E_scale")))
-    dt = float(given.get("dt", deck_default(SAND_PILE_DECK, "dt")))
+    values = deck_variables(ROOT / SAND_PILE_DECK, settings)
+    e_scale, dt = float(values["E_scale"]), float(values["dt"])
     rest = [(k, v) for k, v in settings if k not in ("E_scale", "dt")]
     return rest + [("E_scale", f"{e_scale * factor:.3g}"), ("dt", f"{dt * factor ** -0.4:.3g}")]
 
@@ -184,7 +176,7 @@ def stiffness(exe, mu_r, mu_s, factor, tolerance, seeds, nprocs, redo, settings)
     for which in (settings, stiff):
         angles = pd.Series([pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, which)["repose_deg"]
                             for seed in SEEDS[:seeds]])
-        e_scale = dict(which).get("E_scale", deck_default(SAND_PILE_DECK, "E_scale"))
+        e_scale = deck_variables(ROOT / SAND_PILE_DECK, which)["E_scale"]
         means[e_scale] = angles.mean()
         rows.append({"quantity": f"angle of repose, mu_r {mu_r}, mu_s {mu_s}, E_scale {e_scale} (deg)",
                      "paper": paper, "ours": angles.mean(),

@@ -69,7 +69,7 @@ def first_crossings(frames, x_pass):
     first = past & ~(past.groupby(frames["id"]).cumsum() > 1)
     rows = frames[first].copy()
     before = previous[first]
-    usable = before["x"].notna() & (before["x"] < x_pass) & (before["step"] < rows["step"])
+    usable = before["x"].notna() & (before["x"] < x_pass)
     weight = ((x_pass - before["x"]) / (rows["x"] - before["x"])).where(usable, 1.0)
     for axis in ("y", "z"):
         rows[axis] = (before[axis] + weight * (rows[axis] - before[axis])).where(usable, rows[axis])
@@ -86,6 +86,12 @@ def classify(crossings, net_bottom, net_top):
 def with_mass(crossings, density):
     """The crossings with each grain's mass (kg), a sphere of its radius and the density."""
     return crossings.assign(mass_kg=density * 4.0 / 3.0 * np.pi * crossings["radius"] ** 3)
+
+
+def routed_crossings(path, x_pass, net_bottom, net_top, density):
+    """The first crossings of a crossings dump, each with its route and the grain's mass."""
+    crossings = classify(first_crossings(read_frames(path), x_pass), net_bottom, net_top)
+    return with_mass(crossings, density)
 
 
 def route_shares(crossings, total_kg):
@@ -153,9 +159,9 @@ def main(argv=None):
     parser.add_argument("--interval", type=float, default=0.1,
                         help="time interval of --by-time (s; default 0.1)")
     args = parser.parse_args(argv)
-    crossings = classify(first_crossings(read_frames(args.dump), args.x_pass),
-                         args.net_bottom, args.net_top)
-    crossings = with_mass(crossings, args.density).assign(time_s=crossings["step"] * args.dt)
+    crossings = routed_crossings(args.dump, args.x_pass, args.net_bottom, args.net_top,
+                                 args.density)
+    crossings = crossings.assign(time_s=crossings["step"] * args.dt)
     shares = route_shares(crossings, args.total_kg)
     print(shares.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if args.csv:

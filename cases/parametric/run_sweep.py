@@ -329,10 +329,9 @@ def route_percentages(path, values, total_kg):
     over its top), in % of the total grain mass, from a run's crossings.dump."""
     x_pass = float(values["x_net"]) + float(values["pass_margin"])
     bottom = float(values["gap"])
-    routed = crossings.classify(crossings.first_crossings(crossings.read_frames(path), x_pass),
-                                bottom, bottom + float(values["net_h"]))
-    shares = crossings.route_shares(crossings.with_mass(routed, float(values["rho_grain"])),
-                                    total_kg).set_index("route")
+    routed = crossings.routed_crossings(path, x_pass, bottom, bottom + float(values["net_h"]),
+                                        float(values["rho_grain"]))
+    shares = crossings.route_shares(routed, total_kg).set_index("route")
     return {f"P_{route}_percent": float(shares.loc[route, "percent_of_total"])
             for route in crossings.ROUTES}
 

@@ -102,11 +102,12 @@ def test_inverse_sliding_calibration_finds_mu_sc(tmp_path, monkeypatch):
 def test_stiffer_settings_scale_the_moduli_and_the_step_as_the_contact_time():
     stiff = dict(rc.stiffer_settings([["ampl", "1.0"], ["dt", "4e-6"]], 10.0))
     # the deck's E_scale (0.01) times 10; the step times 10**-0.4 (Hertz: t_c ~ E**-0.4)
-    assert float(stiff["E_scale"]) == pytest.approx(10 * float(rc.deck_default(rc.SAND_PILE_DECK, "E_scale")))
+    deck = rc.deck_variables(rc.ROOT / rc.SAND_PILE_DECK)
+    assert float(stiff["E_scale"]) == pytest.approx(10 * float(deck["E_scale"]))
     assert float(stiff["dt"]) == pytest.approx(4e-6 / 10 ** 0.4, rel=2e-3)
     assert stiff["ampl"] == "1.0"
     with pytest.raises(KeyError):
-        rc.deck_default(rc.SAND_PILE_DECK, "no_such_variable")
+        deck["no_such_variable"]
 
 
 @pytest.mark.parametrize("shift, verdict", [(1.5, "within"), (2.5, "NOT within")])
