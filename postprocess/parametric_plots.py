@@ -10,6 +10,8 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        relative mesh size D_rm and stabilisation time against D_rm (group 2),
                        flexible nets as a line, the RNB as a separate marker
   design_table.csv     the rows the charts are drawn from
+  statements.md        the paper's seven statements of Section 5 next to what the runs show,
+                       each with the numbers and a verdict (paper_statements)
 
   /usr/bin/python3 postprocess/parametric_plots.py cases/parametric/output/summary.csv \
       --out-dir cases/parametric/output [--d-rm paper]
@@ -87,6 +89,92 @@ def plot_design_charts(table, path, d_rm_label):
     save(fig, path)
 
 
+# Section 5's statements and the numbers that test them. "Around 5 %" is read as within
+# AROUND_5 percentage points of 5 %; "about 4 s" as within ABOUT_4 s of 4 s.
+AROUND_5 = 2.0
+ABOUT_4 = 1.0
+
+
+def _cases(summary, cases):
+    """The finished runs among these cases, indexed by case, and the names that are missing."""
+    rows = group_rows(summary, cases).set_index("case")
+    if "finished" in rows:
+        rows = rows[rows["finished"].astype(str).str.lower().isin(["true", "1"])]
+    return rows, [c for c in cases if c not in rows.index]
+
+
+def _stable(rows, case):
+    t = rows.loc[case, "t_stable_s"]
+    return "never (leaks to the end)" if np.isnan(t) else f"{t:.2f} s"
+
+
+def paper_statements(summary):
+    """One row per statement of the paper's Section 5: statement, the cases it needs, what the
+    runs show (numbers), verdict: 'agrees', 'disagrees' or 'not run' (some case has no
+    finished run). Only finished runs count."""
+    def row(text, cases, judge):
+        rows, missing = _cases(summary, cases)
+        if missing:
+            return {"statement": text, "cases": " ".join(cases),
+                    "ours": "not run: " + " ".join(missing), "verdict": "not run"}
+        ours, agrees = judge(rows)
+        return {"statement": text, "cases": " ".join(cases), "ours": ours,
+                "verdict": "agrees" if agrees else "disagrees"}
+
+    def friction(rows):
+        by_phi = rows.sort_values("phi_deg")
+        p = by_phi["P_final_percent"].to_numpy()
+        ours = ", ".join(f"{phi:g} deg: {v:.2f} %" for phi, v in zip(by_phi["phi_deg"], p))
+        return ours, bool(np.all(np.diff(p) < 0))
+
+    def within(cases, limit):
+        def judge(rows):
+            t = rows.loc[cases, "t_stable_s"].to_numpy()
+            ours = ", ".join(f"{c}: {_stable(rows, c)}" for c in cases)
+            return ours, bool(np.all(t <= limit))  # NaN (never stable) compares False
+        return judge
+
+    def around_5(rows):
+        p = rows.loc[["1-3", "1-4"], "P_final_percent"].to_numpy()
+        return (f"24 deg: {p[0]:.2f} %, 19 deg: {p[1]:.2f} %",
+                bool(np.all(np.abs(p - 5.0) <= AROUND_5)))
+
+    def about_4(rows):
+        t = rows.loc["2-3", "t_stable_s"]
+        return f"2-3: {_stable(rows, '2-3')}", bool(abs(t - 4.0) <= ABOUT_4)
+
+    def leaks(rows):
+        return f"150_flexible: stable {_stable(rows, '150_flexible')}", \
+            bool(np.isnan(rows.loc["150_flexible", "t_stable_s"]))
+
+    def rnb(rows):
+        p_rnb = rows.loc["150_rnb", "P_final_percent"]
+        p_small = rows.loc[["1-2", "2-2", "2-3"], "P_final_percent"]
+        t = rows.loc["150_rnb", "t_stable_s"]
+        ours = (f"RNB P {p_rnb:.2f} % against {p_small.max():.2f} % at most for 75-135 mm; "
+                f"stable {_stable(rows, '150_rnb')}")
+        return ours, bool(p_rnb > p_small.max() and t <= 3.0)
+
+    return pd.DataFrame([
+        row("lower friction gives a higher P", GROUP1, friction),
+        row("phi >= 30 deg forms a stable dam within 2 s of first contact", ["1-1", "1-2"],
+            within(["1-1", "1-2"], 2.0)),
+        row(f"19-24 deg give P around 5 % (within {AROUND_5:g} points)", ["1-3", "1-4"], around_5),
+        row("75 and 105 mm clog within 2.5 s of first contact", ["1-2", "2-2"],
+            within(["1-2", "2-2"], 2.5)),
+        row(f"135 mm needs about 4 s (within {ABOUT_4:g} s)", ["2-3"], about_4),
+        row("the 150 mm flexible net never stabilises: it leaks continuously", ["150_flexible"], leaks),
+        row("the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s",
+            ["1-2", "2-2", "2-3", "150_rnb"], rnb),
+    ])
+
+
+def statements_markdown(table):
+    lines = ["| the paper (Section 5) | cases | our runs | verdict |", "|---|---|---|---|"]
+    lines += [f"| {r.statement} | {r.cases} | {r.ours} | {r.verdict} |" for r in table.itertuples()]
+    return "\n".join(lines) + "\n"
+
+
 def case_series(summary_path, case):
     """The time series of one case, next to the summary (output/<case>/timeseries.csv)."""
     return read_timeseries(Path(summary_path).parent / case / "timeseries.csv")
@@ -114,6 +202,9 @@ def main(argv=None):
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
     print(table.to_string(index=False))
+    statements = statements_markdown(paper_statements(summary))
+    (args.out_dir / "statements.md").write_text(statements)
+    print(statements)
     return 0
 
 

@@ -1,6 +1,8 @@
 """postprocess/parametric_plots.py on a synthetic sweep: eight cases with known final P and
 stabilisation times (one never stable, one without a run); the design table groups them as
-Table 5 does, takes the D_rm asked for, and the command line writes the three plots."""
+Table 5 does, takes the D_rm asked for, and the command line writes the three plots; the
+paper's Section 5 statements are judged against the synthetic numbers (agrees, disagrees, not
+run)."""
 import subprocess
 import sys
 from pathlib import Path
@@ -70,5 +72,34 @@ def test_command_line(tmp_path):
         assert (out / name).stat().st_size > 10000, name
     table = pd.read_csv(out / "design_table.csv")
     assert len(table) == 9 and table["P_final_percent"].max() == 15.0
+    assert (out / "statements.md").read_text().count("| agrees |") == 7
     assert "--d-rm" in subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"),
                                        "--help"], capture_output=True, text=True).stdout
+
+
+def test_paper_statements_verdicts(tmp_path):
+    summary = pd.read_csv(sweep(tmp_path))
+    # the synthetic sweep is built to agree with every statement of Section 5
+    table = pp.paper_statements(summary)
+    assert len(table) == 7 and set(table["verdict"]) == {"agrees"}
+    assert "19 deg: 5.50 %" in table.loc[2, "ours"]
+    assert "never" in table.loc[5, "ours"]
+    # 24 deg passing more than 19 deg breaks the friction trend and "around 5 %" (9 - 5 > 2)
+    summary.loc[summary["case"] == "1-3", "P_final_percent"] = 9.0
+    # a 150 mm flexible net that stabilises at 3.5 s contradicts "leaks continuously"
+    summary.loc[summary["case"] == "150_flexible", "t_stable_s"] = 3.5
+    verdicts = list(pp.paper_statements(summary)["verdict"])
+    assert verdicts == ["disagrees", "agrees", "disagrees", "agrees", "agrees", "disagrees",
+                        "agrees"]
+
+
+def test_paper_statements_need_finished_runs(tmp_path):
+    summary = pd.read_csv(sweep(tmp_path, leave_out=("2-3",)))
+    summary["finished"] = True
+    summary.loc[summary["case"] == "1-1", "finished"] = False   # still running
+    table = pp.paper_statements(summary)
+    assert list(table["verdict"]) == ["not run", "not run", "agrees", "agrees", "not run",
+                                      "agrees", "not run"]
+    assert table.loc[0, "ours"] == "not run: 1-1" and table.loc[4, "ours"] == "not run: 2-3"
+    text = pp.statements_markdown(table)
+    assert text.count("\n") == 9 and "| lower friction gives a higher P |" in text
