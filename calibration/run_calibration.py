@@ -123,6 +123,13 @@ def save_runs(path, runs, replace_label=None):
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
 
 
+def base_top(variables):
+    """Height of the sand pile's base (m) for these deck settings: the top of the layer of
+    fixed spheres with base_spheres 1, the plane z = 0 without it."""
+    values = deck_variables(ROOT / SAND_PILE_DECK, variables.items())
+    return float(values["base_spheres"]) * float(values["base_d"])
+
+
 def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     """One sand pile (run unless its dump exists or redo): its angles (postprocess/
     repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
@@ -130,7 +137,8 @@ def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     variables = dict(settings, mu_r=mu_r, mu_s=mu_s, seed=seed)
     run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump",
                     f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}", variables, nprocs, redo)
-    result = repose_angle.repose_angles(read_dump(out / "pile.dump"), bin_width=SILHOUETTE_BIN)
+    result = repose_angle.repose_angles(read_dump(out / "pile.dump"), bin_width=SILHOUETTE_BIN,
+                                        base_z=base_top(variables))
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                    "settings": settings_label(settings)})
     return result

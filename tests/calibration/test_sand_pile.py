@@ -1,8 +1,10 @@
 """The sand-pile deck (calibration/sand_pile/in.sand_pile), shortened (a 0.5 m tube, lifted
 at 0.5 m/s), runs from the repository root, keeps its grains (at most one may bounce out of the
 box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
-the pile it leaves (its silhouette and phi3's height and base radius). The angles themselves are compared with Table 1 in calibration/summary.md,
-not here: this is the pipeline's test."""
+the pile it leaves (its silhouette and phi3's height and base radius). With the base of fixed
+spheres (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it
+away. The angles themselves are compared with Table 1 in calibration/summary.md, not here:
+this is the pipeline's test."""
 import os
 import subprocess
 import sys
@@ -16,12 +18,18 @@ import repose_angle  # noqa: E402
 from grading import read_dump  # noqa: E402
 
 
-def test_short_sand_pile(tmp_path):
+BASE_D = 0.02043   # the deck's default base sphere diameter (m)
+BASE_W = 1.2       # and the width of their layer (m)
+
+
+@pytest.mark.parametrize("base_spheres", [0, 1])
+def test_short_sand_pile(tmp_path, base_spheres):
     exe = os.environ.get("LMP_AUTO", "lmp_auto")
     out = tmp_path / "pile"
     cmd = [exe, "-in", "calibration/sand_pile/in.sand_pile", "-var", "out", str(out),
            "-var", "tube_l", "0.5", "-var", "t_fill", "0.3", "-var", "lift_v", "0.5",
-           "-var", "t_max", "2.0", "-var", "thermo_every", "50000"]
+           "-var", "t_max", "2.0", "-var", "thermo_every", "50000",
+           "-var", "base_spheres", str(base_spheres)]
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
                           timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:]
@@ -29,6 +37,14 @@ def test_short_sand_pile(tmp_path):
     inserted = int(filled.split()[2])
     atoms = read_dump(out / "pile.dump")
     assert inserted > 20 and len(atoms) >= inserted - 1
+    if base_spheres:
+        # a grain resting in the pocket of four touching base spheres (diameter D) has its
+        # centre at D/2 + sqrt((r + D/2)^2 - D^2/2) >= D (r >= D/2, the smallest grains)
+        on_layer = atoms[(atoms["x"].abs() < 0.5 * BASE_W - BASE_D)
+                         & (atoms["y"].abs() < 0.5 * BASE_W - BASE_D)]
+        assert len(on_layer) > 20
+        assert on_layer["z"].min() > 0.99 * BASE_D
+        atoms = atoms[atoms["z"] > BASE_D].assign(z=lambda a: a["z"] - BASE_D)
     # a pile of some 40 grains is two grains high: too low for the shoulder fit, enough for
     # the silhouette and phi3 = atan(H / B)
     centres, heights = repose_angle.silhouette(atoms, "x", 0.05)
