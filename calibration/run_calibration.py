@@ -55,7 +55,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "postprocess"))
 import repose_angle  # noqa: E402
 import sliding_angle  # noqa: E402
-from grading import read_dump  # noqa: E402
+from dumps import read_last  # noqa: E402
 sys.path.insert(0, str(ROOT / "cases/parametric"))
 from run_sweep import deck_variables  # noqa: E402
 
@@ -137,7 +137,7 @@ def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
     variables = dict(settings, mu_r=mu_r, mu_s=mu_s, seed=seed)
     run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump",
                     f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}", variables, nprocs, redo)
-    result = repose_angle.repose_angles(read_dump(out / "pile.dump"), bin_width=SILHOUETTE_BIN,
+    result = repose_angle.repose_angles(read_last(out / "pile.dump"), bin_width=SILHOUETTE_BIN,
                                         base_z=base_top(variables))
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                    "settings": settings_label(settings)})

@@ -25,38 +25,10 @@ import sys
 import numpy as np
 import pandas as pd
 
+from dumps import read_frames
 from plotting import command_line, pyplot, save
 
 ROUTES = ("under", "through", "over")
-
-
-def read_frames(path):
-    """Every snapshot of a LIGGGHTS custom dump as one DataFrame with a `step` column; a step
-    written twice (a resumed run repeats its first) is kept once."""
-    frames, step, columns, rows = [], None, None, []
-    lines = iter(open(path).read().splitlines())
-
-    def flush():
-        if columns is not None:
-            data = np.array(rows, dtype=float).reshape(-1, len(columns))
-            frame = pd.DataFrame(data, columns=columns)
-            frame.insert(0, "step", step)
-            frames.append(frame)
-
-    for line in lines:
-        if line.startswith("ITEM: TIMESTEP"):
-            flush()
-            step, columns, rows = int(next(lines)), None, []
-        elif line.startswith("ITEM: ATOMS"):
-            columns = line.split()[2:]
-        elif columns is not None and line.strip():
-            rows.append(line.split())
-    flush()
-    if not frames:
-        raise ValueError(f"{path}: no ITEM: ATOMS section")
-    table = pd.concat(frames, ignore_index=True)
-    table["id"] = table["id"].astype(int)
-    return table.drop_duplicates(["id", "step"], keep="last").reset_index(drop=True)
 
 
 def first_crossings(frames, x_pass):

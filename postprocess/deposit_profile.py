@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from grading import read_dump
+from dumps import read_last
 from plotting import command_line, pyplot, save
 
 SMALL_TYPES = (1, 2)
@@ -94,7 +94,7 @@ def main(argv=None):
                         help="speed below which a grain is at rest (m/s, default 0.05)")
     parser.add_argument("--out-dir", type=Path, required=True)
     args = parser.parse_args(argv)
-    atoms = at_rest(read_dump(args.dump), args.v_rest)
+    atoms = at_rest(read_last(args.dump), args.v_rest)
     profile = wedge_profile(atoms, args.x_net, args.length, args.bin)
     seg = segregation(atoms, args.x_net, args.length, args.bin)
     args.out_dir.mkdir(parents=True, exist_ok=True)

@@ -15,23 +15,13 @@ import sys
 import numpy as np
 import pandas as pd
 
+from dumps import read_last
 from plotting import command_line
 
 # sieve fractions before amplification (m)
 GROUP_BOUNDS = np.array([0.019, 0.022, 0.028, 0.0348, 0.04573])
 TABLE3 = {"D10": 22.0, "D30": 28.0, "D50": 32.8, "D60": 34.8, "D90": 43.0, "Cu": 1.58,
           "Cc": 1.02}
-
-
-def read_dump(path):
-    """The atoms of the last snapshot of a LIGGGHTS custom dump, as a DataFrame."""
-    lines = open(path).read().splitlines()
-    starts = [i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
-    if not starts:
-        raise ValueError(f"{path}: no ITEM: ATOMS section")
-    columns = lines[starts[-1]].split()[2:]
-    rows = [line.split() for line in lines[starts[-1] + 1:] if line.strip()]
-    return pd.DataFrame(np.array(rows, dtype=float), columns=columns)
 
 
 def passing_curve(diameters, density, ampl):
@@ -84,7 +74,7 @@ def main(argv=None):
     parser.add_argument("--density", type=float, default=2650.0, help="kg/m^3 (2650)")
     parser.add_argument("--csv", help="also write the table here")
     args = parser.parse_args(argv)
-    atoms = read_dump(args.dump)
+    atoms = read_last(args.dump)
     table = comparison_table(grading(2.0 * atoms["radius"].to_numpy(), args.density, args.ampl),
                              args.ampl)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))

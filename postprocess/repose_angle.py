@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from grading import read_dump
+from dumps import read_last
 from plotting import command_line, pyplot, save
 
 
@@ -107,7 +107,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     rows = []
     for path in args.dumps:
-        atoms = read_dump(path)
+        atoms = read_last(path)
         row = {"dump": str(path)}
         row.update(repose_angles(atoms, args.along, args.bin, args.base_z))
         rows.append(row)

@@ -42,6 +42,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "postprocess"))
 import barrier_plots  # noqa: E402
 import crossings  # noqa: E402
+import dumps  # noqa: E402
 import grading  # noqa: E402
 
 CASES = ["1-1", "1-2", "1-3", "1-4", "2-2", "2-3", "150_flexible", "150_rnb"]
@@ -303,7 +304,7 @@ def d90_of_run(out, values):
     dump = Path(out) / "grains.initial.dump"
     if not dump.exists():
         return float("nan")
-    atoms = grading.read_dump(dump)
+    atoms = dumps.read_last(dump)
     ampl = float(values["ampl"])
     result = grading.grading(2.0 * atoms["radius"].to_numpy(), float(values["rho_grain"]), ampl)
     return ampl * result["D90"] / 1e3

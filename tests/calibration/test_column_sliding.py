@@ -17,7 +17,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "postprocess"))
 import sliding_angle  # noqa: E402
-from grading import read_dump  # noqa: E402
+from dumps import read_last  # noqa: E402
 
 RATE = 4.0
 
@@ -33,7 +33,7 @@ def test_short_column_sliding(tmp_path):
     filled = [line for line in proc.stdout.splitlines() if line.startswith("column sliding:")][0]
     inserted = int(filled.split()[2])
     assert inserted > 50
-    assert len(read_dump(out / "column.dump")) == inserted
+    assert len(read_last(out / "column.dump")) == inserted
     record = sliding_angle.read_record(out / "sliding.csv")
     # the tilt grows at the rate asked (the deck's own clock)
     ramp = record[record["theta_deg"] < 35.0]

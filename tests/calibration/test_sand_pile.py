@@ -15,7 +15,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "postprocess"))
 import repose_angle  # noqa: E402
-from grading import read_dump  # noqa: E402
+from dumps import read_last  # noqa: E402
 
 
 BASE_D = 0.02043   # the deck's default base sphere diameter (m)
@@ -35,7 +35,7 @@ def test_short_sand_pile(tmp_path, base_spheres):
     assert proc.returncode == 0, proc.stdout[-3000:]
     filled = [line for line in proc.stdout.splitlines() if line.startswith("sand pile:")][0]
     inserted = int(filled.split()[2])
-    atoms = read_dump(out / "pile.dump")
+    atoms = read_last(out / "pile.dump")
     assert inserted > 20 and len(atoms) >= inserted - 1
     if base_spheres:
         # a grain resting in the pocket of four touching base spheres (diameter D) has its

@@ -23,6 +23,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "postprocess"))
+import dumps  # noqa: E402
 import grading  # noqa: E402
 
 DIAMETERS = 1.8 * np.array([0.02043, 0.02476, 0.03116, 0.03975])
@@ -66,7 +67,7 @@ def demo_runs(tmp_path_factory):
 
 def test_demo_grains_make_the_mass_and_the_grading(demo_runs):
     out, screen = demo_runs[1]
-    atoms = grading.read_dump(out / "grains.initial.dump")
+    atoms = dumps.read_last(out / "grains.initial.dump")
     assert len(atoms) == expected_count(120.0) == 611
     assert atoms["mass"].sum() == pytest.approx(120.0, abs=2650.0 * math.pi / 6 * DIAMETERS[3]**3)
     result = grading.grading(2.0 * atoms["radius"].to_numpy(), 2650.0, 1.8)
@@ -80,8 +81,8 @@ def test_demo_grains_make_the_mass_and_the_grading(demo_runs):
 def test_demo_same_grains_on_two_ranks(demo_runs):
     # the same sizes at the same places (each rank numbers its own sites, so IDs differ)
     columns = ["x", "y", "z", "type", "radius", "mass"]
-    one = grading.read_dump(demo_runs[1][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
-    two = grading.read_dump(demo_runs[2][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
+    one = dumps.read_last(demo_runs[1][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
+    two = dumps.read_last(demo_runs[2][0] / "grains.initial.dump").sort_values(["z", "y", "x"])
     np.testing.assert_array_equal(one[columns].to_numpy(), two[columns].to_numpy())
 
 
@@ -98,7 +99,7 @@ def test_demo_time_series(demo_runs, nprocs):
 def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     run_case("cases/demo/in.barrier", tmp_path, PASSING, nprocs)
     n = expected_count(30.0)
-    final = grading.read_dump(tmp_path / "grains.final.dump")
+    final = dumps.read_last(tmp_path / "grains.final.dump")
     assert len(final) == n and sorted(final["id"]) == list(range(1, n + 1))
     series = pd.read_csv(tmp_path / "timeseries.csv")
     total = series["retained_kg"].iloc[0]  # before anything passes
@@ -118,7 +119,7 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     # every grain past x_pass at the end crossed it in the crossings dump, with a route
     import crossings
     routes = crossings.classify(crossings.first_crossings(
-        crossings.read_frames(tmp_path / "crossings.dump"), 1.7), 0.05, 0.55)
+        dumps.read_frames(tmp_path / "crossings.dump"), 1.7), 0.05, 0.55)
     passed = set(final["id"][final["x"] >= 1.7].astype(int))
     assert passed and passed <= set(routes["id"])
     assert set(routes["route"]) <= set(crossings.ROUTES)
@@ -143,7 +144,7 @@ def test_resumed_run_finishes_the_settling_and_the_flow(tmp_path, nprocs):
     assert np.allclose(series["time_s"], np.arange(1, 21) * 0.005)   # one row per 1000 steps
     assert list(series["door_open"][series["time_s"] > 0.0501].unique()) == [1]
     assert (series["door_open"][series["time_s"] < 0.0499] == 0).all()
-    final = grading.read_dump(tmp_path / "grains.final.dump")
+    final = dumps.read_last(tmp_path / "grains.final.dump")
     assert len(final) == 611
 
 

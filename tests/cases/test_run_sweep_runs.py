@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "cases/parametric"))
 sys.path.insert(0, str(ROOT / "postprocess"))
 import barrier_plots  # noqa: E402
-from grading import read_dump  # noqa: E402
+from dumps import read_last  # noqa: E402
 import run_sweep as rs  # noqa: E402
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
@@ -81,6 +81,6 @@ def test_sweep_resumes_and_summarises(tmp_path):
                     "-var", "restart_file", str(out / "restart.end"), "-var", "dump",
                     str(out / "grains.restart.dump"), "-log", str(out / "log.restart_to_dump")],
                    cwd=ROOT, check=True, capture_output=True)
-    a = read_dump(out / "grains.final.dump").sort_values("id").reset_index(drop=True)
-    b = read_dump(out / "grains.restart.dump").sort_values("id").reset_index(drop=True)
+    a = read_last(out / "grains.final.dump").sort_values("id").reset_index(drop=True)
+    b = read_last(out / "grains.restart.dump").sort_values("id").reset_index(drop=True)
     assert len(a) == len(b) > 0 and (a.to_numpy() == b.to_numpy()).all()

@@ -13,6 +13,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "postprocess"))
 import crossings  # noqa: E402
+import dumps  # noqa: E402
 
 X_PASS = 6.7
 RADIUS = 0.03
@@ -51,7 +52,7 @@ def expected_step(grain):
 
 def test_first_crossings_interpolate_to_the_plane(tmp_path):
     write_dump(tmp_path / "crossings.dump")
-    frames = crossings.read_frames(tmp_path / "crossings.dump")
+    frames = dumps.read_frames(tmp_path / "crossings.dump")
     assert len(frames) == len(STEPS) * len(GRAINS) and set(frames["step"]) == set(STEPS)
     found = crossings.first_crossings(frames, X_PASS).set_index("id")
     assert sorted(found.index) == [1, 2, 3, 4, 6]

@@ -9,6 +9,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "postprocess"))
+import dumps  # noqa: E402
 import grading  # noqa: E402
 
 DIAMETERS = np.array([0.02043, 0.02476, 0.03116, 0.03975])   # before amplification (m)
@@ -46,5 +47,5 @@ def test_reads_a_dump(tmp_path):
     path.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n"
                     "0 1\n0 1\n0 1\nITEM: ATOMS id type radius mass x y z\n"
                     "1 1 0.01 1 0 0 0\n2 4 0.02 1 0 0 0\n")
-    atoms = grading.read_dump(path)
+    atoms = dumps.read_last(path)
     assert list(atoms["radius"]) == [0.01, 0.02]

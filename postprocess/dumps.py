@@ -1,0 +1,45 @@
+"""LIGGGHTS custom dumps (`dump custom`, `write_dump ... custom`) as pandas DataFrames: the
+one reader of the text format that every script here uses."""
+import numpy as np
+import pandas as pd
+
+
+def snapshots(path):
+    """Each snapshot of the dump in file order, as (step, DataFrame of its atoms)."""
+    step, columns, rows = None, None, []
+    lines = iter(open(path).read().splitlines())
+    for line in lines:
+        if line.startswith("ITEM: TIMESTEP"):
+            if columns is not None:
+                yield step, pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)),
+                                         columns=columns)
+            step, columns, rows = int(next(lines)), None, []
+        elif line.startswith("ITEM: ATOMS"):
+            columns = line.split()[2:]
+        elif columns is not None and line.strip():
+            rows.append(line.split())
+    if columns is not None:
+        yield step, pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)),
+                                 columns=columns)
+
+
+def read_last(path):
+    """The atoms of the dump's last snapshot."""
+    last = None
+    for _, atoms in snapshots(path):
+        last = atoms
+    if last is None:
+        raise ValueError(f"{path}: no ITEM: ATOMS section")
+    return last
+
+
+def read_frames(path):
+    """Every snapshot as one DataFrame with a `step` column; a step written twice (a resumed
+    run repeats its first) is kept once."""
+    frames = [atoms.assign(step=step) for step, atoms in snapshots(path)]
+    if not frames:
+        raise ValueError(f"{path}: no ITEM: ATOMS section")
+    table = pd.concat(frames, ignore_index=True)
+    table = table[["step"] + [c for c in table.columns if c != "step"]]
+    table["id"] = table["id"].astype(int)
+    return table.drop_duplicates(["id", "step"], keep="last").reset_index(drop=True)
