@@ -13,9 +13,10 @@ Parts:
 
   amplification  the particle/mesh amplification tests of Table 2 (Section 3.3) on the
               scale-down domain of cases/demo/in.barrier: C1-1, C1-2 (original sizes, 50 mm
-              mesh) and C2-1 ... C2-4 (amplified 1.5-1.8 times, 75 mm mesh), their final P and
-              which amplified case retains like the original system (the paper: C2-3);
-              P(t) of all six in calibration/amplification/passing_ratio.png.
+              mesh) and C2-1 ... C2-4 (amplified 1.5-1.8 times, 75 mm mesh), their final P
+              (mean and spread over --seeds grain seeds, at most 3) and which amplified case
+              retains like the original system (the paper: C2-3); P(t) of all six (first
+              seed) in calibration/amplification/passing_ratio.png.
 
   stiffness   the sand pile of one Table 1 pair (--mu-r, --mu-s) at the deck's grain stiffness
               (E_scale, the barrier cases' reduced moduli) and at --stiffer times it (the time
@@ -351,34 +352,45 @@ def closest_to_original(final_p):
     return differences, best
 
 
-def amplification(exe, nprocs, redo, settings):
-    """Rows of the amplification part: the final P of each Table 2 case and its difference from
-    the original-size system's; P(t) of all of them in amplification/passing_ratio.png."""
+# grain seeds of the amplification runs: the demo deck's default and the two other seeds its
+# README compares (A, B, C there)
+GRAIN_SEEDS = [1000003, 1000033, 1000037]
+
+
+def amplification(exe, seeds, nprocs, redo, settings):
+    """Rows of the amplification part: the final P of each Table 2 case (mean and spread over
+    `seeds` grain seeds) and the difference of the means from the original-size system's; P(t)
+    of the first seed's runs in amplification/passing_ratio.png."""
     import barrier_plots
     base = ROOT / "calibration/amplification/output"
-    final_p, series, labels = {}, [], []
-    for test, mesh, mass, ampl in TABLE2:
-        out = base / test
-        variables = dict(settings)
-        variables.update(amplification_variables(mesh, mass, ampl))
-        run_unless_done(exe, AMPLIFICATION_DECK, out, "restart.end",
-                        f"amplification: {test} (mesh {mesh} m, {mass} kg, factor {ampl})",
-                        variables, nprocs, redo)
-        frame = barrier_plots.read_timeseries(out / "timeseries.csv")
-        final_p[test] = float(frame["P_percent"].iloc[-1])
-        series.append(barrier_plots.since_contact(frame))
-        labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
-    barrier_plots.plot_passing_ratio(list(zip(labels, series)), base.parent / "passing_ratio.png")
-    differences, best = closest_to_original(final_p)
+    mean_p, series, labels, rows = {}, [], [], []
     label = settings_label(settings)
-    rows = []
     for test, mesh, mass, ampl in TABLE2:
+        finals = []
+        for seed in GRAIN_SEEDS[:seeds]:
+            out = base / f"{test}_seed{seed}"
+            variables = dict(settings)
+            variables.update(amplification_variables(mesh, mass, ampl), seed_grains=seed)
+            run_unless_done(exe, AMPLIFICATION_DECK, out, "restart.end",
+                            f"amplification: {test} (mesh {mesh} m, {mass} kg, factor {ampl}), "
+                            f"grain seed {seed}", variables, nprocs, redo)
+            frame = barrier_plots.read_timeseries(out / "timeseries.csv")
+            finals.append(float(frame["P_percent"].iloc[-1]))
+            if seed == GRAIN_SEEDS[0]:
+                series.append(barrier_plots.since_contact(frame))
+                labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
+        finals = pd.Series(finals)
+        mean_p[test] = finals.mean()
         rows.append({"quantity": f"final P of {test} ({mesh * 1000:.0f} mm, {mass} kg, x{ampl}) (%)",
-                     "paper": float("nan"), "ours": final_p[test], "spread": float("nan"), "runs": 1,
-                     "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
-                     "seeds": dict(settings).get("seed_grains", "1000003")})
+                     "paper": float("nan"), "ours": finals.mean(),
+                     "spread": finals.std() if len(finals) > 1 else float("nan"),
+                     "runs": len(finals), "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
+                     "seeds": " ".join(str(s) for s in GRAIN_SEEDS[:seeds])})
+    barrier_plots.plot_passing_ratio(list(zip(labels, series)), base.parent / "passing_ratio.png")
+    differences, best = closest_to_original(mean_p)
     for test, difference in differences.items():
-        print(f"amplification: {test} final P differs from the original system's by {difference:+.2f} points")
+        print(f"amplification: {test} mean final P differs from the original system's by "
+              f"{difference:+.2f} points")
     if best:
         print(f"amplification: closest to the original 120 kg system: {best} (the paper: C2-3, x1.8)")
     return rows
@@ -458,7 +470,7 @@ def main(argv=None):
         rows += stiffness(args.exe, args.mu_r, args.mu_s, args.stiffer, args.stiffness_tolerance,
                           args.seeds, args.np, args.redo, args.var)
     if "amplification" in args.parts:
-        rows += amplification(args.exe, args.np, args.redo, args.var)
+        rows += amplification(args.exe, min(args.seeds, len(GRAIN_SEEDS)), args.np, args.redo, args.var)
     write_summary(rows, args.np)
     return 0
 

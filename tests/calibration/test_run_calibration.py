@@ -4,6 +4,7 @@ all (no simulation is run here)."""
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -127,3 +128,32 @@ def test_stiffness_part_compares_the_mean_angles(monkeypatch, capsys, shift, ver
     assert stiff["ours"] == pytest.approx(28.0 + shift) and "E_scale=0.1" in stiff["deck"]
     assert difference["ours"] == pytest.approx(shift) and "tolerance 2" in difference["quantity"]
     assert f"{shift:+.2f} deg, {verdict} the tolerance of 2.0 deg" in capsys.readouterr().out
+
+
+def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, capsys):
+    # a fake scale-down run: final P of each Table 2 case plus a seed-dependent -1/+1/0 points
+    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    final = {"C1-1": 17.0, "C1-2": 14.0, "C2-1": 18.0, "C2-2": 12.0, "C2-3": 13.5, "C2-4": 16.0}
+    offset = dict(zip(rc.GRAIN_SEEDS, [-1.0, 1.0, 0.0]))
+    seen = []
+
+    def fake_run(exe, deck, out, marker, what, variables, nprocs, redo):
+        seen.append((out.name, variables["seed_grains"], variables["ampl"]))
+        test = out.name.split("_seed")[0]
+        t = np.round(np.arange(0.0, 3.0, 0.01), 10)
+        p = (final[test] + offset[variables["seed_grains"]]) * np.clip(t - 1.0, 0.0, 1.0)
+        out.mkdir(parents=True)
+        pd.DataFrame({"time_s": t, "P_percent": p, "deposit_m": 0.1, "deflection_m": 0.01,
+                      "near_net": (t >= 1.0).astype(int), "door_open": 1}).to_csv(
+            out / "timeseries.csv", index=False)
+
+    monkeypatch.setattr(rc, "run_unless_done", fake_run)
+    rows = {r["quantity"].split()[3]: r for r in rc.amplification("lmp_auto", 3, 1, False, [])}
+    assert len(seen) == 18 and ("C2-3_seed1000037", 1000037, 1.8) in seen
+    assert rows["C2-3"]["ours"] == pytest.approx(13.5) and rows["C2-3"]["spread"] == pytest.approx(1.0)
+    assert rows["C1-1"]["runs"] == 3 and rows["C1-1"]["seeds"] == "1000003 1000033 1000037"
+    assert (tmp_path / "calibration/amplification/passing_ratio.png").stat().st_size > 10000
+    out = capsys.readouterr().out
+    # C2-3 (13.5) is the 120 kg case closest to the original 120 kg system (C1-2, 14.0)
+    assert "C2-3 mean final P differs from the original system's by -0.50 points" in out
+    assert "closest to the original 120 kg system: C2-3" in out
