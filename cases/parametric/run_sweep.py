@@ -154,13 +154,29 @@ def case_command(case, nprocs, exe, state, out, overrides):
     return cmd
 
 
-def progress_line(case, t_now, t_stop, p_now, elapsed, t_start):
+# the estimate of the time left uses the simulated time per wall second of this last stretch of
+# wall time: a case slows down once the flow loads the net and the deposit grows
+RATE_WINDOW = 900.0
+
+
+def recent_rate(samples, window=RATE_WINDOW):
+    """Simulated seconds per wall second over the last `window` wall seconds of samples, a
+    list of (wall s, simulated s) in time order (NaN while there are fewer than two)."""
+    if len(samples) < 2:
+        return float("nan")
+    wall_now, t_now = samples[-1]
+    wall_then, t_then = next((w, t) for w, t in samples if w >= wall_now - window)
+    if wall_then == wall_now:
+        wall_then, t_then = samples[-2]
+    return (t_now - t_then) / (wall_now - wall_then)
+
+
+def progress_line(case, t_now, t_stop, p_now, elapsed, rate):
     """'case: t = .. of .. s, P = .. %, .. min so far, about .. min left' (the estimate from
-    this run's simulated time per wall second)."""
+    the rate, simulated seconds per wall second; none without a positive rate)."""
     text = f"{case}: t = {t_now:.2f} of {t_stop:.2f} s, P = {p_now:.2f} %, {elapsed / 60:.1f} min so far"
-    if t_now > t_start and elapsed > 0:
-        left = (t_stop - t_now) / ((t_now - t_start) / elapsed)
-        text += f", about {left / 60:.0f} min left"
+    if rate > 0:
+        text += f", about {(t_stop - t_now) / rate / 60:.0f} min left"
     return text
 
 
@@ -180,7 +196,7 @@ def run_local(case, nprocs, exe, redo, overrides, every):
     print(f"{case}: {'continuing' if state == 'interrupted' else 'starting'}: {shlex.join(cmd)}",
           flush=True)
     t_start = last_time(out)
-    t_start = 0.0 if np.isnan(t_start) else t_start
+    samples = [(0.0, 0.0 if np.isnan(t_start) else t_start)]
     t_stop = t_end(values)
     start = time.time()
     with open(out / "screen.txt", "a") as screen:
@@ -189,8 +205,9 @@ def run_local(case, nprocs, exe, redo, overrides, every):
             time.sleep(every)
             t_now, p_now = latest(out)
             if not np.isnan(t_now):
-                print(progress_line(case, t_now, t_stop, p_now, time.time() - start, t_start),
-                      flush=True)
+                samples.append((time.time() - start, t_now))
+                print(progress_line(case, t_now, t_stop, p_now, samples[-1][0],
+                                    recent_rate(samples)), flush=True)
     if proc.returncode != 0:
         raise RuntimeError(f"{case}: {shlex.join(cmd)} failed (exit {proc.returncode}); "
                            f"see {out / 'screen.txt'}")
@@ -253,6 +270,7 @@ def submit_slurm(case, nprocs, exe, redo, overrides):
 def wait_slurm(jobs, every):
     """Progress lines until every submitted job has left the queue."""
     start = time.time()
+    samples = {case: [] for case in jobs}
     while True:
         states = {case: slurm_state(job) for case, (job, _) in jobs.items()}
         active = {case for case, state in states.items() if state}
@@ -260,8 +278,10 @@ def wait_slurm(jobs, every):
             t_now, p_now = latest(output_dir(case, values))
             if not np.isnan(t_now):
                 state = "running" if case in active else "ended"
+                samples[case].append((time.time() - start, t_now))
+                rate = recent_rate(samples[case]) if case in active else float("nan")
                 print(f"[{state}] " + progress_line(case, t_now, t_end(values), p_now,
-                                                    time.time() - start, 0.0), flush=True)
+                                                    samples[case][-1][0], rate), flush=True)
             elif case in active:
                 # not started yet, or held: say why, as squeue does
                 print(f"[queued] {case}: Slurm job {job} {states[case]}", flush=True)

@@ -116,9 +116,22 @@ def test_resume_command_names_the_newest_restart(tmp_path, monkeypatch):
 
 def test_progress_estimate():
     # 1 s of simulated time in 10 min: 4.6 s left take 46 min
-    line = rs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 4.0)
+    line = rs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 1.0 / 600.0)
     assert line == "1-3: t = 5.00 of 9.60 s, P = 1.23 %, 10.0 min so far, about 46 min left"
-    assert "left" not in rs.progress_line("1-3", 4.0, 9.6, 0.0, 0.0, 4.0)
+    assert "left" not in rs.progress_line("1-3", 4.0, 9.6, 0.0, 0.0, float("nan"))
+
+
+def test_time_left_follows_the_recent_rate():
+    # 3 s in the first 10 min (settling), then 0.5 s per 10 min once the flow loads the net:
+    # the rate of the last 15 min is 0.75 s / 900 s, not the average 4 s / 1800 s
+    samples = [(0.0, 0.0), (300.0, 1.5), (600.0, 3.0), (900.0, 3.25), (1200.0, 3.5),
+               (1500.0, 3.75), (1800.0, 4.0)]
+    assert rs.recent_rate(samples) == pytest.approx(0.75 / 900.0)
+    assert rs.recent_rate(samples, window=1e9) == pytest.approx(4.0 / 1800.0)
+    assert rs.recent_rate(samples[:2], window=10.0) == pytest.approx(1.5 / 300.0)
+    assert math.isnan(rs.recent_rate(samples[:1]))
+    line = rs.progress_line("1-2", 4.0, 9.6, 5.5, 1800.0, rs.recent_rate(samples))
+    assert line.endswith("30.0 min so far, about 112 min left")
 
 
 def test_job_script(tmp_path):
