@@ -374,8 +374,10 @@ def case_row(case, overrides, d90=None):
     return row
 
 
-def summary(cases, overrides, path):
-    rows = [row for row in (case_row(case, overrides) for case in cases) if row is not None]
+def summary(overrides, path):
+    """Every Table 5 case with a run (not only the ones this call ran: a sweep done in several
+    calls keeps all its rows), as summary.csv at path."""
+    rows = [row for row in (case_row(case, overrides) for case in CASES) if row is not None]
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
@@ -426,7 +428,7 @@ def main(argv=None):
         else:
             for case in cases:
                 run_local(case, args.np, args.exe, args.redo, args.var, args.every)
-    summary(cases, args.var, args.summary)
+    summary(args.var, args.summary)
     return 0
 
 

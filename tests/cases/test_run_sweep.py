@@ -158,3 +158,13 @@ def test_summary_row_uses_the_generated_d90():
     assert row["D_rm_paper"] == pytest.approx(3.14, abs=0.01)     # the paper's value, Eq. 5
     assert row["P_final_percent"] == pytest.approx(2.0) and row["finished"]
     assert row["t_contact_s"] == pytest.approx(2.0)
+
+
+def test_summary_keeps_cases_run_by_earlier_calls(tmp_path, monkeypatch):
+    # 1-2 ran in an earlier call, 1-3 in this one, the others never: both rows are written
+    ran = {"1-2": 5.6, "1-3": 7.1}
+    monkeypatch.setattr(rs, "case_row", lambda case, overrides:
+                        {"case": case, "P_final_percent": ran[case]} if case in ran else None)
+    rs.main(["1-3", "--summary-only", "--summary", str(tmp_path / "summary.csv")])
+    table = pd.read_csv(tmp_path / "summary.csv")
+    assert list(table["case"]) == ["1-2", "1-3"] and list(table["P_final_percent"]) == [5.6, 7.1]
