@@ -14,6 +14,16 @@ weak one. It then measures arching:
   arching share   the part of the strong grain-net contact force carried by arches (0: every
                   grain presses on the net by itself, nothing spans an opening; near 1: the
                   load reaches the net through arches)
+  local arch      an arch across one opening: two strong grain-net contacts on the wires
+                  around an opening (clear opening <= distance <= the opening's diagonal,
+                  sqrt(2) mesh, plus a wire), whose grains are joined by strong contacts
+                  among grains in front of that opening only (within half the distance plus
+                  half a mesh of the two contacts' midpoint, in the net's plane; one grain
+                  pressing on both sides, a plug, counts too). In a filled
+                  net the strong network is one cluster that touches the net everywhere, so
+                  the arch count above saturates at one; the local arches tell how many
+                  openings are bridged. Reported: their number (at most one per half mesh of
+                  the net's plane) and the share of the strong grain-net force at their ends
 and draws a front view (the net's plane, y across the channel and z up from the bed) of the
 band's contacts: line width and colour by force, strong network dark, weak network light.
 
@@ -119,7 +129,62 @@ def arches(contacts, net_ids, mesh, wire_d=WIRE_D):
              "largest_span_m": largest}, found)
 
 
-def plot_front_view(contacts, threshold, path, title=""):
+def local_arches(contacts, net_ids, mesh, wire_d=WIRE_D):
+    """Local arches (see the module's help) in one band of contacts: {"n_local_arches",
+    "local_arch_share"} and the arches' midpoints and spans, [(y, z, span)] (net plane, m)."""
+    lo, hi = net_ids
+    threshold = float(contacts["f"].mean()) if len(contacts) else 0.0
+    strong = contacts[contacts["f"] > threshold]
+    net1, net2 = strong["id1"].between(lo, hi), strong["id2"].between(lo, hi)
+    grains = strong[~net1 & ~net2]
+    neighbours, where = {}, {}
+    for row in grains.itertuples(index=False):
+        neighbours.setdefault(row.id1, set()).add(row.id2)
+        neighbours.setdefault(row.id2, set()).add(row.id1)
+        where[row.id1], where[row.id2] = (row.y1, row.z1), (row.y2, row.z2)
+    ends = []   # (grain, y, z of the net particle, force)
+    for row in strong[net1 ^ net2].itertuples(index=False):
+        if lo <= row.id1 <= hi:
+            ends.append((row.id2, row.y1, row.z1, row.f))
+            where.setdefault(row.id2, (row.y2, row.z2))
+        else:
+            ends.append((row.id1, row.y2, row.z2, row.f))
+            where.setdefault(row.id1, (row.y1, row.z1))
+    clear, diagonal = mesh - wire_d, np.sqrt(2.0) * mesh + wire_d
+
+    def joined(a, b, centre, radius):
+        """a and b connected through strong contacts among grains within radius of centre."""
+        seen, todo = {a}, [a]
+        while todo:
+            g = todo.pop()
+            if g == b:
+                return True
+            for n in neighbours.get(g, ()):
+                if n not in seen and np.hypot(where[n][0] - centre[0],
+                                              where[n][1] - centre[1]) <= radius:
+                    seen.add(n)
+                    todo.append(n)
+        return False
+
+    found, arch_ends = [], set()
+    for i in range(len(ends)):
+        for j in range(i + 1, len(ends)):
+            (ga, ya, za, _), (gb, yb, zb, _) = ends[i], ends[j]
+            span = float(np.hypot(yb - ya, zb - za))
+            if not clear <= span <= diagonal:
+                continue
+            centre = (0.5 * (ya + yb), 0.5 * (za + zb))
+            if ga == gb or joined(ga, gb, centre, 0.5 * span + 0.5 * mesh):
+                arch_ends.update((i, j))
+                if all(np.hypot(y - centre[0], z - centre[1]) > 0.5 * mesh for y, z, _ in found):
+                    found.append((centre[0], centre[1], span))
+    total = sum(e[3] for e in ends)
+    carried = sum(ends[k][3] for k in arch_ends)
+    return ({"n_local_arches": len(found),
+             "local_arch_share": carried / total if total > 0 else float("nan")}, found)
+
+
+def plot_front_view(contacts, threshold, path, title="", marks=()):
     """Contacts of the band seen along the slope (y across, z up): width and colour by force."""
     from matplotlib.collections import LineCollection
     plt = pyplot()
@@ -137,6 +202,11 @@ def plot_front_view(contacts, threshold, path, title=""):
         ax.set_xlim(min(contacts["y1"].min(), contacts["y2"].min()) - 0.02,
                     max(contacts["y1"].max(), contacts["y2"].max()) + 0.02)
         ax.set_ylim(0.0, max(contacts["z1"].max(), contacts["z2"].max()) + 0.02)
+    if len(marks):
+        marks = np.array(marks)
+        ax.plot(marks[:, 0], marks[:, 1], "o", markersize=7, markerfacecolor="none",
+                markeredgecolor="tab:blue", label="local arch (opening bridged)")
+        ax.legend(loc="upper right", fontsize=8)
     ax.set_aspect("equal")
     ax.set_xlabel("across the channel y (m)")
     ax.set_ylabel("above the bed z (m)")
@@ -168,11 +238,14 @@ def main(argv=None):
         step = contacts.attrs["step"]
         band = near_net(contacts, args.x_net, args.band)
         measures, _ = arches(band, net_ids, args.mesh)
-        rows.append({"step": step, "time_s": step * args.dt, "contacts": len(band), **measures})
+        local, marks = local_arches(band, net_ids, args.mesh)
+        rows.append({"step": step, "time_s": step * args.dt, "contacts": len(band), **measures,
+                     **local})
         plot_front_view(band, measures["strong_threshold_N"],
                         args.out_dir / f"force_chains.{step}.png",
                         f"t = {step * args.dt:.2f} s: {measures['n_arches']} arches, arching share "
-                        f"{measures['arching_share']:.2f}")
+                        f"{measures['arching_share']:.2f}; {local['n_local_arches']} openings "
+                        f"bridged, share {local['local_arch_share']:.2f}", marks)
     table = pd.DataFrame(rows).sort_values("step")
     table.to_csv(args.out_dir / "force_chains.csv", index=False)
     print(table.to_string(index=False))

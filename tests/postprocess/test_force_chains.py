@@ -1,12 +1,15 @@
 """postprocess/force_chains.py on a synthetic contact dump with known arches: a chain of
 grains resting on two net particles 0.10 m apart (an arch across a 75 mm mesh's 65 mm clear
 opening), a chain resting on two net particles only 0.03 m apart (no arch), two grains each
-pressing on the net alone, and weak contacts that set the mean; plus the band selection, the
-net IDs from a log line and the command line."""
+pressing on the net alone, and weak contacts that set the mean; a deposit whose strong network
+reaches across an opening only by a detour far from it (an arch for the cluster measure, not a
+local one); plus the band selection, the net IDs from a log line and the command line."""
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pandas as pd
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -70,6 +73,44 @@ def test_arches(tmp_path):
     assert fc.arches(band, NET, mesh=0.15)[0]["n_arches"] == 0
 
 
+def test_local_arches(tmp_path):
+    band = fc.near_net(fc.read_contacts(synthetic_dump(tmp_path / "c.local")), X_NET, 0.15)
+    measures, found = fc.local_arches(band, NET, mesh=0.075)
+    # the arch's ends are 0.10 m apart: between the 65 mm clear opening and the 116 mm diagonal
+    # plus a wire; the short bridge (0.03 m) is too short, the two lone grains (0.10 m apart)
+    # are not joined
+    assert measures["n_local_arches"] == 1
+    assert found[0] == pytest.approx((0.05, 0.10, 0.10))
+    assert measures["local_arch_share"] == pytest.approx(20.0 / 60.0)
+    # a 150 mm opening (140 mm clear) is wider than the arch
+    assert fc.local_arches(band, NET, mesh=0.15)[0]["n_local_arches"] == 0
+
+
+def test_a_detour_is_no_local_arch():
+    # grains 1 and 2 press on net particles 0.10 m apart; their strong link runs through
+    # grains 3-5, 0.3-0.4 m above the opening: one cluster spanning it, no arch in front of it
+    rows = [contact(1000, (X_NET, 0.0, 0.5), 1, (X_NET - 0.03, 0.01, 0.5), 10.0),
+            contact(2, (X_NET - 0.03, 0.09, 0.5), 1001, (X_NET, 0.10, 0.5), 10.0)]
+    path = [(1, (X_NET - 0.03, 0.01, 0.5)), (3, (X_NET - 0.05, 0.0, 0.8)),
+            (4, (X_NET - 0.05, 0.05, 0.9)), (5, (X_NET - 0.05, 0.10, 0.8)),
+            (2, (X_NET - 0.03, 0.09, 0.5))]
+    for (a, pa), (b, pb) in zip(path, path[1:]):
+        rows.append(contact(a, pa, b, pb, 10.0))
+    rows += [contact(100 + i, (X_NET - 0.1, 0.01 * i, 0.05), 200 + i,
+                    (X_NET - 0.1, 0.01 * i + 0.005, 0.06), 0.1) for i in range(20)]
+    frame = pd.DataFrame(rows, columns=fc.COLUMNS)
+    frame["f"] = np.sqrt(frame["fx"] ** 2 + frame["fy"] ** 2 + frame["fz"] ** 2)
+    assert fc.arches(frame, NET, mesh=0.075)[0]["n_arches"] == 1
+    assert fc.local_arches(frame, NET, mesh=0.075)[0]["n_local_arches"] == 0
+    # one large grain pressing on both sides of the opening plugs it: a local arch of one grain
+    plug = [contact(1002, (X_NET, 0.5, 0.5), 9, (X_NET - 0.04, 0.54, 0.5), 10.0),
+            contact(9, (X_NET - 0.04, 0.54, 0.5), 1003, (X_NET, 0.58, 0.5), 10.0)]
+    frame = pd.concat([frame, pd.DataFrame(plug, columns=fc.COLUMNS).assign(f=10.0)],
+                      ignore_index=True)
+    measures, found = fc.local_arches(frame, NET, mesh=0.075)
+    assert measures["n_local_arches"] == 1 and found[0] == pytest.approx((0.54, 0.5, 0.08))
+
+
 def test_net_ids_from_log(tmp_path):
     log = tmp_path / "log.liggghts"
     log.write_text("fix wirenet: created 546 particles (39 knots, 26 anchored in group "
@@ -88,4 +129,5 @@ def test_command_line(tmp_path):
                            "--out-dir", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert (out / "force_chains.400000.png").stat().st_size > 10000
-    assert "arching_share" in (out / "force_chains.csv").read_text()
+    table = pd.read_csv(out / "force_chains.csv")
+    assert table.loc[0, "n_arches"] == 1 and table.loc[0, "n_local_arches"] == 1
