@@ -96,11 +96,14 @@ ABOUT_4 = 1.0
 
 
 def _cases(summary, cases):
-    """The finished runs among these cases, indexed by case, and the names that are missing."""
+    """The finished runs among these cases, indexed by case, and what keeps the others out
+    ("1-2 unfinished", "2-3 not run")."""
     rows = group_rows(summary, cases).set_index("case")
+    started = set(rows.index)
     if "finished" in rows:
         rows = rows[rows["finished"].astype(str).str.lower().isin(["true", "1"])]
-    return rows, [c for c in cases if c not in rows.index]
+    return rows, [f"{c} {'unfinished' if c in started else 'not run'}"
+                  for c in cases if c not in rows.index]
 
 
 def _stable(rows, case):
@@ -111,12 +114,13 @@ def _stable(rows, case):
 def paper_statements(summary):
     """One row per statement of the paper's Section 5: statement, the cases it needs, what the
     runs show (numbers), verdict: 'agrees', 'disagrees' or 'not run' (some case has no
-    finished run). Only finished runs count."""
+    finished run; "ours" then says which are unfinished and which not run). Only finished runs
+    count."""
     def row(text, cases, judge):
         rows, missing = _cases(summary, cases)
         if missing:
             return {"statement": text, "cases": " ".join(cases),
-                    "ours": "not run: " + " ".join(missing), "verdict": "not run"}
+                    "ours": ", ".join(missing), "verdict": "not run"}
         ours, agrees = judge(rows)
         return {"statement": text, "cases": " ".join(cases), "ours": ours,
                 "verdict": "agrees" if agrees else "disagrees"}

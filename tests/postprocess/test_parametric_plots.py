@@ -100,6 +100,7 @@ def test_paper_statements_need_finished_runs(tmp_path):
     table = pp.paper_statements(summary)
     assert list(table["verdict"]) == ["not run", "not run", "agrees", "agrees", "not run",
                                       "agrees", "not run"]
-    assert table.loc[0, "ours"] == "not run: 1-1" and table.loc[4, "ours"] == "not run: 2-3"
+    assert table.loc[0, "ours"] == "1-1 unfinished" and table.loc[4, "ours"] == "2-3 not run"
+    assert table.loc[6, "ours"] == "2-3 not run"
     text = pp.statements_markdown(table)
     assert text.count("\n") == 9 and "| lower friction gives a higher P |" in text
