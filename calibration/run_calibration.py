@@ -109,10 +109,14 @@ def run_unless_done(exe, deck, out, marker, what, variables, nprocs, redo):
         print(f"{what}: done before", flush=True)
 
 
+def settings_tag(settings):
+    """'_<var><value>...' of the settings, for file and folder names."""
+    return "".join(f"_{key}{value}" for key, value in settings)
+
+
 def run_folder(part, name, settings):
     """calibration/<part>/output/<name>[_<var><value>...]: one run's folder."""
-    tag = "".join(f"_{key}{value}" for key, value in settings)
-    return ROOT / "calibration" / part / "output" / f"{name}{tag}"
+    return ROOT / "calibration" / part / "output" / f"{name}{settings_tag(settings)}"
 
 
 def save_runs(path, runs, replace_label=None):
@@ -131,15 +135,20 @@ def base_top(variables):
     return float(values["base_spheres"]) * float(values["base_d"])
 
 
-def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings):
+def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings, plot=False):
     """One sand pile (run unless its dump exists or redo): its angles (postprocess/
-    repose_angle.py), with mu_r, mu_s, seed and the settings' label."""
+    repose_angle.py), with mu_r, mu_s, seed and the settings' label; with plot, its side view
+    with the fitted shoulders as calibration/sand_pile/pile_<pair><settings>.png."""
     out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", settings)
     variables = dict(settings, mu_r=mu_r, mu_s=mu_s, seed=seed)
     run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump",
                     f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}", variables, nprocs, redo)
-    result = repose_angle.repose_angles(read_last(out / "pile.dump"), bin_width=SILHOUETTE_BIN,
-                                        base_z=base_top(variables))
+    atoms, base_z = read_last(out / "pile.dump"), base_top(variables)
+    result = repose_angle.repose_angles(atoms, bin_width=SILHOUETTE_BIN, base_z=base_z)
+    if plot:
+        above = atoms[atoms["z"] > base_z].assign(z=lambda a: a["z"] - base_z)
+        repose_angle.plot(above, "x", SILHOUETTE_BIN, result, ROOT / "calibration/sand_pile" /
+                          f"pile_mur{mu_r}_mus{mu_s}{settings_tag(settings)}.png")
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                    "settings": settings_label(settings)})
     return result
@@ -153,7 +162,8 @@ def sand_pile(exe, seeds, nprocs, redo, settings):
     for mu_r, mu_s, paper in TABLE1:
         angles = []
         for seed in SEEDS[:seeds]:
-            result = pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings)
+            result = pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings,
+                                 plot=seed == SEEDS[0])
             runs.append(result)
             angles.append(result["repose_deg"])
         series = pd.Series(angles)
@@ -212,15 +222,20 @@ SLIDING_DECK = "calibration/column_sliding/in.column_sliding"
 PAPER_SLIDING = (0.488, 21.0)
 
 
-def sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings):
+def sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings, plot=False):
     """One column sliding test (run unless its final dump exists or redo): the tilts of first
     slip and of continuous sliding (postprocess/sliding_angle.py), with mu_r, mu_sc, seed and
-    the settings' label. A column that never slid continuously has sliding_deg NaN."""
+    the settings' label. A column that never slid continuously has sliding_deg NaN. With plot,
+    its velocity against tilt as calibration/column_sliding/sliding_musc<mu_sc><settings>.png."""
     out = run_folder("column_sliding", f"mur{mu_r}_musc{mu_sc}_seed{seed}", settings)
     variables = dict(settings, mu_r=mu_r, mu_sc=mu_sc, seed=seed)
     run_unless_done(exe, SLIDING_DECK, out, "column.dump",
                     f"column sliding: mu_r {mu_r}, mu_sc {mu_sc}, seed {seed}", variables, nprocs, redo)
-    result = sliding_angle.sliding_angle(sliding_angle.read_record(out / "sliding.csv"))
+    record = sliding_angle.read_record(out / "sliding.csv")
+    result = sliding_angle.sliding_angle(record)
+    if plot:
+        sliding_angle.plot_record(record, result, ROOT / "calibration/column_sliding" /
+                                  f"sliding_musc{mu_sc}{settings_tag(settings)}.png")
     result.update({"mu_r": mu_r, "mu_sc": mu_sc, "seed": seed,
                    "settings": settings_label(settings)})
     return result
@@ -231,7 +246,8 @@ def sliding(exe, seeds, nprocs, redo, settings):
     and spread over seeds (a column that never slid counts as missing and is named)."""
     mu_sc, paper = PAPER_SLIDING
     mu_r = float(dict(settings).get("mu_r", 0.068))
-    runs = [sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings) for seed in SEEDS[:seeds]]
+    runs = [sliding_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings, plot=seed == SEEDS[0])
+            for seed in SEEDS[:seeds]]
     angles = pd.Series([r["sliding_deg"] for r in runs]).dropna()
     for r in runs:
         print(f"column sliding: seed {r['seed']}: first slip {r['first_slip_deg']:.1f} deg, "
@@ -398,14 +414,19 @@ def amplification(exe, seeds, nprocs, redo, settings):
 
 def write_summary(rows, nprocs):
     """Writes summary.csv and summary.md: these rows, plus earlier rows of other decks or
-    settings (a row is identified by its quantity and deck)."""
+    settings (a row is identified by its quantity and deck); a new row takes the place of the
+    earlier one it replaces, rows new to the summary go at its end."""
     table = pd.DataFrame(rows)
     path = ROOT / "calibration/summary.csv"
     if path.exists():
         earlier = pd.read_csv(path)
-        keys = set(zip(table["quantity"], table["deck"]))
-        keep = [(q, d) not in keys for q, d in zip(earlier["quantity"], earlier["deck"])]
-        table = pd.concat([earlier[keep], table], ignore_index=True)
+        new = {key: k for k, key in enumerate(zip(table["quantity"], table["deck"]))}
+        slots = [new.get(key) for key in zip(earlier["quantity"], earlier["deck"])]
+        merged = [table.iloc[[k]] if k is not None else earlier.iloc[[i]]
+                  for i, k in enumerate(slots)]
+        placed = {k for k in slots if k is not None}
+        merged += [table.iloc[[k]] for k in range(len(table)) if k not in placed]
+        table = pd.concat(merged, ignore_index=True)
     table.to_csv(path, index=False)
     lines = ["# Calibration summary", "",
              f"Written by `calibration/run_calibration.py` on {time.strftime('%Y-%m-%d')}, "

@@ -37,21 +37,28 @@ def silhouette(atoms, along, bin_width):
     return np.array(centres), np.array(heights)
 
 
-def shoulder_angles(centres, heights, lo=0.2, hi=0.8):
-    """Angles (degrees) of the left and right shoulders: lines fitted where the silhouette is
-    between lo and hi of its maximum."""
+def shoulder_fits(centres, heights, lo=0.2, hi=0.8):
+    """The left and right shoulders' straight lines, fitted where the silhouette is between lo
+    and hi of its maximum: [(slope, intercept, u_first, u_last)] for the two."""
     peak = int(np.argmax(heights))
     h = heights.max()
-    angles = []
+    fits = []
     for side in (slice(0, peak + 1), slice(peak, len(heights))):
         u, z = centres[side], heights[side]
         keep = (z >= lo * h) & (z <= hi * h)
         if keep.sum() < 2:
             raise ValueError("a shoulder has fewer than 2 silhouette points between "
                              f"{lo:.0%} and {hi:.0%} of the height: use a smaller bin")
-        slope = np.polyfit(u[keep], z[keep], 1)[0]
-        angles.append(float(np.degrees(np.arctan(abs(slope)))))
-    return angles[0], angles[1]
+        slope, intercept = np.polyfit(u[keep], z[keep], 1)
+        fits.append((float(slope), float(intercept), float(u[keep][0]), float(u[keep][-1])))
+    return fits
+
+
+def shoulder_angles(centres, heights, lo=0.2, hi=0.8):
+    """Angles (degrees) of the left and right shoulders (shoulder_fits)."""
+    left, right = (float(np.degrees(np.arctan(abs(f[0])))) for f in
+                   shoulder_fits(centres, heights, lo, hi))
+    return left, right
 
 
 def base_radius(atoms, percentile=95.0):
@@ -80,17 +87,26 @@ def repose_angles(atoms, along="x", bin_width=0.05, base_z=0.0):
 
 
 def plot(atoms, along, bin_width, result, path):
+    """Side view: the grains, the silhouette, the two fitted shoulder lines (phi1, phi2) and
+    the cone of height H and base radius B about the pile's axis (phi3)."""
     plt = pyplot()
     centres, heights = silhouette(atoms, along, bin_width)
     fig, ax = plt.subplots(figsize=(7, 3.5))
     ax.scatter(atoms[along], atoms["z"], s=4, c="tan")
-    ax.plot(centres, heights, "k.-", label="silhouette")
+    ax.plot(centres, heights, "k.-", lw=0.8, label="silhouette")
+    for k, (slope, intercept, u0, u1) in enumerate(shoulder_fits(centres, heights)):
+        u = np.array([u0, u1])
+        ax.plot(u, slope * u + intercept, "-", color="tab:red", lw=2.0,
+                label="shoulder fits (phi1, phi2)" if k == 0 else None)
+    axis = np.average(atoms[along], weights=atoms["mass"])
+    ax.plot([axis - result["B_m"], axis, axis + result["B_m"]], [0.0, result["H_m"], 0.0], "--",
+            color="tab:blue", lw=1.0, label="H and B (phi3)")
     ax.set_aspect("equal")
     ax.set_xlabel(f"{along} (m)")
     ax.set_ylabel("z (m)")
     ax.set_title("phi1 {phi1_deg:.1f}, phi2 {phi2_deg:.1f}, phi3 {phi3_deg:.1f}, "
                  "repose {repose_deg:.1f} deg".format(**result))
-    ax.legend()
+    ax.legend(fontsize=7, loc="upper right")
     save(fig, path)
 
 

@@ -24,9 +24,14 @@ def test_summary_merges_by_quantity_and_deck(tmp_path, monkeypatch):
     rc.write_summary([row("pile", 13.0), row("pile ampl=1.0", 29.0)], 1)
     rc.write_summary([row("pile ampl=1.0", 27.5)], 1)
     table = pd.read_csv(tmp_path / "calibration" / "summary.csv")
-    assert sorted(zip(table["deck"], table["ours"])) == [("pile", 13.0), ("pile ampl=1.0", 27.5)]
+    assert list(zip(table["deck"], table["ours"])) == [("pile", 13.0), ("pile ampl=1.0", 27.5)]
+    # a replaced row keeps its place; a new one goes at the end
+    rc.write_summary([row("pile", 14.0), row("pile E_scale=0.1", 30.0)], 1)
+    table = pd.read_csv(tmp_path / "calibration" / "summary.csv")
+    assert list(zip(table["deck"], table["ours"])) == [("pile", 14.0), ("pile ampl=1.0", 27.5),
+                                                       ("pile E_scale=0.1", 30.0)]
     text = (tmp_path / "calibration" / "summary.md").read_text()
-    assert "| 27.5 |" in text and "| 13.0 |" in text and "29.0" not in text
+    assert "| 27.5 |" in text and "| 14.0 |" in text and "29.0" not in text and "13.0" not in text
 
 
 def test_bisection_finds_the_friction_of_a_target_angle():
