@@ -2,7 +2,8 @@
 bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force held
 from the step before.
 
-- n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net; on 2 ranks to round-off).
+- n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net, or one falling away under it,
+  which puts the net's atoms after it in LIGGGHTS's arrays; on 2 ranks to round-off).
 - An axial wave in a steel chain (root held, 20 free particles, started in its first mode) has
   the period of the discrete chain integrated by velocity Verlet at the sub-step h:
   omega = 2 sqrt(k/m) sin(pi / (2 (2N + 1))) (fixed-free chain of N masses, k = E A / L0) and
@@ -33,13 +34,19 @@ def ball_run(path, nprocs=1, grid=(1, 1, 1), **variables):
     return run_deck("in.net_gravity", path, values, nprocs=nprocs)
 
 
-def test_one_substep_is_fix_nve_sphere_bit_for_bit(tmp_path):
+@pytest.mark.parametrize("below", [0, 1])
+def test_one_substep_is_fix_nve_sphere_bit_for_bit(tmp_path, below):
+    # below 1: the ball starts under the net and falls away from it; LIGGGHTS's spatial sort
+    # puts it before the net's atoms in the per-atom arrays, and the fix's group is the net
+    # only, so the net's atoms are not the first of the arrays (as in a barrier deck, where
+    # grains and net interleave)
     plain, sub = tmp_path / "nve", tmp_path / "substep1"
     plain.mkdir()
     sub.mkdir()
+    where = {"ball_z": -0.1, "net_only": 1} if below else {}
     # the default (softer) wire, so that dt = 5e-6 s is a single stable step
     for path, nsub in ((plain, 0), (sub, 1)):
-        ball_run(path, E=2e9, G=0.8e9, nsub=nsub, nsteps=12000, every=1000)
+        ball_run(path, E=2e9, G=0.8e9, nsub=nsub, nsteps=12000, every=1000, **where)
     assert (sub / "atoms.dump").read_bytes() == (plain / "atoms.dump").read_bytes()
     assert (sub / "bonds.dump").read_bytes() == (plain / "bonds.dump").read_bytes()
 
