@@ -146,8 +146,7 @@ def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings, plot=False):
     atoms, base_z = read_last(out / "pile.dump"), base_top(variables)
     result = repose_angle.repose_angles(atoms, bin_width=SILHOUETTE_BIN, base_z=base_z)
     if plot:
-        above = atoms[atoms["z"] > base_z].assign(z=lambda a: a["z"] - base_z)
-        repose_angle.plot(above, "x", SILHOUETTE_BIN, result, ROOT / "calibration/sand_pile" /
+        repose_angle.plot(repose_angle.above_base(atoms, base_z), "x", SILHOUETTE_BIN, result, ROOT / "calibration/sand_pile" /
                           f"pile_mur{mu_r}_mus{mu_s}{settings_tag(settings)}.png")
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                    "settings": settings_label(settings)})

@@ -6,21 +6,22 @@ import pandas as pd
 
 def snapshots(path):
     """Each snapshot of the dump in file order, as (step, DataFrame of its atoms)."""
+    def table():
+        return pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)), columns=columns)
+
     step, columns, rows = None, None, []
     lines = iter(open(path).read().splitlines())
     for line in lines:
         if line.startswith("ITEM: TIMESTEP"):
             if columns is not None:
-                yield step, pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)),
-                                         columns=columns)
+                yield step, table()
             step, columns, rows = int(next(lines)), None, []
         elif line.startswith("ITEM: ATOMS"):
             columns = line.split()[2:]
         elif columns is not None and line.strip():
             rows.append(line.split())
     if columns is not None:
-        yield step, pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)),
-                                 columns=columns)
+        yield step, table()
 
 
 def read_last(path):

@@ -80,16 +80,29 @@ def near_net(contacts, x_net, band, margin=0.05):
     return contacts[(mid >= x_net - band) & (mid <= x_net + margin)].copy()
 
 
+def strong_network(contacts, net_ids):
+    """The strong network of one band of contacts (force above the band's mean, Radjai et al.
+    1998): the threshold (N), its grain-grain contacts, and its grain-net contacts as (grain ID,
+    y and z of the net particle, y and z of the grain, force). net_ids: (first, last) atom ID of
+    the net's particles."""
+    lo, hi = net_ids
+    threshold = float(contacts["f"].mean()) if len(contacts) else 0.0
+    strong = contacts[contacts["f"] > threshold]
+    net1, net2 = strong["id1"].between(lo, hi), strong["id2"].between(lo, hi)
+    ends = []
+    for row in strong[net1 ^ net2].itertuples(index=False):
+        if lo <= row.id1 <= hi:
+            ends.append((row.id2, row.y1, row.z1, row.y2, row.z2, row.f))
+        else:
+            ends.append((row.id1, row.y2, row.z2, row.y1, row.z1, row.f))
+    return threshold, strong[~net1 & ~net2], ends
+
+
 def arches(contacts, net_ids, mesh, wire_d=WIRE_D):
     """Arching in one band of contacts: {"strong_threshold_N", "n_arches", "arching_share",
     "largest_span_m"} (spans measured in the net's y-z plane) and the arches as lists of grain
     IDs. net_ids: (first, last) atom ID of the net's particles."""
-    lo, hi = net_ids
-    is_net1 = contacts["id1"].between(lo, hi)
-    is_net2 = contacts["id2"].between(lo, hi)
-    threshold = float(contacts["f"].mean()) if len(contacts) else 0.0
-    strong = contacts[contacts["f"] > threshold]
-    s1, s2 = is_net1[strong.index], is_net2[strong.index]
+    threshold, grains, ends = strong_network(contacts, net_ids)
     # components of grains joined by strong grain-grain contacts (union-find)
     parent = {}
 
@@ -100,16 +113,12 @@ def arches(contacts, net_ids, mesh, wire_d=WIRE_D):
             a = parent[a]
         return a
 
-    for a, b in strong.loc[~s1 & ~s2, ["id1", "id2"]].itertuples(index=False):
+    for a, b in grains[["id1", "id2"]].itertuples(index=False):
         parent[find(a)] = find(b)
     # each strong grain-net contact: the grain's component, the net particle's position
     touching = {}
-    for row in strong[s1 ^ s2].itertuples(index=False):
-        if lo <= row.id1 <= hi:
-            grain, y, z = row.id2, row.y1, row.z1
-        else:
-            grain, y, z = row.id1, row.y2, row.z2
-        touching.setdefault(find(grain), []).append((y, z, row.f))
+    for grain, y, z, _, _, f in ends:
+        touching.setdefault(find(grain), []).append((y, z, f))
     clear = mesh - wire_d
     found, carried, total, largest = [], 0.0, 0.0, 0.0
     for root, points in touching.items():
@@ -132,24 +141,14 @@ def arches(contacts, net_ids, mesh, wire_d=WIRE_D):
 def local_arches(contacts, net_ids, mesh, wire_d=WIRE_D):
     """Local arches (see the module's help) in one band of contacts: {"n_local_arches",
     "local_arch_share"} and the arches' midpoints and spans, [(y, z, span)] (net plane, m)."""
-    lo, hi = net_ids
-    threshold = float(contacts["f"].mean()) if len(contacts) else 0.0
-    strong = contacts[contacts["f"] > threshold]
-    net1, net2 = strong["id1"].between(lo, hi), strong["id2"].between(lo, hi)
-    grains = strong[~net1 & ~net2]
+    _, grains, ends = strong_network(contacts, net_ids)
     neighbours, where = {}, {}
     for row in grains.itertuples(index=False):
         neighbours.setdefault(row.id1, set()).add(row.id2)
         neighbours.setdefault(row.id2, set()).add(row.id1)
         where[row.id1], where[row.id2] = (row.y1, row.z1), (row.y2, row.z2)
-    ends = []   # (grain, y, z of the net particle, force)
-    for row in strong[net1 ^ net2].itertuples(index=False):
-        if lo <= row.id1 <= hi:
-            ends.append((row.id2, row.y1, row.z1, row.f))
-            where.setdefault(row.id2, (row.y2, row.z2))
-        else:
-            ends.append((row.id1, row.y2, row.z2, row.f))
-            where.setdefault(row.id1, (row.y1, row.z1))
+    for grain, _, _, gy, gz, _ in ends:
+        where.setdefault(grain, (gy, gz))
     clear, diagonal = mesh - wire_d, np.sqrt(2.0) * mesh + wire_d
 
     def joined(a, b, centre, radius):
@@ -169,7 +168,7 @@ def local_arches(contacts, net_ids, mesh, wire_d=WIRE_D):
     found, arch_ends = [], set()
     for i in range(len(ends)):
         for j in range(i + 1, len(ends)):
-            (ga, ya, za, _), (gb, yb, zb, _) = ends[i], ends[j]
+            (ga, ya, za, _, _, _), (gb, yb, zb, _, _, _) = ends[i], ends[j]
             span = float(np.hypot(yb - ya, zb - za))
             if not clear <= span <= diagonal:
                 continue
@@ -178,8 +177,8 @@ def local_arches(contacts, net_ids, mesh, wire_d=WIRE_D):
                 arch_ends.update((i, j))
                 if all(np.hypot(y - centre[0], z - centre[1]) > 0.5 * mesh for y, z, _ in found):
                     found.append((centre[0], centre[1], span))
-    total = sum(e[3] for e in ends)
-    carried = sum(ends[k][3] for k in arch_ends)
+    total = sum(e[5] for e in ends)
+    carried = sum(ends[k][5] for k in arch_ends)
     return ({"n_local_arches": len(found),
              "local_arch_share": carried / total if total > 0 else float("nan")}, found)
 

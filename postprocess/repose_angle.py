@@ -72,11 +72,15 @@ def base_radius(atoms, percentile=95.0):
     return float(np.percentile(reach, percentile)), cx, cy
 
 
+def above_base(atoms, base_z):
+    """The grains above the base's top base_z (the others are the base), heights from it."""
+    return atoms[atoms["z"] > base_z].assign(z=lambda a: a["z"] - base_z)
+
+
 def repose_angles(atoms, along="x", bin_width=0.05, base_z=0.0):
     """phi1, phi2, phi3 (degrees), their mean, H and B (m), heights measured from base_z (the
     top of the base)."""
-    atoms = atoms[atoms["z"] > base_z].copy()
-    atoms["z"] = atoms["z"] - base_z
+    atoms = above_base(atoms, base_z)
     centres, heights = silhouette(atoms, along, bin_width)
     phi1, phi2 = shoulder_angles(centres, heights)
     height = float((atoms["z"] + atoms["radius"]).max())
@@ -128,7 +132,7 @@ def main(argv=None):
         row.update(repose_angles(atoms, args.along, args.bin, args.base_z))
         rows.append(row)
         if args.plot and len(rows) == 1:
-            plot(atoms[atoms["z"] > args.base_z], args.along, args.bin, row, args.plot)
+            plot(above_base(atoms, args.base_z), args.along, args.bin, row, args.plot)
     table = pd.DataFrame(rows)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if len(rows) > 1:

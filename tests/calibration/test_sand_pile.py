@@ -44,7 +44,7 @@ def test_short_sand_pile(tmp_path, base_spheres):
                          & (atoms["y"].abs() < 0.5 * BASE_W - BASE_D)]
         assert len(on_layer) > 20
         assert on_layer["z"].min() > 0.99 * BASE_D
-        atoms = atoms[atoms["z"] > BASE_D].assign(z=lambda a: a["z"] - BASE_D)
+        atoms = repose_angle.above_base(atoms, BASE_D)
     # a pile of some 40 grains is two grains high: too low for the shoulder fit, enough for
     # the silhouette and phi3 = atan(H / B)
     centres, heights = repose_angle.silhouette(atoms, "x", 0.05)
