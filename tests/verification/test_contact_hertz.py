@@ -6,12 +6,24 @@ reduced radius and mass and v the approach speed,
 Run with e = 0.9999 so that damping does not shift t_c; the restitution test uses the paper's
 e = 0.8 and compares the rebound speed ratio with the input. Tolerances: 0.5 % for t_c and
 delta_max (one time step is 0.1 % of t_c), 1 % for e (LIGGGHTS's Hertz damping reproduces the
-input e only approximately). Not compared: the force history itself."""
+input e only approximately). Not compared: the force history itself.
+
+The last test asks whether the barrier decks' time step resolves their shortest contact: the
+smallest grain (the first size group, amplified) striking a resting net particle (10 mm, 7650
+kg/m^3, Table 4) at 5 m/s with the decks' moduli and e_net, in one step of the deck's dt.
+The rebound's restitution must stay within 2 % of the input (the paper gives e to one digit)
+and the contact must last at least 20 steps."""
 import math
+import sys
+from pathlib import Path
 
 import pytest
 
 from conftest import run_deck
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "cases" / "parametric"))
+from run_sweep import deck_variables  # noqa: E402
 
 E, NU, R, RHO, V0, DT = 1e8, 0.25, 0.01, 2500.0, 1.0, 1e-6
 
@@ -24,17 +36,18 @@ def hertz_prediction(pair):
     return 2.9432 * delta / v, delta
 
 
-def contact_measures(run):
+def contact_measures(run, dt=DT):
+    """Contact duration, largest overlap, and the upper and lower spheres' final velocities."""
     rows = run.blocks[-1]
-    duration = sum(1 for row in rows if row["gap"] < 0.0) * DT
+    duration = sum(1 for row in rows if row["gap"] < 0.0) * dt
     overlap = -min(row["gap"] for row in rows)
-    return duration, overlap, rows[-1]["vz"]
+    return duration, overlap, rows[-1]["vz"], rows[-1]["vz2"]
 
 
 @pytest.mark.parametrize("pair", [0, 1], ids=["sphere-wall", "sphere-sphere"])
 def test_hertz_duration_and_overlap(tmp_path, pair):
     run = run_deck("in.hertz_impact", tmp_path, {"pair": pair, "e": 0.9999})
-    duration, overlap, _ = contact_measures(run)
+    duration, overlap, _, _ = contact_measures(run)
     t_theory, delta_theory = hertz_prediction(pair)
     print(f"pair={pair}: t_c {duration:.6e} s (Hertz {t_theory:.6e}), "
           f"delta_max {overlap:.6e} m (Hertz {delta_theory:.6e})")
@@ -45,6 +58,31 @@ def test_hertz_duration_and_overlap(tmp_path, pair):
 @pytest.mark.parametrize("pair", [0, 1], ids=["sphere-wall", "sphere-sphere"])
 def test_restitution_matches_input(tmp_path, pair):
     run = run_deck("in.hertz_impact", tmp_path, {"pair": pair, "e": 0.8})
-    _, _, v_after = contact_measures(run)
+    _, _, v_after, _ = contact_measures(run)
     print(f"pair={pair}: rebound ratio {v_after / V0:.5f} (input 0.8)")
     assert v_after / V0 == pytest.approx(0.8, rel=1e-2)
+
+
+NET_PARTICLE_R, NET_PARTICLE_RHO, IMPACT_SPEED = 0.005, 7650.0, 5.0
+
+
+@pytest.mark.parametrize("deck", ["cases/demo/in.barrier", "cases/full_scale/in.barrier",
+                                  "cases/parametric/in.1-2"])
+def test_barrier_step_resolves_grain_net_impact(tmp_path, deck):
+    values = deck_variables(ROOT / deck)
+    dt = float(values["dt"])
+    e_scale = float(values["E_scale"])
+    e_net = float(values["e_net"])
+    r_grain = float(values["ampl"]) * float(values["g1"]) / 2.0
+    half = IMPACT_SPEED / 2.0   # the two spheres approach each other at +-half
+    steps = int(round(2e-3 / dt))
+    run = run_deck("in.hertz_impact", tmp_path, {
+        "pair": 1, "E": 70e9 * e_scale, "E2": 200e9 * e_scale, "r": r_grain,
+        "rho": values["rho_grain"], "r2": NET_PARTICLE_R, "rho2": NET_PARTICLE_RHO,
+        "v0": half, "e": e_net, "dt": dt, "nsteps": steps})
+    duration, _, v_grain, v_net = contact_measures(run, dt)
+    restitution = (v_grain - v_net) / IMPACT_SPEED
+    print(f"{deck}: dt {dt:g} s, contact {duration:.3e} s = {duration / dt:.0f} steps, "
+          f"restitution {restitution:.4f} (input {e_net})")
+    assert duration / dt >= 20
+    assert restitution == pytest.approx(e_net, rel=2e-2)
