@@ -50,6 +50,16 @@ def since_contact(frame):
     return out
 
 
+def largest_deflection(frame):
+    """The net's largest deflection along the slope (m): the last deflection_peak_m, the
+    running maximum fix bond/parallel keeps at every step. A time series without that column
+    (written before the decks had it) gives its largest sampled deflection_m, a lower bound
+    that misses peaks shorter than the output interval."""
+    if "deflection_peak_m" in frame.columns:
+        return float(frame["deflection_peak_m"].max())
+    return float(frame["deflection_m"].max())
+
+
 def summary_row(label, frame):
     """First-contact time, final P, largest net deflection and final deposit height."""
     t0 = first_contact_time(frame)
@@ -57,7 +67,7 @@ def summary_row(label, frame):
     return {"run": label, "t_contact_s": t0,
             "t_end_after_contact_s": float(last["time_s"] - t0) if not np.isnan(t0) else np.nan,
             "P_final_percent": float(last["P_percent"]),
-            "deflection_max_m": float(frame["deflection_m"].max()),
+            "deflection_max_m": largest_deflection(frame),
             "deposit_final_m": float(last["deposit_m"])}
 
 

@@ -19,7 +19,7 @@ import sys
 import numpy as np
 import pandas as pd
 
-from barrier_plots import read_timeseries, since_contact
+from barrier_plots import largest_deflection, read_timeseries, since_contact
 from plotting import command_line
 
 
@@ -31,13 +31,14 @@ def compare(reference, run):
     inside = t <= other["t_impact_s"].iloc[-1]
     p_other = np.interp(t[inside], other["t_impact_s"], other["P_percent"])
     dp = p_other - ref["P_percent"].to_numpy()[inside]
-    ref_defl = ref["deflection_m"].max()
+    ref_defl = largest_deflection(ref)
+    defl = largest_deflection(other)
     ref_dep = ref["deposit_m"].iloc[-1]
     return {"dP_max_pp": float(np.abs(dp).max()),
             "dP_final_pp": float(dp[-1]),
             "compared_until_s": float(t[inside][-1]),
-            "deflection_max_m": float(other["deflection_m"].max()),
-            "deflection_rel": float(other["deflection_m"].max() / ref_defl - 1.0) if ref_defl > 0 else np.nan,
+            "deflection_max_m": defl,
+            "deflection_rel": defl / ref_defl - 1.0 if ref_defl > 0 else np.nan,
             "deposit_final_m": float(other["deposit_m"].iloc[-1]),
             "deposit_rel": float(other["deposit_m"].iloc[-1] / ref_dep - 1.0) if ref_dep > 0 else np.nan}
 

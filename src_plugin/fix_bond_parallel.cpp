@@ -155,7 +155,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
-  size_peratom_cols = 4;
+  size_peratom_cols = kDispColumns;
   peratom_freq = 1;
   local_flag = 1;
   size_local_cols = kLocalColumns;
@@ -195,9 +195,8 @@ void FixBondParallel::set_arrays(int i)
   nbond[i] = 0;
   for (int k = 0; k < 3; ++k) {
     x0[i][k] = atom->x[i][k];
-    disp[i][k] = 0.0;
   }
-  disp[i][3] = 0.0;
+  for (int k = 0; k < kDispColumns; ++k) disp[i][k] = 0.0;
   for (int k = 0; k < 6; ++k) bond_ft[i][k] = 0.0;
 }
 
@@ -870,8 +869,13 @@ void FixBondParallel::end_of_step()
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    for (int k = 0; k < 3; ++k) disp[i][k] = x[i][k] - x0[i][k];
-    disp[i][3] = std::sqrt(flexnet::dot3(disp[i], disp[i]));
+    double *d = disp[i];
+    for (int k = 0; k < 3; ++k) d[k] = x[i][k] - x0[i][k];
+    d[3] = std::sqrt(flexnet::dot3(d, d));
+    // Peaks over every step: a net's largest deflection lasts a few milliseconds, shorter
+    // than a time series' output interval, so sampling the current value would miss it.
+    for (int k = 0; k < 3; ++k) d[4 + k] = std::max(d[4 + k], std::fabs(d[k]));
+    d[7] = std::max(d[7], d[3]);
   }
   array_atom = disp;
 }
@@ -921,7 +925,7 @@ void FixBondParallel::grow_arrays(int nmax)
   memory->grow(partner, nmax, maxbond, "bond/parallel:partner");
   memory->grow(state, nmax, maxbond, "bond/parallel:state");
   memory->grow(x0, nmax, 3, "bond/parallel:x0");
-  memory->grow(disp, nmax, 4, "bond/parallel:disp");
+  memory->grow(disp, nmax, kDispColumns, "bond/parallel:disp");
   memory->grow(bond_ft, nmax, 6, "bond/parallel:bond_ft");
   array_atom = disp;
 }
@@ -934,11 +938,12 @@ void FixBondParallel::copy_arrays(int i, int j, int)
     state[j][b] = state[i][b];
   }
   for (int k = 0; k < 3; ++k) x0[j][k] = x0[i][k];
-  for (int k = 0; k < 4; ++k) disp[j][k] = disp[i][k];
+  for (int k = 0; k < kDispColumns; ++k) disp[j][k] = disp[i][k];
   for (int k = 0; k < 6; ++k) bond_ft[j][k] = bond_ft[i][k];
 }
 
-// Layout shared by exchange and restart: nbond, (partner, state) per bond, x0.
+// Layout shared by exchange and restart: nbond, (partner, state) per bond, x0, the peaks of
+// the displacement (disp columns 4-7).
 int FixBondParallel::pack_bonds(int i, double *buf) const
 {
   int m = 0;
@@ -949,10 +954,11 @@ int FixBondParallel::pack_bonds(int i, double *buf) const
     m += kStateSize;
   }
   for (int k = 0; k < 3; ++k) buf[m++] = x0[i][k];
+  for (int k = 4; k < kDispColumns; ++k) buf[m++] = disp[i][k];
   return m;
 }
 
-int FixBondParallel::unpack_bonds(int i, const double *buf)
+int FixBondParallel::unpack_bonds(int i, const double *buf, bool with_peaks)
 {
   int m = 0;
   nbond[i] = static_cast<int>(buf[m++]);
@@ -962,7 +968,8 @@ int FixBondParallel::unpack_bonds(int i, const double *buf)
     m += kStateSize;
   }
   for (int k = 0; k < 3; ++k) x0[i][k] = buf[m++];
-  for (int k = 0; k < 4; ++k) disp[i][k] = 0.0;
+  for (int k = 0; k < 4; ++k) disp[i][k] = 0.0;  // the current displacement: end_of_step
+  for (int k = 4; k < kDispColumns; ++k) disp[i][k] = with_peaks ? buf[m++] : 0.0;
   return m;
 }
 
@@ -1006,18 +1013,28 @@ void FixBondParallel::unpack_restart(int i, int nth)
              atom->tag[i], static_cast<int>(extra[i][m + 1]), maxbond);
     flexnet::error_one(lmp, msg);
   }
-  unpack_bonds(i, &extra[i][m + 1]);
+  // Restart files written before the peaks were kept have a record 4 values shorter; their
+  // peaks start again from the displacement at the restart.
+  const int length = static_cast<int>(extra[i][m]);
+  const int bonds = static_cast<int>(extra[i][m + 1]);
+  const bool with_peaks = length == 1 + 1 + bonds * (1 + kStateSize) + 3 + kPeakValues;
+  unpack_bonds(i, &extra[i][m + 1], with_peaks);
+  if (!with_peaks)
+    for (int k = 0; k < 3; ++k) {
+      disp[i][4 + k] = std::fabs(atom->x[i][k] - x0[i][k]);
+      disp[i][7] = std::sqrt(disp[i][7] * disp[i][7] + disp[i][4 + k] * disp[i][4 + k]);
+    }
   for (int k = 0; k < 6; ++k) bond_ft[i][k] = 0.0;  // setup evaluates the bonds
 }
 
 int FixBondParallel::size_restart(int i)
 {
-  return 1 + 1 + nbond[i] * (1 + kStateSize) + 3;
+  return 1 + 1 + nbond[i] * (1 + kStateSize) + 3 + kPeakValues;
 }
 
 int FixBondParallel::maxsize_restart()
 {
-  return 1 + 1 + maxbond * (1 + kStateSize) + 3;
+  return 1 + 1 + maxbond * (1 + kStateSize) + 3 + kPeakValues;
 }
 
 void FixBondParallel::write_restart(FILE *fp)
@@ -1037,6 +1054,6 @@ void FixBondParallel::restart(char *buf)
 
 double FixBondParallel::memory_usage()
 {
-  const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + 13 * sizeof(double);
+  const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + (3 + kDispColumns + 6) * sizeof(double);
   return atom->nmax * per_atom + maxlocal_rows * kLocalColumns * sizeof(double);
 }

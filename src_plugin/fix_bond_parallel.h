@@ -85,7 +85,11 @@ private:
   int **partner;              // partner atom IDs
   flexnet::ParallelBondState **state;  // one state per bond, identical on both atoms
   double **x0;                // position at bonding (m)
-  double **disp;              // displacement from x0 and its length (m): the per-atom output
+  // the per-atom output (m): displacement from x0 (x, y, z, length), then the largest |x|,
+  // |y|, |z| and length it has reached, updated every step
+  static const int kDispColumns = 8;
+  static const int kPeakValues = 4;   // columns 4-7, carried by exchange and restart
+  double **disp;
   double **bond_ft;           // force and torque of the bonds at the last evaluation (N, N m)
 
   // the bonds this rank computes (see build_bond_list)
@@ -128,7 +132,7 @@ private:
   void log_breaks();
   int find_slot(int i, int partner_tag) const;
   int pack_bonds(int i, double *buf) const;
-  int unpack_bonds(int i, const double *buf);
+  int unpack_bonds(int i, const double *buf, bool with_peaks = true);
   void remove_slot(int i, int slot);
   int partner_index(int i, int slot) const;
   void count_bonds(bigint &bonds, double &longest);

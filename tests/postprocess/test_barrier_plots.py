@@ -40,6 +40,15 @@ def test_summary_row():
     assert row["deposit_final_m"] == pytest.approx(0.2)
 
 
+def test_largest_deflection_prefers_the_every_step_peak():
+    frame = synthetic()
+    assert bp.largest_deflection(frame) == pytest.approx(0.014)   # sampled: no peak column
+    # a 0.03 m peak between two output rows, then the net springs back
+    frame["deflection_peak_m"] = np.where(frame["time_s"] >= 1.95, 0.03, frame["deflection_m"])
+    assert bp.largest_deflection(frame) == pytest.approx(0.03)
+    assert bp.summary_row("x", frame)["deflection_max_m"] == pytest.approx(0.03)
+
+
 def test_never_reached():
     frame = synthetic()
     frame["near_net"] = 0

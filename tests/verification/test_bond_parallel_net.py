@@ -12,11 +12,21 @@ restart.
   their bonds are redistributed: LIGGGHTS 3.8 has no `balance` command, and this is the way
   its users re-partition a run) continue exactly as the uninterrupted run. With bond damping
   the restarted run's setup sees full-step instead of half-step velocities (as every
-  velocity-dependent force in LIGGGHTS does), so that case is compared at 1e-7 relative."""
+  velocity-dependent force in LIGGGHTS does), so that case is compared at 1e-7 relative.
+- Displacement peaks (per-atom columns 5-8): the largest displacement reached, kept every step,
+  equals the running maximum of the current one printed every step (exactly, on 1 and 2 ranks
+  with atoms changing rank); it survives a restart, and a restart file written before the
+  peaks were kept (data/restart_before_peaks.net, made by the previous lmp_auto with
+  in.net_gravity, 2000 steps, 1 rank) is read with its peaks starting from the displacement
+  at the restart."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from conftest import run_deck
+
+DATA = Path(__file__).resolve().parent / "data"
 
 HANGING = {"nx": 1, "nz": 0, "uy": 0, "uz": 1, "anchor": "top"}
 # Bond forces and moments are compared to 1e-5 of their largest value: F_n = k_n A (L - L0) with
@@ -100,13 +110,15 @@ def test_restart_on_other_ranks_continues_the_run(tmp_path, zeta, rtol):
     whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
     for path in (whole, first, second):
         path.mkdir()
-    run_deck("in.net_gravity", whole, {"zeta": zeta, "nsteps": 4000})
+    whole_run = run_deck("in.net_gravity", whole, {"zeta": zeta, "nsteps": 4000})
     run_deck("in.net_gravity", first, {"zeta": zeta, "nsteps": 2000, "restart": 1, "pz": 2},
              nprocs=2)
     (second / "restart.net").write_bytes((first / "restart.net").read_bytes())
     run = run_deck("in.net_gravity_restart", second, {"zeta": zeta, "nsteps": 2000, "px": 3},
                    nprocs=3)
     assert "158 bonds restored from the restart file" in run.output
+    peak_whole = max(row["dpeak"] for row in whole_run.blocks[-1])
+    assert run.blocks[-1][-1]["dpeak"] == pytest.approx(peak_whole, rel=1e-9)
     a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
     np.testing.assert_array_equal(a[:, 0], b[:, 0])
     sag = np.abs(a[:, 3]).max()
@@ -115,3 +127,26 @@ def test_restart_on_other_ranks_continues_the_run(tmp_path, zeta, rtol):
     np.testing.assert_array_equal(bw[:, :2], bs[:, :2])
     scale = np.abs(bw[:, 3:]).max(axis=0)
     assert_close(bs[:, 3:], bw[:, 3:], FORCE_TOL * scale)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_displacement_peak_is_the_running_maximum(tmp_path, nprocs):
+    # undamped trampoline: the net overshoots its sag and swings back, so the peak and the
+    # current displacement part; on 2 ranks the box is split at the net's plane
+    run = run_deck("in.net_gravity", tmp_path, {"zeta": 0.0, "nsteps": 2000, "every": 1,
+                                                "pz": nprocs}, nprocs=nprocs)
+    rows = run.blocks[-1][1:]   # from the first step: setup prints no displacement yet
+    running = np.maximum.accumulate([row["dmax"] for row in rows])
+    np.testing.assert_array_equal([row["dpeak"] for row in rows], running)
+    assert running[-1] > 1.5 * rows[-1]["dmax"] > 0
+
+
+def test_restart_file_without_peaks_is_read(tmp_path):
+    (tmp_path / "restart.net").write_bytes((DATA / "restart_before_peaks.net").read_bytes())
+    run = run_deck("in.net_gravity_restart", tmp_path, {"nsteps": 10, "every": 1})
+    assert "158 bonds restored from the restart file" in run.output
+    rows = run.blocks[-1]
+    # the displacement printed by the run that wrote the file, at its step 2000 (m)
+    written = 1.69798472937148e-05
+    assert rows[1]["dpeak"] == pytest.approx(written, rel=1e-3)
+    assert all(row["dpeak"] >= row["dmax"] for row in rows[1:])
