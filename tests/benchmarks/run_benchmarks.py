@@ -17,9 +17,10 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
   cases    the barrier decks: the demo run whole on 1 and 2 ranks (wall time, particle-steps
            per second, speed-up), and, from a restart file of the full-scale case in its flow
            (--restart), a piece of its run on 1 and 2 ranks: particle-steps per second, the
-           speed-up, the wall time to solution with the default settings (its steps times the
-           measured 2-rank step time) and with the paper's (Table 4: dt = 1.71e-7 s, every
-           step a bond step), extrapolated the same way from a piece run at that step.
+           speed-up, the wall time to solution with the default settings (its steps at the
+           deck's dt times the measured 2-rank step time), with the previous default dt
+           (5e-6 s) and with the paper's (Table 4: dt = 1.71e-7 s, every step a bond step),
+           each extrapolated the same way from a piece run at that step.
 """
 import argparse
 import csv
@@ -170,6 +171,9 @@ def bench_rolling(exe, quick, repeat=5):
 ROOT = HERE.parents[1]
 FULL_SCALE_TIME = 1.6 + 8.0     # settling and flow of cases/full_scale/in.barrier (s)
 PAPER_DT = 1.71e-7              # Table 4
+PREVIOUS_DT = 5e-6              # the barrier decks' step until 2026-12-13
+sys.path.insert(0, str(ROOT / "cases" / "parametric"))
+from run_sweep import deck_variables  # noqa: E402
 
 
 def particle_steps(runs):
@@ -221,8 +225,15 @@ def bench_cases(exe, quick, restart=None):
     per_step = {n: runs[-1][0] / runs[-1][2] for n, (runs, _) in full.items()}
     for nprocs, value in sorted(per_step.items()):
         print(f"  full scale, {nprocs} rank(s): {value * 1e3:.3f} ms/step", flush=True)
-    rows.append({"figure": "full scale: wall time to solution, defaults (dt 5e-6 s, 10 sub-steps), 2 ranks",
-                 "value": time_to_solution(per_step[2], 5e-6, FULL_SCALE_TIME), "unit": "h"})
+    dt = float(deck_variables(ROOT / "cases/full_scale/in.barrier")["dt"])
+    rows.append({"figure": f"full scale: wall time to solution, defaults (dt {dt:g} s), 2 ranks",
+                 "value": time_to_solution(per_step[2], dt, FULL_SCALE_TIME), "unit": "h"})
+    if dt != PREVIOUS_DT:
+        before = run_case(exe, "cases/full_scale/in.barrier", dict(resumed, dt=PREVIOUS_DT), 2)[0]
+        rows.append({"figure": f"full scale: wall time to solution, the previous default dt "
+                               f"{PREVIOUS_DT:g} s, 2 ranks",
+                     "value": time_to_solution(before[-1][0] / before[-1][2], PREVIOUS_DT,
+                                               FULL_SCALE_TIME), "unit": "h"})
     # the same state at the paper's step: the door is long gone (t_settle 0)
     paper = run_case(exe, "cases/full_scale/in.barrier",
                      dict(resumed, dt=PAPER_DT, n_sub=1, t_settle=0), 2)[0]

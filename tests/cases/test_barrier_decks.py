@@ -129,7 +129,7 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
 def test_resumed_run_finishes_the_settling_and_the_flow(tmp_path, nprocs):
     # a run stopped after 6000 steps (run_steps), in its settling, resumed from restart.end on
     # nprocs ranks: it settles up to step 10000, opens the door and flows to step 20000
-    piece = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "snap_every": 0,
+    piece = {"dt": 5e-6, "t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "snap_every": 0,
              "thermo_every": 5000}
     first = run_case("cases/demo/in.barrier", tmp_path, dict(piece, run_steps=6000))
     assert "door removed" not in first
