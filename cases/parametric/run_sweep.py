@@ -313,7 +313,8 @@ def stabilisation_time(frame, rate=STABLE_RATE, window=STABLE_WINDOW):
 
 def wall_seconds(log):
     """Wall time (s) of a run's time stepping: the sum of the 'Loop time of T on N procs'
-    lines of its (possibly appended) LIGGGHTS log; setup and output between runs not counted."""
+    lines of its (possibly appended) LIGGGHTS log; setup and output between runs not counted,
+    nor a piece killed before its end (LIGGGHTS writes the line when a run command ends)."""
     if not Path(log).exists():
         return 0.0
     return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", Path(log).read_text(), re.M))
@@ -407,6 +408,11 @@ def main(argv=None):
     parser.add_argument("--summary", default=str(HERE / "output" / "summary.csv"),
                         help="summary CSV (default cases/parametric/output/summary.csv)")
     args = parser.parse_args(argv)
+    for key, value in args.var:
+        if key == "out" and "${test}" not in value:
+            parser.error("--var out needs ${test} in its value, so that each case has its own "
+                         "folder (e.g. --var out 'runs/${test}'); without it every case would "
+                         "read the one run's results")
     cases = []
     for case in args.cases:
         case = "1-2" if case == "2-1" else case

@@ -168,3 +168,9 @@ def test_summary_keeps_cases_run_by_earlier_calls(tmp_path, monkeypatch):
     rs.main(["1-3", "--summary-only", "--summary", str(tmp_path / "summary.csv")])
     table = pd.read_csv(tmp_path / "summary.csv")
     assert list(table["case"]) == ["1-2", "1-3"] and list(table["P_final_percent"]) == [5.6, 7.1]
+
+
+def test_an_out_folder_without_the_case_name_is_refused(capsys):
+    with pytest.raises(SystemExit):
+        rs.main(["1-2", "--var", "out", "/somewhere/1-2"])
+    assert "--var out needs ${test}" in capsys.readouterr().err
