@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The demo at three contact stiffnesses (E_scale 0.003, 0.01 = default, 0.03 of Table 4's
-# moduli), all at the default 5e-6 s step, and their P(t), deposition height and deflection
+# moduli), all at dt = 5e-6 s (half the deck's default, so that the stiffest contacts, 1.55
+# times shorter than the default's, still last 30 steps), and their P(t), deposition height and deflection
 # side by side in cases/demo/output/stiffness/ (summary.csv, passing_ratio.png, deposition.png).
 # Shows how much the softened contacts change the results (cases/demo/README.md).
 set -euo pipefail
@@ -18,7 +19,7 @@ for scale in 0.003 0.01 0.03; do
   if [ ! -f "$out/restart.end" ]; then
     echo "stiffness study: E_scale $scale"
     "${mpi[@]}" lmp_auto -in cases/demo/in.barrier -var out "$out" -var E_scale "$scale" \
-      -var snap_every 0 > "$out/screen.txt"
+      -var dt 5e-6 -var snap_every 0 > "$out/screen.txt"
   fi
   series+=("$out/timeseries.csv")
 done
