@@ -82,7 +82,7 @@ def test_sweep_through_slurm(slurm, tmp_path):
     out, summary = tmp_path / "1-3", tmp_path / "summary.csv"
     cmd = [sys.executable, str(ROOT / "cases/parametric/run_sweep.py"), "1-3", "--slurm",
            "--every", "2", "--exe", os.environ.get("LMP_AUTO", "lmp_auto"),
-           "--summary", str(summary), "--var", "out", str(out)]
+           "--summary", str(summary), "--var", "out", str(tmp_path) + "/${test}"]
     for key, value in TINY:
         cmd += ["--var", key, value]
     proc = subprocess.run(cmd, cwd=ROOT, env=slurm, capture_output=True, text=True, timeout=300)
@@ -93,8 +93,8 @@ def test_sweep_through_slurm(slurm, tmp_path):
     row = pd.read_csv(summary).iloc[0]
     assert bool(row["finished"]) and 0.1 < row["t_contact_s"] < 0.7
     # the same run on this machine (1 rank) gives the same numbers
-    local_out = tmp_path / "local"
-    local = [c if c != str(out) else str(local_out) for c in cmd if c != "--slurm"]
+    local = [c if c != str(tmp_path) + "/${test}" else str(tmp_path) + "/local_${test}"
+             for c in cmd if c != "--slurm"]
     local[local.index("--summary") + 1] = str(tmp_path / "local.csv")
     subprocess.run(local, cwd=ROOT, capture_output=True, text=True, timeout=900, check=True)
     here = pd.read_csv(tmp_path / "local.csv").iloc[0]
