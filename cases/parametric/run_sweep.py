@@ -18,7 +18,8 @@ d90_mm (of the grains the run generated), D_rm = d_m/d90 (Eq. 5) with that d90 a
 D_rm_paper with the paper's d90 of 43 mm, t_contact_s, P_final_percent, t_stable_s (time from
 first contact until P grows by less than STABLE_RATE percentage points per second over every
 later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end of the run),
-deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the runs' time-stepping wall time).
+deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the run's wall time over all
+the calls that ran it, see wall_seconds).
 
   /usr/bin/python3 cases/parametric/run_sweep.py                    # all, 1 rank each
   /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
@@ -50,6 +51,7 @@ TESTS = {"1-2": "1-2 2-1"}          # Table 5 numbers of a case, where not its n
 PAPER_D90 = 0.043                   # m: d90 of Table 3's simulation grading, the paper's D_rm
 STABLE_RATE = 0.1                   # percentage points per second
 STABLE_WINDOW = 0.5                 # s
+WALL_FILE = "wall.csv"              # the runner's record of each call's wall time, per run
 VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)")
 INCLUDE = re.compile(r"^\s*include\s+(\S+)")
 
@@ -189,7 +191,7 @@ def run_local(case, nprocs, exe, redo, overrides, every):
         print(f"{case}: done before", flush=True)
         return
     if redo:
-        for name in ("timeseries.csv", "restart.end", "restart.a", "restart.b"):
+        for name in ("timeseries.csv", "restart.end", "restart.a", "restart.b", WALL_FILE):
             (out / name).unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
     cmd = case_command(case, nprocs, exe, state, out, overrides)
@@ -203,11 +205,13 @@ def run_local(case, nprocs, exe, redo, overrides, every):
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
         while proc.poll() is None:
             time.sleep(every)
+            record_wall(out, start, time.time() - start)
             t_now, p_now = latest(out)
             if not np.isnan(t_now):
                 samples.append((time.time() - start, t_now))
                 print(progress_line(case, t_now, t_stop, p_now, samples[-1][0],
                                     recent_rate(samples)), flush=True)
+    record_wall(out, start, time.time() - start)
     if proc.returncode != 0:
         raise RuntimeError(f"{case}: {shlex.join(cmd)} failed (exit {proc.returncode}); "
                            f"see {out / 'screen.txt'}")
@@ -311,13 +315,28 @@ def stabilisation_time(frame, rate=STABLE_RATE, window=STABLE_WINDOW):
     return float(t[index] - t0)
 
 
-def wall_seconds(log):
-    """Wall time (s) of a run's time stepping: the sum of the 'Loop time of T on N procs'
-    lines of its (possibly appended) LIGGGHTS log; setup and output between runs not counted,
-    nor a piece killed before its end (LIGGGHTS writes the line when a run command ends)."""
-    if not Path(log).exists():
+def record_wall(out, call, elapsed):
+    """Appends this call's wall time so far to the run's wall.csv (one row per progress line;
+    a call is named by its start time), so that a piece killed mid-run still counts."""
+    with open(Path(out) / WALL_FILE, "a") as f:
+        f.write(f"{call:.0f},{elapsed:.1f}\n")
+
+
+def wall_seconds(out):
+    """Wall time (s) of a run: the sum over the runner's calls of each one's last wall.csv
+    entry; for a run without wall.csv (run by hand or by Slurm) the sum of the 'Loop time of
+    T on N procs' lines of its (possibly appended) LIGGGHTS log, which leaves out setup and
+    any piece killed before its end (LIGGGHTS writes the line when a run command ends)."""
+    wall, log = Path(out) / WALL_FILE, Path(out) / "log.liggghts"
+    if wall.exists():
+        calls = {}
+        for line in wall.read_text().split():
+            call, elapsed = line.split(",")
+            calls[call] = max(calls.get(call, 0.0), float(elapsed))
+        return sum(calls.values())
+    if not log.exists():
         return 0.0
-    return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", Path(log).read_text(), re.M))
+    return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", log.read_text(), re.M))
 
 
 def d90_of_run(out, values):
@@ -368,7 +387,7 @@ def case_row(case, overrides, d90=None):
         return None
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
     row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
-                      wall_seconds(out / "log.liggghts"))
+                      wall_seconds(out))
     if (out / "crossings.dump").exists():
         total = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
         row.update(route_percentages(out / "crossings.dump", values, total))

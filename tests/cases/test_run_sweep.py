@@ -146,8 +146,18 @@ def test_wall_time_of_an_appended_log(tmp_path):
     log = tmp_path / "log.liggghts"
     log.write_text("Loop time of 605.5 on 2 procs for 1000 steps with 10 atoms\n...\n"
                    "Loop time of 3600 on 2 procs for 9000 steps with 10 atoms\n")
-    assert rs.wall_seconds(log) == pytest.approx(605.5 + 3600)
+    assert rs.wall_seconds(tmp_path) == pytest.approx(605.5 + 3600)
     assert rs.wall_seconds(tmp_path / "none") == 0.0
+
+
+def test_wall_time_counts_a_killed_call(tmp_path):
+    # two calls of the runner: the first killed after 300 s (no Loop time line), the second
+    # ran 120 s to its end; the log's Loop time lines are then ignored
+    (tmp_path / "log.liggghts").write_text("Loop time of 100 on 1 procs for 10 steps with 1 atoms\n")
+    for call, elapsed in [(1000, 100.0), (1000, 200.0), (1000, 300.0), (5000, 60.0),
+                          (5000, 120.0)]:
+        rs.record_wall(tmp_path, call, elapsed)
+    assert rs.wall_seconds(tmp_path) == pytest.approx(420.0)
 
 
 def test_summary_row_uses_the_generated_d90():
