@@ -92,9 +92,13 @@ def plot_deposition(runs, path):
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
     for label, frame in runs:
         top.plot(frame["t_impact_s"], frame["deposit_m"], label=label)
-        bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_m"], label=label)
+        line, = bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_m"], label=label)
+        if "deflection_peak_m" in frame.columns:
+            # the every-step peak: impacts between two samples show only here
+            bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_peak_m"], ls="--",
+                        color=line.get_color(), lw=0.8)
     top.set_ylabel("deposition height at the net (m)")
-    bottom.set_ylabel("net deflection along the slope (mm)")
+    bottom.set_ylabel("net deflection along the slope (mm)\n(dashed: largest so far)")
     bottom.set_xlabel("time since first contact (s)")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
