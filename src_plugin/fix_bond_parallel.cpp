@@ -944,6 +944,13 @@ void FixBondParallel::copy_arrays(int i, int j, int)
 
 // Layout shared by exchange and restart: nbond, (partner, state) per bond, x0, the peaks of
 // the displacement (disp columns 4-7).
+// Length of an atom's restart record (its own length field, pack_bonds' layout) for a number
+// of bonds (records written before the peaks were kept are kPeakValues shorter).
+int FixBondParallel::restart_record_length(int bonds)
+{
+  return 1 + 1 + bonds * (1 + kStateSize) + 3 + kPeakValues;
+}
+
 int FixBondParallel::pack_bonds(int i, double *buf) const
 {
   int m = 0;
@@ -1017,7 +1024,7 @@ void FixBondParallel::unpack_restart(int i, int nth)
   // peaks start again from the displacement at the restart.
   const int length = static_cast<int>(extra[i][m]);
   const int bonds = static_cast<int>(extra[i][m + 1]);
-  const bool with_peaks = length == 1 + 1 + bonds * (1 + kStateSize) + 3 + kPeakValues;
+  const bool with_peaks = length == restart_record_length(bonds);
   unpack_bonds(i, &extra[i][m + 1], with_peaks);
   if (!with_peaks)
     for (int k = 0; k < 3; ++k) {
@@ -1029,12 +1036,12 @@ void FixBondParallel::unpack_restart(int i, int nth)
 
 int FixBondParallel::size_restart(int i)
 {
-  return 1 + 1 + nbond[i] * (1 + kStateSize) + 3 + kPeakValues;
+  return restart_record_length(nbond[i]);
 }
 
 int FixBondParallel::maxsize_restart()
 {
-  return 1 + 1 + maxbond * (1 + kStateSize) + 3 + kPeakValues;
+  return restart_record_length(maxbond);
 }
 
 void FixBondParallel::write_restart(FILE *fp)

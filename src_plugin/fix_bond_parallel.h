@@ -131,6 +131,7 @@ private:
   void compute_stats();
   void log_breaks();
   int find_slot(int i, int partner_tag) const;
+  static int restart_record_length(int bonds);
   int pack_bonds(int i, double *buf) const;
   int unpack_bonds(int i, const double *buf, bool with_peaks = true);
   void remove_slot(int i, int slot);
