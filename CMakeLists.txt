@@ -51,9 +51,11 @@ file(GLOB FLEXNET_STYLE_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src_plugi
 add_executable(lmp_auto ${FLEXNET_STYLE_SOURCES})
 target_include_directories(lmp_auto SYSTEM PRIVATE "${FLEXNET_GEN_DIR}" "${LIGGGHTS_INCLUDE_DIR}")
 target_compile_definitions(lmp_auto PRIVATE ${FLEXNET_LIGGGHTS_DEFS})
-# Our copies of the library's inline code must not interpose on the library's own.
+# Our copies of the library's inline code must not interpose on the library's own. Without
+# errno, square roots vectorise; without contraction into fused multiply-adds, the sub-stepped
+# net with one sub-step repeats fix nve/sphere bit for bit, whatever -march a user adds.
 target_compile_options(lmp_auto PRIVATE -fvisibility=hidden -fvisibility-inlines-hidden -Wall
-                       "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=" -fno-math-errno)
+                       "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=" -fno-math-errno -ffp-contract=off)
 target_link_libraries(lmp_auto PRIVATE flexnet_physics "${LIGGGHTS_LIBRARY}" MPI::MPI_CXX)
 install(TARGETS lmp_auto RUNTIME DESTINATION bin)
 

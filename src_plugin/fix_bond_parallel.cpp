@@ -29,7 +29,6 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using flexnet::ParallelBondParams;
-using flexnet::ParallelBondResult;
 using flexnet::ParallelBondState;
 
 namespace {
@@ -41,6 +40,10 @@ const int kForwardSize = 9;   // x, v, omega of a ghost atom of the group
 // substep auto: the inner step stays below this fraction of the bonds' critical step
 const double kAutoFraction = 0.8;
 const double kInertia = 0.4;  // solid spheres, as fix nve/sphere
+// Bonds per block of the batch: a block's columns (about 24 kB) stay in the L1 cache from the
+// gathering of its inputs to the scattering of its forces; a multiple of the widest vector.
+const int kBlock = 64;
+const int kBlockValues = flexnet::bond_column::COUNT * kBlock;
 
 void pack_state(const ParallelBondState &s, double *buf)
 {
@@ -79,7 +82,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
       zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
       substep_request(0), substep_bit(0), nsub(1),
       nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), bond_ft(NULL),
-      maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
+      states_stale(false), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -473,14 +476,18 @@ void FixBondParallel::initial_integrate(int)
   const double dtfrotate = dtf / kInertia;
   const int nmove = static_cast<int>(moving_here.size());
 
-  // the other forces: this step's total less the bonds' share
-  held_ft.resize(6 * static_cast<size_t>(nmove));
+  // the other forces: this step's total less the bonds' share; and each atom's two kicks of
+  // the sub-steps after the first (dt/m and dt/I of a whole sub-step)
+  held_ft.resize(8 * static_cast<size_t>(nmove));
   for (int m = 0; m < nmove; ++m) {
     const int i = moving_here[m];
+    double *held = &held_ft[8 * m];
     for (int k = 0; k < 3; ++k) {
-      held_ft[6 * m + k] = f[i][k] - bond_ft[i][k];
-      held_ft[6 * m + 3 + k] = torque[i][k] - bond_ft[i][3 + k];
+      held[k] = f[i][k] - bond_ft[i][k];
+      held[3 + k] = torque[i][k] - bond_ft[i][3 + k];
     }
+    held[6] = 2.0 * dtf / rmass[i];
+    held[7] = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
   }
 
   const double t_end = step_end_time();
@@ -488,6 +495,7 @@ void FixBondParallel::initial_integrate(int)
   for (int sub = 0; sub < nsub; ++sub) {
     for (int m = 0; m < nmove; ++m) {
       const int i = moving_here[m];
+      const double *held = &held_ft[8 * m];
       if (sub == 0) {
         // half kick with the last total force, drift (fix nve/sphere's operations)
         const double dtfm = dtf / rmass[i];
@@ -497,11 +505,9 @@ void FixBondParallel::initial_integrate(int)
         for (int k = 0; k < 3; ++k) omega[i][k] += dtirotate * torque[i][k];
       } else {
         // the closing half kick of the last sub-step and the opening one of this, then drift
-        const double dtfm = 2.0 * dtf / rmass[i];
-        const double dtirotate = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
         for (int k = 0; k < 3; ++k) {
-          v[i][k] += dtfm * (held_ft[6 * m + k] + bond_ft[i][k]);
-          omega[i][k] += dtirotate * (held_ft[6 * m + 3 + k] + bond_ft[i][3 + k]);
+          v[i][k] += held[6] * (held[k] + bond_ft[i][k]);
+          omega[i][k] += held[7] * (held[3 + k] + bond_ft[i][3 + k]);
           x[i][k] += h * v[i][k];
         }
       }
@@ -648,9 +654,40 @@ void FixBondParallel::build_bond_list()
       ref.slot = b;
       ref.partner = j;
       ref.partner_slot = j < nlocal ? find_slot(j, tag[i]) : -1;
-      ref.p = params_for(state[i][b], ref.lo, ref.hi);
       bonds_here.push_back(ref);
     }
+  // the batch, in blocks of kBlock bonds, each block a batch in columns of its own
+  const int n = static_cast<int>(bonds_here.size());
+  batch.assign(static_cast<size_t>((n + kBlock - 1) / kBlock) * kBlockValues, 0.0);
+  const double *radius = atom->radius;
+  for (int e = 0; e < n; ++e) {
+    const BondRef &ref = bonds_here[e];
+    const ParallelBondState &st = state[ref.owner][ref.slot];
+    double *block = &batch[static_cast<size_t>(e / kBlock) * kBlockValues];
+    flexnet::bond_batch_set_constants(block, kBlock, e % kBlock, params_for(st, ref.lo, ref.hi),
+                                      radius[ref.lo], radius[ref.hi], st.length0);
+    flexnet::bond_batch_set_state(block, kBlock, e % kBlock, st);
+  }
+  states_stale = false;
+
+  // Where each local member's bonds leave their results in the batch, in bond order (the
+  // order in which its forces are summed): 2 * (block start + lane) + (0: it is the bond's
+  // lower-ID atom, 1: the higher). Summing per atom writes each atom's total once.
+  std::vector<int> member_of(nlocal, -1);
+  for (size_t m = 0; m < members_here.size(); ++m) member_of[members_here[m]] = static_cast<int>(m);
+  member_ends_start.assign(members_here.size() + 1, 0);
+  for (int e = 0; e < n; ++e) {
+    if (bonds_here[e].lo < nlocal) ++member_ends_start[member_of[bonds_here[e].lo] + 1];
+    if (bonds_here[e].hi < nlocal) ++member_ends_start[member_of[bonds_here[e].hi] + 1];
+  }
+  for (size_t m = 0; m < members_here.size(); ++m) member_ends_start[m + 1] += member_ends_start[m];
+  member_ends.resize(member_ends_start.back());
+  std::vector<int> fill(member_ends_start.begin(), member_ends_start.end() - 1);
+  for (int e = 0; e < n; ++e) {
+    const int at = (e / kBlock) * kBlockValues + e % kBlock;
+    if (bonds_here[e].lo < nlocal) member_ends[fill[member_of[bonds_here[e].lo]]++] = 2 * at;
+    if (bonds_here[e].hi < nlocal) member_ends[fill[member_of[bonds_here[e].hi]]++] = 2 * at + 1;
+  }
 }
 
 void FixBondParallel::pre_neighbor()
@@ -658,20 +695,31 @@ void FixBondParallel::pre_neighbor()
   build_bond_list();
 }
 
-/* A bond between two local atoms is advanced in its lower-ID atom's copy only; the other copy
-   is brought up to date before atoms migrate (the two may then be on different ranks).
-   Restart files take the lower-ID atom's copy directly (pack_restart). */
-void FixBondParallel::sync_partner_copies()
+/* The bonds advance in the batch; their states go back to the per-atom arrays (both atoms'
+   copies of a bond between two local atoms) before anything reads those: before atoms migrate
+   or are sorted (pre_exchange, copy_arrays), written to a restart file, reported, or at the
+   end of a run. The batch's atom indices are valid until the next re-neighboring, and every
+   path there passes through pre_exchange. */
+void FixBondParallel::flush_states()
 {
+  if (!states_stale) return;
   for (size_t e = 0; e < bonds_here.size(); ++e) {
     const BondRef &ref = bonds_here[e];
-    if (ref.partner_slot >= 0) state[ref.partner][ref.partner_slot] = state[ref.owner][ref.slot];
+    ParallelBondState &st = state[ref.owner][ref.slot];
+    flexnet::bond_batch_get_state(&batch[(e / kBlock) * kBlockValues], kBlock, e % kBlock, st);
+    if (ref.partner_slot >= 0) state[ref.partner][ref.partner_slot] = st;
   }
+  states_stale = false;
 }
 
 void FixBondParallel::pre_exchange()
 {
-  sync_partner_copies();
+  flush_states();
+}
+
+void FixBondParallel::post_run()
+{
+  flush_states();
 }
 
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
@@ -681,15 +729,12 @@ void FixBondParallel::pre_exchange()
    time. */
 void FixBondParallel::compute_bonds(double dt, bool want_rows, double time)
 {
+  using namespace flexnet::bond_column;
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius;
   const bool breakable = this->breakable();
   std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
-
-  for (size_t m = 0; m < members_here.size(); ++m)
-    for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = 0.0;
 
   if (want_rows) {
     size_local_rows = 0;
@@ -700,93 +745,100 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time)
     }
   }
 
-  // First the square roots and divisions of every bond (bond_geometry), in loops over plain
-  // arrays that the compiler vectorises, so that they do not stall the bond-by-bond pass.
-  const int nrefs = static_cast<int>(bonds_here.size());
-  geometry.resize(nrefs);
-  scratch.resize(3 * static_cast<size_t>(nrefs));
-  double *length = nrefs ? &scratch[0] : NULL, *inv_length = nrefs ? &scratch[nrefs] : NULL;
-  double *turn = nrefs ? &scratch[2 * nrefs] : NULL;
-  for (int e = 0; e < nrefs; ++e) {
-    flexnet::ParallelBondGeometry &g = geometry[e];
-    for (int k = 0; k < 3; ++k) g.n[k] = x[bonds_here[e].hi][k] - x[bonds_here[e].lo][k];
-    length[e] = flexnet::dot3(g.n, g.n);
-  }
-  // the same operations as flexnet::bond_geometry, so that both give identical bits
-  for (int e = 0; e < nrefs; ++e) {
-    length[e] = std::sqrt(length[e]);
-    inv_length[e] = 1.0 / length[e];
-  }
-  for (int e = 0; e < nrefs; ++e) {
-    flexnet::ParallelBondGeometry &g = geometry[e];
-    g.length = length[e];
-    for (int k = 0; k < 3; ++k) g.n[k] *= inv_length[e];
-    turn[e] = flexnet::dot3(state[bonds_here[e].owner][bonds_here[e].slot].n, g.n);
-  }
-  for (int e = 0; e < nrefs; ++e) turn[e] = 1.0 / (1.0 + turn[e]);
-  for (int e = 0; e < nrefs; ++e) geometry[e].turn = turn[e];
-
-  for (int e = 0; e < nrefs; ++e) {
-    const BondRef &ref = bonds_here[e];
-    const int lo = ref.lo, hi = ref.hi;
-    ParallelBondState &s = state[ref.owner][ref.slot];
-    const flexnet::ParallelBondGeometry &g = geometry[e];
-    double dv[3];
-    for (int k = 0; k < 3; ++k) dv[k] = v[hi][k] - v[lo][k];
-    const ParallelBondResult r = flexnet::parallel_bond_advance(
-        ref.p, s, g, dv, omega[lo], omega[hi], radius[lo], radius[hi], dt, breakable || want_rows);
-
-    // A bond that breaks in this step exerts no force in it: it is gone.
-    if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(ref.p, r)) {
-      if (lo < nlocal) {
-        const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
-                                          time,
-                                          static_cast<double>(tag[lo]),
-                                          static_cast<double>(tag[hi]),
-                                          0.5 * (x[lo][0] + x[hi][0]),
-                                          0.5 * (x[lo][1] + x[hi][1]),
-                                          0.5 * (x[lo][2] + x[hi][2]),
-                                          r.sigma_max,
-                                          r.tau_max};
-        pending_breaks.insert(pending_breaks.end(), rec, rec + kBreakRecord);
-      }
-      broken.push_back(ref.owner);
-      broken.push_back(tag[ref.partner]);
-      if (ref.partner_slot >= 0) {
-        broken.push_back(ref.partner);
-        broken.push_back(tag[ref.owner]);
-      }
-      continue;
-    }
-
-    if (lo < nlocal)
+  // Block by block: gather the inputs, advance the bonds (parallel_bond_batch); then each atom
+  // sums its bonds' forces. The per-atom arrays are contiguous (LIGGGHTS's memory->create),
+  // so they are indexed from their first row.
+  const int n = static_cast<int>(bonds_here.size()), s = kBlock;
+  const double *xs = n ? x[0] : NULL, *vs = n ? v[0] : NULL, *ws = n ? omega[0] : NULL;
+  for (int first = 0; first < n; first += kBlock) {
+    const int count = std::min(kBlock, n - first);
+    double *const d = &batch[static_cast<size_t>(first / kBlock) * kBlockValues];
+    const BondRef *refs = &bonds_here[first];
+    for (int e = 0; e < count; ++e) {
+      const int lo = 3 * refs[e].lo, hi = 3 * refs[e].hi;
       for (int k = 0; k < 3; ++k) {
-        bond_ft[lo][k] += r.fi[k];
-        bond_ft[lo][3 + k] += r.ti[k];
+        d[(DX + k) * s + e] = xs[hi + k] - xs[lo + k];
+        d[(DV + k) * s + e] = vs[hi + k] - vs[lo + k];
+        d[(WI + k) * s + e] = ws[lo + k];
+        d[(WJ + k) * s + e] = ws[hi + k];
       }
-    if (hi < nlocal)
-      for (int k = 0; k < 3; ++k) {
-        bond_ft[hi][k] -= r.fi[k];
-        bond_ft[hi][3 + k] += r.tj[k];
+    }
+    flexnet::parallel_bond_batch(count, s, d, dt, breakable || want_rows);
+    states_stale = true;
+    if (!breakable && !want_rows) continue;
+
+    for (int e = 0; e < count; ++e) {
+      const BondRef &ref = refs[e];
+      const int lo = ref.lo, hi = ref.hi;
+      // A bond that breaks in this step exerts no force in it: it is gone.
+      if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(sigma_c, tau_c, d[SIGMA * s + e], d[TAU * s + e])) {
+        if (lo < nlocal) {
+          const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
+                                            time,
+                                            static_cast<double>(tag[lo]),
+                                            static_cast<double>(tag[hi]),
+                                            0.5 * (x[lo][0] + x[hi][0]),
+                                            0.5 * (x[lo][1] + x[hi][1]),
+                                            0.5 * (x[lo][2] + x[hi][2]),
+                                            d[SIGMA * s + e],
+                                            d[TAU * s + e]};
+          pending_breaks.insert(pending_breaks.end(), rec, rec + kBreakRecord);
+        }
+        broken.push_back(ref.owner);
+        broken.push_back(tag[ref.partner]);
+        if (ref.partner_slot >= 0) {
+          broken.push_back(ref.partner);
+          broken.push_back(tag[ref.owner]);
+        }
+        for (int k = 0; k < 3; ++k) d[(FI + k) * s + e] = d[(TI + k) * s + e] = d[(TJ + k) * s + e] = 0.0;
+        continue;
       }
 
-    if (want_rows && lo < nlocal) {
-      double *row = local_rows[size_local_rows++];
-      const double len = g.length;
-      row[0] = tag[lo];
-      row[1] = tag[hi];
-      row[2] = len;
-      row[3] = r.fn;
-      row[4] = std::sqrt(flexnet::dot3(s.fs, s.fs));
-      row[5] = s.mt;
-      row[6] = std::sqrt(flexnet::dot3(s.mb, s.mb));
-      row[7] = r.sigma_max;
-      row[8] = r.tau_max;
-      row[9] = len - s.length0;
+      if (want_rows && lo < nlocal) {
+        double *row = local_rows[size_local_rows++];
+        const double len = d[LENGTH * s + e];
+        double fs2 = 0.0, mb2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+          fs2 += d[(FS + k) * s + e] * d[(FS + k) * s + e];
+          mb2 += d[(MB + k) * s + e] * d[(MB + k) * s + e];
+        }
+        row[0] = tag[lo];
+        row[1] = tag[hi];
+        row[2] = len;
+        row[3] = d[FN * s + e];
+        row[4] = std::sqrt(fs2);
+        row[5] = d[MT * s + e];
+        row[6] = std::sqrt(mb2);
+        row[7] = d[SIGMA * s + e];
+        row[8] = d[TAU * s + e];
+        row[9] = len - d[LENGTH0 * s + e];
+      }
     }
+  }
+
+  const double *results = n ? &batch[0] : NULL;
+  for (size_t m = 0; m < members_here.size(); ++m) {
+    double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int end = member_ends_start[m]; end < member_ends_start[m + 1]; ++end) {
+      const double *r = results + member_ends[end] / 2;
+      if (member_ends[end] % 2 == 0) {
+        for (int k = 0; k < 3; ++k) {
+          sum[k] += r[(FI + k) * s];
+          sum[3 + k] += r[(TI + k) * s];
+        }
+      } else {
+        for (int k = 0; k < 3; ++k) {
+          sum[k] -= r[(FI + k) * s];
+          sum[3 + k] += r[(TJ + k) * s];
+        }
+      }
+    }
+    double *ft = bond_ft[members_here[m]];
+    for (int k = 0; k < 6; ++k) ft[k] = sum[k];
   }
 
   if (!broken.empty()) {
+    flush_states();
     for (size_t k = 0; k < broken.size(); k += 2) remove_slot(broken[k], find_slot(broken[k], broken[k + 1]));
     build_bond_list();
   }
@@ -835,6 +887,7 @@ void FixBondParallel::log_breaks()
 
 void FixBondParallel::compute_critical_dt()
 {
+  flush_states();
   double mine = HUGE_VAL;
   const double *rmass = atom->rmass, *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -867,8 +920,8 @@ void FixBondParallel::compute_critical_dt()
 void FixBondParallel::end_of_step()
 {
   double **x = atom->x;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
+  for (size_t m = 0; m < members_here.size(); ++m) {
+    const int i = members_here[m];
     double *d = disp[i];
     for (int k = 0; k < 3; ++k) d[k] = x[i][k] - x0[i][k];
     d[3] = std::sqrt(flexnet::dot3(d, d));
@@ -882,6 +935,7 @@ void FixBondParallel::end_of_step()
 
 void FixBondParallel::compute_stats()
 {
+  flush_states();
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -932,6 +986,7 @@ void FixBondParallel::grow_arrays(int nmax)
 
 void FixBondParallel::copy_arrays(int i, int j, int)
 {
+  flush_states();  // at the first copy of a sort or deletion the batch's indices still hold
   nbond[j] = nbond[i];
   for (int b = 0; b < nbond[i]; ++b) {
     partner[j][b] = partner[i][b];
@@ -983,6 +1038,7 @@ int FixBondParallel::unpack_bonds(int i, const double *buf, bool with_peaks)
 // An atom can migrate between the sub-steps and the post_force that adds their bond forces.
 int FixBondParallel::pack_exchange(int i, double *buf)
 {
+  flush_states();
   int m = pack_bonds(i, buf);
   for (int k = 0; k < 6; ++k) buf[m++] = bond_ft[i][k];
   return m;
@@ -997,14 +1053,9 @@ int FixBondParallel::unpack_exchange(int i, double *buf)
 
 int FixBondParallel::pack_restart(int i, double *buf)
 {
+  flush_states();
   // buf[0] is the record's length, as LIGGGHTS's restart format asks
   const int m = pack_bonds(i, &buf[1]);
-  // a bond to a local atom of lower ID is advanced in that atom's copy (sync_partner_copies)
-  for (int b = 0; b < nbond[i]; ++b) {
-    const int j = partner[i][b] < atom->tag[i] ? atom->map(partner[i][b]) : -1;
-    const int slot = j >= 0 && j < atom->nlocal ? find_slot(j, atom->tag[i]) : -1;
-    if (slot >= 0) pack_state(state[j][slot], &buf[1 + 1 + b * (1 + kStateSize) + 1]);
-  }
   buf[0] = m + 1;
   return m + 1;
 }
@@ -1062,5 +1113,5 @@ void FixBondParallel::restart(char *buf)
 double FixBondParallel::memory_usage()
 {
   const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + (3 + kDispColumns + 6) * sizeof(double);
-  return atom->nmax * per_atom + maxlocal_rows * kLocalColumns * sizeof(double);
+  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity()) * sizeof(double);
 }

@@ -43,6 +43,7 @@ public:
   void pre_neighbor();
   void post_force(int);
   void end_of_step();
+  void post_run();
   double extend_cut_ghost();
   double compute_vector(int);
   int pack_comm(int, int *, double *, int, int *);
@@ -95,17 +96,21 @@ private:
   // the bonds this rank computes (see build_bond_list)
   struct BondRef {
     int lo, hi;                // local or ghost indices of the lower- and higher-ID atom
-    int owner, slot;           // the local atom and slot whose state is advanced
+    int owner, slot;           // the local atom and slot whose state is stored
     int partner;               // the other atom's index
     int partner_slot;          // its slot for this bond if it is local, else -1
-    flexnet::ParallelBondParams p;
   };
   std::vector<BondRef> bonds_here;
-  std::vector<flexnet::ParallelBondGeometry> geometry;  // per bond of bonds_here, each step
-  std::vector<double> scratch;
+  // the same bonds as batches in columns (parallel_bond.h), in blocks of a few dozen bonds:
+  // constants, state, each step's inputs and results; between two list builds it holds the
+  // bonds' current state, which flush_states() copies to the per-atom arrays when they are read
+  std::vector<double> batch;
+  bool states_stale;          // the per-atom copies of the states lag behind the batch
   std::vector<int> members_here;   // local atoms of the group
+  std::vector<int> member_ends_start, member_ends;  // their bonds' results (build_bond_list)
   std::vector<int> moving_here;    // local atoms this fix integrates (substep)
-  std::vector<double> held_ft;     // their other forces and torques, held over the sub-steps
+  std::vector<double> held_ft;     // per atom: its other forces and torques, held over the
+                                   // sub-steps, and its two kick factors (8 values)
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
 
   // per-bond output of the last dumped step (local array)
@@ -121,7 +126,7 @@ private:
 
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
   void build_bond_list();
-  void sync_partner_copies();
+  void flush_states();
   void compute_bonds(double dt, bool want_rows, double time);
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   void add_bond_forces();

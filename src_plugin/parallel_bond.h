@@ -87,121 +87,55 @@ inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBo
   tau_max = std::sqrt(dot3(s.fs, s.fs)) / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
 }
 
-/* The bond's geometry in a step: its length, axis n (from i to j) and the factor
-   turn = 1 / (1 + a.n) of the rotation that takes the previous axis a to n. */
-struct ParallelBondGeometry {
-  double length, n[3], turn;
+/* A batch of bonds in columns (a structure of arrays), so that one loop advances many bonds
+   with the processor's vector instructions: value c of bond e is data[c * stride + e], for
+   stride >= the number of bonds. Vectors take three consecutive columns (x, y, z). */
+namespace bond_column {
+enum {
+  // the step's inputs: dx = x_j - x_i (m), dv = v_j - v_i (m/s), the two angular velocities (rad/s)
+  DX = 0, DV = 3, WI = 6, WJ = 9,
+  // the bond's constants (bond_batch_set_constants): L0 (m), k_n A, k_s A (N/m), k_n I, k_s J
+  // (N m), the share of the centre line on i's side r_i / (r_i + r_j), the damping (N s/m,
+  // N s/m, N m s) and the section R (m), A (m^2), I, J (m^4)
+  LENGTH0 = 12, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
+  // the state (ParallelBondState, bond_batch_set_state / bond_batch_get_state)
+  FS = 25, MT = 28, MB = 29, AXIS = 32,
+  // the results: force on i (j feels -FI), torques on i and j, length (m), elastic normal force
+  // (N, tension positive) and, when asked for, the stresses of P&C 2004, Eq. 15 (Pa)
+  FI = 35, TI = 38, TJ = 41, LENGTH = 44, FN, SIGMA, TAU,
+  COUNT
 };
-
-/* The one square root and the two divisions of a bond step, kept apart so that a caller with
-   many bonds can compute them for all bonds in one vectorisable loop. dx = x_j - x_i (m),
-   a the bond's previous axis (zero before its first step, which makes the turn a projection
-   onto the plane normal to n). */
-inline ParallelBondGeometry bond_geometry(const double dx[3], const double a[3])
-{
-  ParallelBondGeometry g;
-  g.length = std::sqrt(dot3(dx, dx));  // correctly rounded: F_n = k_n A (L - L0) amplifies ulps
-  const double inv_length = 1.0 / g.length;
-  for (int k = 0; k < 3; ++k) g.n[k] = dx[k] * inv_length;
-  g.turn = 1.0 / (1.0 + dot3(a, g.n));
-  return g;
 }
 
-/* The bond's rotating frame: turns vectors that were normal to the old axis a so that they are
-   normal to the new axis b, by the smallest rotation taking a to b (lengths kept exactly):
-   for v normal to a, R v = v - (v.b) (a + b) / (1 + a.b), with turn = 1 / (1 + a.b). */
-inline void rotate_with_bond(double v1[3], double v2[3], const double a[3], const double b[3],
-                             double turn)
-{
-  const double c1 = dot3(v1, b) * turn, c2 = dot3(v2, b) * turn;
-  for (int k = 0; k < 3; ++k) {
-    const double ab = a[k] + b[k];
-    v1[k] -= c1 * ab;
-    v2[k] -= c2 * ab;
-  }
-}
+void bond_batch_set_constants(double *data, int stride, int e, const ParallelBondParams &p,
+                              double ri, double rj, double length0);
+void bond_batch_set_state(double *data, int stride, int e, const ParallelBondState &s);
+void bond_batch_get_state(const double *data, int stride, int e, ParallelBondState &s);
 
-/* Advances one bond by one step of length dt and returns its action on i and j, given its
-   geometry g (bond_geometry). dv = v_j - v_i (m/s), wi, wj the angular velocities (rad/s),
-   ri, rj the particle radii (m). dt = 0 evaluates the forces without advancing the state
-   (a run's setup, where no step has been taken). The stresses (sigma_max, tau_max) cost two
-   square roots and four divisions, so they are computed only when asked for (with_stresses);
-   otherwise they are returned as 0. */
-inline ParallelBondResult parallel_bond_advance(const ParallelBondParams &p, ParallelBondState &s,
-                                                const ParallelBondGeometry &g, const double dv[3],
-                                                const double wi[3], const double wj[3], double ri,
-                                                double rj, double dt, bool with_stresses)
-{
-  ParallelBondResult out;
-  const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  const double length = g.length;
-  const double *n = g.n;
-  // The bond's centre splits the centre line in proportion to the radii.
-  const double arm_i = ri == rj ? 0.5 * length : length * ri / (ri + rj), arm_j = length - arm_i;
+/* Advances the n bonds of a batch by one step of length dt and writes their action on i and j
+   (the results columns). dt = 0 evaluates the forces without advancing the state (a run's
+   setup, where no step has been taken). The stresses cost two square roots and four
+   divisions per bond, so they are computed only when asked for (with_stresses), else left
+   alone. */
+void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_stresses);
 
-  rotate_with_bond(s.fs, s.mb, s.n, n, g.turn);
-  for (int k = 0; k < 3; ++k) s.n[k] = n[k];
-
-  // Velocity of j's surface point at the bond centre relative to i's (rigid-body motion).
-  double wi_x_n[3], wj_x_n[3];
-  cross3(wi, n, wi_x_n);
-  cross3(wj, n, wj_x_n);
-  double vrel[3];
-  for (int k = 0; k < 3; ++k) vrel[k] = dv[k] - arm_j * wj_x_n[k] - arm_i * wi_x_n[k];
-  const double vn = dot3(vrel, n);
-  double vt[3], wrel[3];
-  for (int k = 0; k < 3; ++k) {
-    vt[k] = vrel[k] - vn * n[k];
-    wrel[k] = wj[k] - wi[k];
-  }
-
-  // Eq. 12 (shear) and Eq. 13 (moments) of P&C 2004, increments on particle i.
-  const double wrel_n = dot3(wrel, n);
-  const double ks_a_dt = p.ks * sec.area * dt, kn_i_dt = p.kn * sec.inertia * dt;
-  for (int k = 0; k < 3; ++k) {
-    s.fs[k] += ks_a_dt * vt[k];
-    s.mb[k] += kn_i_dt * (wrel[k] - wrel_n * n[k]);
-  }
-  s.mt += p.ks * sec.polar * dt * wrel_n;
-
-  if (with_stresses) {
-    parallel_bond_stresses(p, s, sec, length, out.fn, out.sigma_max, out.tau_max);
-  } else {
-    out.fn = p.kn * sec.area * (length - s.length0);
-    out.sigma_max = out.tau_max = 0.0;
-  }
-  double arm_force[3];
-  for (int k = 0; k < 3; ++k) {
-    // i is pulled towards j in tension and dragged along with j's relative motion
-    arm_force[k] = s.fs[k] + p.damp_t * vt[k];
-    out.fi[k] = (out.fn + p.damp_n * vn) * n[k] + arm_force[k];
-  }
-  // The shear force acts at the bond centre: arm_i n x F on i, and (-arm_j n) x (-F) on j.
-  double n_x_f[3];
-  cross3(n, arm_force, n_x_f);
-  for (int k = 0; k < 3; ++k) {
-    const double moment = s.mt * n[k] + s.mb[k] + p.damp_r * wrel[k];
-    out.ti[k] = arm_i * n_x_f[k] + moment;
-    out.tj[k] = arm_j * n_x_f[k] - moment;
-  }
-  return out;
-}
-
-// One bond step from the centre-to-centre vector dx = x_j - x_i (m): geometry and advance.
-inline ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
-                                             const double dx[3], const double dv[3],
-                                             const double wi[3], const double wj[3],
-                                             double ri, double rj, double dt,
-                                             bool with_stresses = true)
-{
-  const ParallelBondGeometry g = bond_geometry(dx, s.n);
-  return parallel_bond_advance(p, s, g, dv, wi, wj, ri, rj, dt, with_stresses);
-}
+/* One bond by itself (a batch of one): dx = x_j - x_i (m), dv = v_j - v_i (m/s), wi, wj the
+   angular velocities (rad/s), ri, rj the particle radii (m). Without with_stresses,
+   sigma_max and tau_max are returned as 0. */
+ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
+                                      const double dx[3], const double dv[3], const double wi[3],
+                                      const double wj[3], double ri, double rj, double dt,
+                                      bool with_stresses = true);
 
 // The breakage test: a bond breaks for good when either maximum stress reaches its strength.
+inline bool parallel_bond_breaks(double sigma_c, double tau_c, double sigma_max, double tau_max)
+{
+  return (sigma_c > 0.0 && sigma_max >= sigma_c) || (tau_c > 0.0 && tau_max >= tau_c);
+}
+
 inline bool parallel_bond_breaks(const ParallelBondParams &p, const ParallelBondResult &r)
 {
-  return (p.sigma_c > 0.0 && r.sigma_max >= p.sigma_c) || (p.tau_c > 0.0 && r.tau_max >= p.tau_c);
+  return parallel_bond_breaks(p.sigma_c, p.tau_c, r.sigma_max, r.tau_max);
 }
 
 /* What one bond adds to each of its particles, mode by mode: translation along the bond and

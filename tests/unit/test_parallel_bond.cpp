@@ -2,6 +2,7 @@
 // expressions of Potyondy & Cundall (2004), Eqs. 12, 13 and 15, without a LIGGGHTS run.
 #include <gtest/gtest.h>
 #include <cmath>
+#include <vector>
 #include "parallel_bond.h"
 
 namespace {
@@ -104,14 +105,92 @@ TEST(ParallelBond, BreaksExactlyAtStrength)
 TEST(ParallelBond, ShearForceAndMomentFollowTheRotatingBond)
 {
   // Vectors normal to the old axis turn with the bond: normal to the new axis, same length.
-  double fs[3] = {0.0, 3.0, 0.0}, mb[3] = {0.0, 1.0, 2.0};
-  const double a[3] = {1.0, 0.0, 0.0}, b[3] = {std::sqrt(0.5), std::sqrt(0.5), 0.0};
-  flexnet::rotate_with_bond(fs, mb, a, b, 1.0 / (1.0 + flexnet::dot3(a, b)));
-  EXPECT_NEAR(flexnet::dot3(fs, b), 0.0, 1e-15);
-  EXPECT_NEAR(flexnet::dot3(mb, b), 0.0, 1e-15);
-  EXPECT_NEAR(std::sqrt(flexnet::dot3(fs, fs)), 3.0, 1e-15);
-  EXPECT_NEAR(std::sqrt(flexnet::dot3(mb, mb)), std::sqrt(5.0), 1e-15);
-  EXPECT_NEAR(mb[2], 2.0, 1e-15);  // the part along the rotation axis (z) is untouched
+  // dt = 0: the step only rotates the stored state into the bond's new frame.
+  ParallelBondState s = fresh();
+  s.fs[1] = 3.0;
+  s.mb[1] = 1.0;
+  s.mb[2] = 2.0;
+  s.n[0] = 1.0;  // stored for the axis a = x
+  const double b[3] = {std::sqrt(0.5), std::sqrt(0.5), 0.0};
+  const double dx[3] = {kL0 * b[0], kL0 * b[1], 0.0};
+  flexnet::parallel_bond_step(steel(), s, dx, kZero, kZero, kZero, kR, kR, 0.0);
+  EXPECT_NEAR(flexnet::dot3(s.fs, b), 0.0, 1e-15);
+  EXPECT_NEAR(flexnet::dot3(s.mb, b), 0.0, 1e-15);
+  EXPECT_NEAR(std::sqrt(flexnet::dot3(s.fs, s.fs)), 3.0, 1e-15);
+  EXPECT_NEAR(std::sqrt(flexnet::dot3(s.mb, s.mb)), std::sqrt(5.0), 1e-15);
+  EXPECT_NEAR(s.mb[2], 2.0, 1e-15);  // the part along the rotation axis (z) is untouched
+  EXPECT_NEAR(s.n[0], b[0], 1e-15);  // and the state now remembers the new axis
+}
+
+TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
+{
+  // 13 bonds (vector lanes plus a remainder) of different lengths, radii, motions and damping
+  // in one batch: every result and state equal to the bond's own step, bit for bit, so that
+  // the fix's batches of any size (any number of MPI ranks) advance a bond identically.
+  using namespace flexnet::bond_column;
+  const int n = 13, stride = 16;
+  std::vector<double> data(COUNT * stride, 0.0);
+  std::vector<ParallelBondState> alone(n);
+  std::vector<ParallelBondResult> expect(n);
+  for (int e = 0; e < n; ++e) {
+    ParallelBondParams p = steel(1e8, 1e8);
+    p.damp_n = 0.1 * e;
+    p.damp_t = 0.2 * e;
+    p.damp_r = 1e-4 * e;
+    const double ri = kR * (1.0 + 0.05 * (e % 3)), rj = kR;
+    ParallelBondState s = fresh();
+    s.fs[1] = 0.3 * e;
+    s.mb[2] = 1e-3 * e;
+    s.mt = -2e-4 * e;
+    s.n[0] = e % 2 ? 1.0 : 0.0;
+    const double dx[3] = {kL0 + 1e-6 * e, 1e-5 * (e % 4), -2e-6 * e};
+    const double dv[3] = {0.01 * e, -0.02, 0.003 * e};
+    const double wi[3] = {0.5, -0.1 * e, 2.0}, wj[3] = {-0.3 * e, 0.7, 0.0};
+    flexnet::bond_batch_set_constants(&data[0], stride, e, p, ri, rj, s.length0);
+    flexnet::bond_batch_set_state(&data[0], stride, e, s);
+    for (int k = 0; k < 3; ++k) {
+      data[(DX + k) * stride + e] = dx[k];
+      data[(DV + k) * stride + e] = dv[k];
+      data[(WI + k) * stride + e] = wi[k];
+      data[(WJ + k) * stride + e] = wj[k];
+    }
+    alone[e] = s;
+    expect[e] = flexnet::parallel_bond_step(p, alone[e], dx, dv, wi, wj, ri, rj, kDt);
+  }
+  flexnet::parallel_bond_batch(n, stride, &data[0], kDt, true);
+  for (int e = 0; e < n; ++e) {
+    ParallelBondState s;
+    flexnet::bond_batch_get_state(&data[0], stride, e, s);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(data[(FI + k) * stride + e], expect[e].fi[k]);
+      EXPECT_EQ(data[(TI + k) * stride + e], expect[e].ti[k]);
+      EXPECT_EQ(data[(TJ + k) * stride + e], expect[e].tj[k]);
+      EXPECT_EQ(s.fs[k], alone[e].fs[k]);
+      EXPECT_EQ(s.mb[k], alone[e].mb[k]);
+      EXPECT_EQ(s.n[k], alone[e].n[k]);
+    }
+    EXPECT_EQ(s.mt, alone[e].mt);
+    EXPECT_EQ(data[FN * stride + e], expect[e].fn);
+    EXPECT_EQ(data[SIGMA * stride + e], expect[e].sigma_max);
+    EXPECT_EQ(data[TAU * stride + e], expect[e].tau_max);
+    EXPECT_GT(expect[e].sigma_max, 0.0);
+  }
+}
+
+TEST(ParallelBond, BatchStressesEqualTheStressesOfTheStoredState)
+{
+  // The breakage test (batch) and the fix's reported maxima (parallel_bond_stresses) agree.
+  ParallelBondState s = fresh();
+  s.fs[2] = 4.0;
+  s.mt = 0.01;
+  s.mb[1] = 0.02;
+  const double dx[3] = {kL0 + 2e-6, 0.0, 0.0};
+  const ParallelBondResult r = flexnet::parallel_bond_step(steel(), s, dx, kZero, kZero, kZero, kR, kR, 0.0);
+  double fn, sigma, tau;
+  flexnet::parallel_bond_stresses(steel(), s, flexnet::bond_section(1.0, kR, kR), kL0 + 2e-6, fn, sigma, tau);
+  EXPECT_EQ(r.fn, fn);
+  EXPECT_EQ(r.sigma_max, sigma);
+  EXPECT_EQ(r.tau_max, tau);
 }
 
 TEST(ParallelBond, ShearForceTurnsWithTheBondOverManySteps)
