@@ -13,7 +13,9 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            bonded and not; once with the softened wire of the old decks in one step, once
            with steel wires sub-stepped (substep auto: 10 sub-steps at dt = 5e-6 s).
   rolling  the package's rolling model (cdt/own, Eq. 3) against stock LIGGGHTS's cdt on the
-           same flow and binary.
+           same flow and binary: step times, and, when valgrind is installed (Debian package
+           valgrind), the instructions executed per step (callgrind), a count that the
+           machine's noise does not move.
   cases    the barrier decks: the demo run whole on 1 and 2 ranks (wall time, particle-steps
            per second, speed-up), and, from a restart file of the full-scale case in its flow
            (--restart), a piece of its run on 1 and 2 ranks: particle-steps per second, the
@@ -156,6 +158,54 @@ def bench_net(exe, quick, repeat=5):
     return rows
 
 
+CALLGRIND_TOTAL = re.compile(r"^totals:\s+(\d+)", re.M)
+
+
+def callgrind_total(text):
+    """The instructions executed (the 'totals:' line of a callgrind output file)."""
+    match = CALLGRIND_TOTAL.search(text)
+    if not match:
+        raise ValueError("no 'totals:' line in the callgrind output")
+    return int(match.group(1))
+
+
+def instructions_per_step(short, long, steps_short, steps_long):
+    """Instructions per step from two runs of one deck that differ only in their step count,
+    so that start-up, set-up and the warm-up cancel."""
+    return (long - short) / (steps_long - steps_short)
+
+
+def count_instructions(exe, deck, variables):
+    """Instructions executed by one lmp_auto run under callgrind."""
+    with tempfile.TemporaryDirectory() as work:
+        out = Path(work) / "callgrind.out"
+        cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", exe, "-in",
+               str(DECKS / deck), "-log", "none", "-screen", "none"]
+        for key, value in variables.items():
+            cmd += ["-var", key, str(value)]
+        proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace")
+        if proc.returncode != 0 or not out.exists():
+            raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr[-2000:]}")
+        return callgrind_total(out.read_text(errors="replace"))
+
+
+def rolling_instructions(exe, quick):
+    """Instructions per step of the flow with stock cdt and with cdt/own."""
+    lengths = (10, 30) if quick else (50, 150)
+    per_step = {}
+    for model in ("cdt", "cdt/own"):
+        counts = [count_instructions(exe, "in.net_cost", {"net": 0, "rolling": model, "warmup": 20,
+                                                          "nsteps": n}) for n in lengths]
+        per_step[model] = instructions_per_step(counts[0], counts[1], *lengths)
+    print(f"  instructions per step: cdt {per_step['cdt']:.4g}, cdt/own {per_step['cdt/own']:.4g}",
+          flush=True)
+    return [{"figure": "instructions per step, stock cdt, 1 rank(s)", "value": per_step["cdt"], "unit": "1"},
+            {"figure": "instructions per step, cdt/own (Eq. 3), 1 rank(s)", "value": per_step["cdt/own"],
+             "unit": "1"},
+            {"figure": "cdt/own more instructions per step than cdt by",
+             "value": 100.0 * (per_step["cdt/own"] / per_step["cdt"] - 1.0), "unit": "%"}]
+
+
 def bench_rolling(exe, quick, repeat=5):
     steps = 100 if quick else 300
     repeat = 1 if quick else repeat
@@ -163,9 +213,15 @@ def bench_rolling(exe, quick, repeat=5):
                                        {"net": 0, "rolling": "cdt/own", "nsteps": steps}, 1, repeat)
     print(f"  flow {atoms['a']} atoms, 1 rank: cdt {t_a * 1e3:.4f} / cdt/own {t_b * 1e3:.4f} ms/step, "
           f"ratio {ratio:.4f}", flush=True)
-    return [{"figure": "flow step time, stock cdt, 1 rank(s)", "value": t_a * 1e3, "unit": "ms"},
+    rows = [{"figure": "flow step time, stock cdt, 1 rank(s)", "value": t_a * 1e3, "unit": "ms"},
             {"figure": "flow step time, cdt/own (Eq. 3), 1 rank(s)", "value": t_b * 1e3, "unit": "ms"},
             {"figure": "cdt/own slower than cdt by", "value": 100.0 * (ratio - 1.0), "unit": "%"}]
+    if shutil.which("valgrind"):
+        rows += rolling_instructions(exe, quick)
+    else:
+        print("  instructions per step: skipped (valgrind not installed: apt-get install valgrind)",
+              flush=True)
+    return rows
 
 
 ROOT = HERE.parents[1]

@@ -2,8 +2,8 @@
 deriving the net's share and the cost per bond (the benchmarks themselves are not run here)."""
 import pytest
 
-from run_benchmarks import (case_figures, median, net_cost_figures, parse_loop_times,
-                            particle_steps, time_to_solution)
+from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, median,
+                            net_cost_figures, parse_loop_times, particle_steps, time_to_solution)
 
 LOG = """Setting up run ...
 Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
@@ -49,3 +49,12 @@ def test_particle_steps_and_speed_up():
 def test_time_to_solution():
     # 9.6 s at 5e-6 s: 1.92 million steps at 3 ms
     assert time_to_solution(3e-3, 5e-6, 9.6) == pytest.approx(1.92e6 * 3e-3 / 3600)
+
+
+def test_callgrind_total_and_instructions_per_step():
+    text = "version: 1\ncmd: lmp_auto\nevents: Ir\nsummary: 7298114409\ntotals: 7298114409\n"
+    assert callgrind_total(text) == 7298114409
+    with pytest.raises(ValueError):
+        callgrind_total("events: Ir\n")
+    # 1e9 instructions of start-up, 2e7 per step: 50 and 150 steps
+    assert instructions_per_step(1e9 + 50 * 2e7, 1e9 + 150 * 2e7, 50, 150) == pytest.approx(2e7)
