@@ -428,8 +428,7 @@ void FixBondParallel::setup(int)
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
   build_bond_list();
-  compute_bonds(0.0, true, update->atime);
-  add_bond_forces();
+  compute_bonds(0.0, true, update->atime, true);
   end_of_step();
 }
 
@@ -443,8 +442,9 @@ void FixBondParallel::post_force(int)
 {
   stats_step = -1;
   if (substep_request == 0) {
-    compute_bonds(update->dt, update->ntimestep == output->next_dump_any, step_end_time());
+    compute_bonds(update->dt, update->ntimestep == output->next_dump_any, step_end_time(), true);
     log_breaks();
+    return;
   }
   // with sub-stepping the bonds were evaluated in the last sub-step, at these positions
   add_bond_forces();
@@ -513,7 +513,7 @@ void FixBondParallel::initial_integrate(int)
       }
     }
     comm->forward_comm_variable_fix(this);
-    compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h);
+    compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, false);
   }
   log_breaks();
 }
@@ -725,9 +725,9 @@ void FixBondParallel::post_run()
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
    does it, so that the two copies of its state and the breakage decision stay identical.
    The bonds advance by dt (0 at setup: no time has passed, nothing breaks) and their forces
-   and torques on the local atoms go to bond_ft; a bond that breaks is recorded with the given
-   time. */
-void FixBondParallel::compute_bonds(double dt, bool want_rows, double time)
+   and torques on the local atoms go to bond_ft, and are added to the atoms' forces and torques
+   too with add_to_atoms; a bond that breaks is recorded with the given time. */
+void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool add_to_atoms)
 {
   using namespace flexnet::bond_column;
   const int nlocal = atom->nlocal;
@@ -833,8 +833,13 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time)
         }
       }
     }
-    double *ft = bond_ft[members_here[m]];
-    for (int k = 0; k < 6; ++k) ft[k] = sum[k];
+    const int i = members_here[m];
+    for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
+    if (add_to_atoms)
+      for (int k = 0; k < 3; ++k) {
+        atom->f[i][k] += sum[k];
+        atom->torque[i][k] += sum[3 + k];
+      }
   }
 
   if (!broken.empty()) {

@@ -127,7 +127,7 @@ private:
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
   void build_bond_list();
   void flush_states();
-  void compute_bonds(double dt, bool want_rows, double time);
+  void compute_bonds(double dt, bool want_rows, double time, bool add_to_atoms);
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   void add_bond_forces();
   void check_integrators();
