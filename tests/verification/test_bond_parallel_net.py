@@ -129,6 +129,29 @@ def test_restart_on_other_ranks_continues_the_run(tmp_path, zeta, rtol):
     assert_close(bs[:, 3:], bw[:, 3:], FORCE_TOL * scale)
 
 
+def test_restart_written_during_a_run_continues_it(tmp_path):
+    """A restart file written by `restart N` in the middle of a run holds the bonds' current
+    states: between two neighbor-list builds they live in the fix's batch, not in the per-atom
+    arrays the file is written from (the run rebuilds its lists twice in 4000 steps, neither
+    time at step 2000). The run continued from the file at step 2000 ends where the
+    uninterrupted one does (undamped, so to round-off)."""
+    whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
+    for path in (whole, first, second):
+        path.mkdir()
+    run_deck("in.net_gravity", whole, {"zeta": 0.0, "nsteps": 4000})
+    run_deck("in.net_gravity", first, {"zeta": 0.0, "nsteps": 4000, "restart_every": 2000})
+    (second / "restart.net").write_bytes((first / "restart.2000.net").read_bytes())
+    run_deck("in.net_gravity_restart", second, {"zeta": 0.0, "nsteps": 2000})
+    a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
+    np.testing.assert_array_equal(a[:, 0], b[:, 0])
+    sag = np.abs(a[:, 3]).max()
+    assert_close(b[:, 1:4], a[:, 1:4], 1e-12 * sag + 1e-15)
+    bw, bs = read_bonds(whole / "bonds.dump"), read_bonds(second / "bonds.dump")
+    np.testing.assert_array_equal(bw[:, :2], bs[:, :2])
+    scale = np.abs(bw[:, 3:]).max(axis=0)
+    assert_close(bs[:, 3:], bw[:, 3:], FORCE_TOL * scale)
+
+
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_displacement_peak_is_the_running_maximum(tmp_path, nprocs):
     # undamped trampoline: the net overshoots its sag and swings back, so the peak and the
