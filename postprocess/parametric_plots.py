@@ -46,12 +46,13 @@ def curve_label(row):
 
 
 def design_table(summary, d_rm="grains"):
-    """One row per case of either group with the chart quantities: group, case, phi, D_rm (the
-    chosen one), final P, stabilisation time, rigid."""
+    """One row per finished case of either group with the chart quantities: group, case, phi,
+    D_rm (the chosen one), final P, stabilisation time, rigid. A run still going (summary
+    column finished false) is left out: its P and stabilisation are not final yet."""
     column = {"grains": "D_rm", "paper": "D_rm_paper"}[d_rm]
     parts = []
     for name, cases in (("1", GROUP1), ("2", GROUP2)):
-        rows = group_rows(summary, cases)
+        rows = _cases(summary, cases)[0].reset_index()
         parts.append(pd.DataFrame({"group": name, "case": rows["case"], "phi_deg": rows["phi_deg"],
                                    "D_rm": rows[column], "P_final_percent": rows["P_final_percent"],
                                    "t_stable_s": rows["t_stable_s"], "rigid": rows["rigid"]}))

@@ -62,6 +62,14 @@ def test_missing_cases_are_left_out(tmp_path):
     assert len(table) == 4 + 5 - 2
 
 
+def test_unfinished_runs_stay_off_the_charts(tmp_path):
+    path = sweep(tmp_path)
+    summary = pd.read_csv(path)
+    summary["finished"] = summary["case"] != "1-4"
+    table = pp.design_table(summary)
+    assert "1-4" not in set(table["case"]) and len(table) == 4 + 5 - 1
+
+
 def test_command_line(tmp_path):
     path = sweep(tmp_path)
     out = tmp_path / "plots"
