@@ -665,7 +665,7 @@ void FixBondParallel::build_bond_list()
     const ParallelBondState &st = state[ref.owner][ref.slot];
     double *block = &batch[static_cast<size_t>(e / kBlock) * kBlockValues];
     flexnet::bond_batch_set_constants(block, kBlock, e % kBlock, params_for(st, ref.lo, ref.hi),
-                                      radius[ref.lo], radius[ref.hi], st.length0);
+                                      radius[ref.lo], radius[ref.hi]);
     flexnet::bond_batch_set_state(block, kBlock, e % kBlock, st);
   }
   states_stale = false;
@@ -797,21 +797,18 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
       if (want_rows && lo < nlocal) {
         double *row = local_rows[size_local_rows++];
         const double len = d[LENGTH * s + e];
-        double fs2 = 0.0, mb2 = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          fs2 += d[(FS + k) * s + e] * d[(FS + k) * s + e];
-          mb2 += d[(MB + k) * s + e] * d[(MB + k) * s + e];
-        }
+        ParallelBondState st;
+        flexnet::bond_batch_get_state(d, s, e, st);
         row[0] = tag[lo];
         row[1] = tag[hi];
         row[2] = len;
         row[3] = d[FN * s + e];
-        row[4] = std::sqrt(fs2);
-        row[5] = d[MT * s + e];
-        row[6] = std::sqrt(mb2);
+        row[4] = std::sqrt(flexnet::dot3(st.fs, st.fs));
+        row[5] = st.mt;
+        row[6] = std::sqrt(flexnet::dot3(st.mb, st.mb));
         row[7] = d[SIGMA * s + e];
         row[8] = d[TAU * s + e];
-        row[9] = len - d[LENGTH0 * s + e];
+        row[9] = len - st.length0;
       }
     }
   }

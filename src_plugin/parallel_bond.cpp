@@ -24,12 +24,11 @@
 namespace flexnet {
 
 void bond_batch_set_constants(double *data, int stride, int e, const ParallelBondParams &p,
-                              double ri, double rj, double length0)
+                              double ri, double rj)
 {
   using namespace bond_column;
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
   double *const bond = data + e;
-  bond[LENGTH0 * stride] = length0;
   bond[KN_A * stride] = p.kn * sec.area;
   bond[KS_A * stride] = p.ks * sec.area;
   bond[KN_I * stride] = p.kn * sec.inertia;
@@ -176,7 +175,7 @@ ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondS
 {
   using namespace bond_column;
   double data[COUNT] = {0.0};
-  bond_batch_set_constants(data, 1, 0, p, ri, rj, s.length0);
+  bond_batch_set_constants(data, 1, 0, p, ri, rj);
   bond_batch_set_state(data, 1, 0, s);
   for (int k = 0; k < 3; ++k) {
     data[DX + k] = dx[k];

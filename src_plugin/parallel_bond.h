@@ -94,8 +94,8 @@ namespace bond_column {
 enum {
   // the step's inputs: dx = x_j - x_i (m), dv = v_j - v_i (m/s), the two angular velocities (rad/s)
   DX = 0, DV = 3, WI = 6, WJ = 9,
-  // the bond's constants (bond_batch_set_constants): L0 (m), k_n A, k_s A (N/m), k_n I, k_s J
-  // (N m), the share of the centre line on i's side r_i / (r_i + r_j), the damping (N s/m,
+  // the reference length L0 (m, part of the state), then the bond's constants
+  // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the centre line on i's side r_i / (r_i + r_j), the damping (N s/m,
   // N s/m, N m s) and the section R (m), A (m^2), I, J (m^4)
   LENGTH0 = 12, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
   // the state (ParallelBondState, bond_batch_set_state / bond_batch_get_state)
@@ -108,7 +108,7 @@ enum {
 }
 
 void bond_batch_set_constants(double *data, int stride, int e, const ParallelBondParams &p,
-                              double ri, double rj, double length0);
+                              double ri, double rj);
 void bond_batch_set_state(double *data, int stride, int e, const ParallelBondState &s);
 void bond_batch_get_state(const double *data, int stride, int e, ParallelBondState &s);
 

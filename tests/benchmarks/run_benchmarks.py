@@ -81,12 +81,15 @@ def median(values):
     return ordered[mid] if len(ordered) % 2 else 0.5 * (ordered[mid - 1] + ordered[mid])
 
 
+def var_args(variables):
+    """lmp_auto's -var NAME VALUE arguments for a dict of deck variables."""
+    return [word for key, value in variables.items() for word in ("-var", key, str(value))]
+
+
 def run_lmp(exe, args, variables, nprocs, cwd, log):
     """Runs lmp_auto with args and -var settings in cwd; returns the loop times read from the
     log file [(seconds, procs, steps, atoms), ...] and the wall time (s)."""
-    cmd = mpirun_prefix(nprocs) + [exe] + list(args)
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
+    cmd = mpirun_prefix(nprocs) + [exe] + list(args) + var_args(variables)
     start = time.monotonic()
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace")
     wall = time.monotonic() - start
@@ -180,9 +183,7 @@ def count_instructions(exe, deck, variables):
     with tempfile.TemporaryDirectory() as work:
         out = Path(work) / "callgrind.out"
         cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", exe, "-in",
-               str(DECKS / deck), "-log", "none", "-screen", "none"]
-        for key, value in variables.items():
-            cmd += ["-var", key, str(value)]
+               str(DECKS / deck), "-log", "none", "-screen", "none"] + var_args(variables)
         proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace")
         if proc.returncode != 0 or not out.exists():
             raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stderr[-2000:]}")

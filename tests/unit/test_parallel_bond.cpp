@@ -146,7 +146,7 @@ TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
     const double dx[3] = {kL0 + 1e-6 * e, 1e-5 * (e % 4), -2e-6 * e};
     const double dv[3] = {0.01 * e, -0.02, 0.003 * e};
     const double wi[3] = {0.5, -0.1 * e, 2.0}, wj[3] = {-0.3 * e, 0.7, 0.0};
-    flexnet::bond_batch_set_constants(&data[0], stride, e, p, ri, rj, s.length0);
+    flexnet::bond_batch_set_constants(&data[0], stride, e, p, ri, rj);
     flexnet::bond_batch_set_state(&data[0], stride, e, s);
     for (int k = 0; k < 3; ++k) {
       data[(DX + k) * stride + e] = dx[k];
