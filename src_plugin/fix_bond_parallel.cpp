@@ -40,10 +40,12 @@ const int kForwardSize = 9;   // x, v, omega of a ghost atom of the group
 // substep auto: the inner step stays below this fraction of the bonds' critical step
 const double kAutoFraction = 0.8;
 const double kInertia = 0.4;  // solid spheres, as fix nve/sphere
-// Bonds per block of the batch: a block's columns (about 24 kB) stay in the L1 cache from the
-// gathering of its inputs to the scattering of its forces; a multiple of the widest vector.
+// Bonds per block of the batch: a block's columns and the work area (about 24 kB) stay in the L1
+// cache from the gathering of its inputs to the scattering of its forces; a multiple of the
+// widest vector.
 const int kBlock = 64;
 const int kBlockValues = flexnet::bond_column::COUNT * kBlock;
+const int kWorkValues = flexnet::work_column::COUNT * kBlock;
 
 void pack_state(const ParallelBondState &s, double *buf)
 {
@@ -670,9 +672,9 @@ void FixBondParallel::build_bond_list()
   }
   states_stale = false;
 
-  // Where each local member's bonds leave their results in the batch, in bond order (the
-  // order in which its forces are summed): 2 * (block start + lane) + (0: it is the bond's
-  // lower-ID atom, 1: the higher). Summing per atom writes each atom's total once.
+  // The rows of each local member's bond ends, in bond order (the order in which its forces
+  // are summed, the same on every rank): each block leaves its results there while they are
+  // in the cache, and each atom then sums its own rows, which lie side by side.
   std::vector<int> member_of(nlocal, -1);
   for (size_t m = 0; m < members_here.size(); ++m) member_of[members_here[m]] = static_cast<int>(m);
   member_ends_start.assign(members_here.size() + 1, 0);
@@ -681,12 +683,12 @@ void FixBondParallel::build_bond_list()
     if (bonds_here[e].hi < nlocal) ++member_ends_start[member_of[bonds_here[e].hi] + 1];
   }
   for (size_t m = 0; m < members_here.size(); ++m) member_ends_start[m + 1] += member_ends_start[m];
-  member_ends.resize(member_ends_start.back());
+  end_ft.assign(6 * static_cast<size_t>(member_ends_start.back()), 0.0);
+  end_slot.assign(2 * static_cast<size_t>(n), -1);
   std::vector<int> fill(member_ends_start.begin(), member_ends_start.end() - 1);
   for (int e = 0; e < n; ++e) {
-    const int at = (e / kBlock) * kBlockValues + e % kBlock;
-    if (bonds_here[e].lo < nlocal) member_ends[fill[member_of[bonds_here[e].lo]]++] = 2 * at;
-    if (bonds_here[e].hi < nlocal) member_ends[fill[member_of[bonds_here[e].hi]]++] = 2 * at + 1;
+    if (bonds_here[e].lo < nlocal) end_slot[2 * e] = fill[member_of[bonds_here[e].lo]]++;
+    if (bonds_here[e].hi < nlocal) end_slot[2 * e + 1] = fill[member_of[bonds_here[e].hi]]++;
   }
 }
 
@@ -729,7 +731,7 @@ void FixBondParallel::post_run()
    too with add_to_atoms; a bond that breaks is recorded with the given time. */
 void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool add_to_atoms)
 {
-  using namespace flexnet::bond_column;
+  using namespace flexnet::work_column;
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
@@ -745,11 +747,14 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     }
   }
 
-  // Block by block: gather the inputs, advance the bonds (parallel_bond_batch); then each atom
-  // sums its bonds' forces. The per-atom arrays are contiguous (LIGGGHTS's memory->create),
-  // so they are indexed from their first row.
+  // Block by block: gather the inputs, advance the bonds (parallel_bond_batch), handle breaks
+  // and output rows, and leave each end's force and torque in its atom's row; then each atom
+  // sums its rows. The per-atom arrays are contiguous (LIGGGHTS's memory->create), so they are
+  // indexed from their first row.
   const int n = static_cast<int>(bonds_here.size()), s = kBlock;
   const double *xs = n ? x[0] : NULL, *vs = n ? v[0] : NULL, *ws = n ? omega[0] : NULL;
+  work.resize(static_cast<size_t>(kWorkValues));
+  double *const w = &work[0];
   for (int first = 0; first < n; first += kBlock) {
     const int count = std::min(kBlock, n - first);
     double *const d = &batch[static_cast<size_t>(first / kBlock) * kBlockValues];
@@ -757,21 +762,20 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     for (int e = 0; e < count; ++e) {
       const int lo = 3 * refs[e].lo, hi = 3 * refs[e].hi;
       for (int k = 0; k < 3; ++k) {
-        d[(DX + k) * s + e] = xs[hi + k] - xs[lo + k];
-        d[(DV + k) * s + e] = vs[hi + k] - vs[lo + k];
-        d[(WI + k) * s + e] = ws[lo + k];
-        d[(WJ + k) * s + e] = ws[hi + k];
+        w[(DX + k) * s + e] = xs[hi + k] - xs[lo + k];
+        w[(DV + k) * s + e] = vs[hi + k] - vs[lo + k];
+        w[(WI + k) * s + e] = ws[lo + k];
+        w[(WJ + k) * s + e] = ws[hi + k];
       }
     }
-    flexnet::parallel_bond_batch(count, s, d, dt, breakable || want_rows);
+    flexnet::parallel_bond_batch(count, s, d, w, dt, breakable || want_rows);
     states_stale = true;
-    if (!breakable && !want_rows) continue;
 
-    for (int e = 0; e < count; ++e) {
+    for (int e = 0; e < count && (breakable || want_rows); ++e) {
       const BondRef &ref = refs[e];
       const int lo = ref.lo, hi = ref.hi;
       // A bond that breaks in this step exerts no force in it: it is gone.
-      if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(sigma_c, tau_c, d[SIGMA * s + e], d[TAU * s + e])) {
+      if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(sigma_c, tau_c, w[SIGMA * s + e], w[TAU * s + e])) {
         if (lo < nlocal) {
           const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
                                             time,
@@ -780,8 +784,8 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
                                             0.5 * (x[lo][0] + x[hi][0]),
                                             0.5 * (x[lo][1] + x[hi][1]),
                                             0.5 * (x[lo][2] + x[hi][2]),
-                                            d[SIGMA * s + e],
-                                            d[TAU * s + e]};
+                                            w[SIGMA * s + e],
+                                            w[TAU * s + e]};
           pending_breaks.insert(pending_breaks.end(), rec, rec + kBreakRecord);
         }
         broken.push_back(ref.owner);
@@ -790,46 +794,53 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
           broken.push_back(ref.partner);
           broken.push_back(tag[ref.owner]);
         }
-        for (int k = 0; k < 3; ++k) d[(FI + k) * s + e] = d[(TI + k) * s + e] = d[(TJ + k) * s + e] = 0.0;
+        for (int k = 0; k < 3; ++k) w[(FI + k) * s + e] = w[(TI + k) * s + e] = w[(TJ + k) * s + e] = 0.0;
         continue;
       }
 
       if (want_rows && lo < nlocal) {
         double *row = local_rows[size_local_rows++];
-        const double len = d[LENGTH * s + e];
+        const double len = w[LENGTH * s + e];
         ParallelBondState st;
         flexnet::bond_batch_get_state(d, s, e, st);
         row[0] = tag[lo];
         row[1] = tag[hi];
         row[2] = len;
-        row[3] = d[FN * s + e];
+        row[3] = w[FN * s + e];
         row[4] = std::sqrt(flexnet::dot3(st.fs, st.fs));
         row[5] = st.mt;
         row[6] = std::sqrt(flexnet::dot3(st.mb, st.mb));
-        row[7] = d[SIGMA * s + e];
-        row[8] = d[TAU * s + e];
+        row[7] = w[SIGMA * s + e];
+        row[8] = w[TAU * s + e];
         row[9] = len - st.length0;
+      }
+    }
+
+    // what each end does to its atom: i feels FI and TI, j -FI and TJ
+    const int *slots = &end_slot[2 * static_cast<size_t>(first)];
+    for (int e = 0; e < count; ++e) {
+      if (slots[2 * e] >= 0) {
+        double *row = &end_ft[6 * static_cast<size_t>(slots[2 * e])];
+        for (int k = 0; k < 3; ++k) {
+          row[k] = w[(FI + k) * s + e];
+          row[3 + k] = w[(TI + k) * s + e];
+        }
+      }
+      if (slots[2 * e + 1] >= 0) {
+        double *row = &end_ft[6 * static_cast<size_t>(slots[2 * e + 1])];
+        for (int k = 0; k < 3; ++k) {
+          row[k] = -w[(FI + k) * s + e];
+          row[3 + k] = w[(TJ + k) * s + e];
+        }
       }
     }
   }
 
-  const double *results = n ? &batch[0] : NULL;
+  const double *rows = end_ft.empty() ? NULL : &end_ft[0];
   for (size_t m = 0; m < members_here.size(); ++m) {
     double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int end = member_ends_start[m]; end < member_ends_start[m + 1]; ++end) {
-      const double *r = results + member_ends[end] / 2;
-      if (member_ends[end] % 2 == 0) {
-        for (int k = 0; k < 3; ++k) {
-          sum[k] += r[(FI + k) * s];
-          sum[3 + k] += r[(TI + k) * s];
-        }
-      } else {
-        for (int k = 0; k < 3; ++k) {
-          sum[k] -= r[(FI + k) * s];
-          sum[3 + k] += r[(TJ + k) * s];
-        }
-      }
-    }
+    for (int end = member_ends_start[m]; end < member_ends_start[m + 1]; ++end)
+      for (int k = 0; k < 6; ++k) sum[k] += rows[6 * end + k];
     const int i = members_here[m];
     for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
     if (add_to_atoms)
@@ -1115,5 +1126,5 @@ void FixBondParallel::restart(char *buf)
 double FixBondParallel::memory_usage()
 {
   const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + (3 + kDispColumns + 6) * sizeof(double);
-  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity()) * sizeof(double);
+  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity() + work.capacity() + end_ft.capacity()) * sizeof(double);
 }

@@ -102,12 +102,18 @@ private:
   };
   std::vector<BondRef> bonds_here;
   // the same bonds as batches in columns (parallel_bond.h), in blocks of a few dozen bonds:
-  // constants, state, each step's inputs and results; between two list builds it holds the
-  // bonds' current state, which flush_states() copies to the per-atom arrays when they are read
+  // their constants and state; between two list builds it holds the bonds' current state,
+  // which flush_states() copies to the per-atom arrays when they are read
   std::vector<double> batch;
+  std::vector<double> work;   // one block's inputs and results, reused by every block
   bool states_stale;          // the per-atom copies of the states lag behind the batch
   std::vector<int> members_here;   // local atoms of the group
-  std::vector<int> member_ends_start, member_ends;  // their bonds' results (build_bond_list)
+  // each local member's bond ends in a row of its own, the members' rows one after the other
+  // (member_ends_start) and each member's in bond order: end_ft holds a step's force and
+  // torque on the atom from each end, end_slot which rows a bond's two ends fill (-1: the
+  // atom is a ghost)
+  std::vector<int> member_ends_start, end_slot;
+  std::vector<double> end_ft;
   std::vector<int> moving_here;    // local atoms this fix integrates (substep)
   std::vector<double> held_ft;     // per atom: its other forces and torques, held over the
                                    // sub-steps, and its two kick factors (8 values)

@@ -23,12 +23,12 @@
 
 namespace flexnet {
 
-void bond_batch_set_constants(double *data, int stride, int e, const ParallelBondParams &p,
+void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p,
                               double ri, double rj)
 {
   using namespace bond_column;
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  double *const bond = data + e;
+  double *const bond = bonds + e;
   bond[KN_A * stride] = p.kn * sec.area;
   bond[KS_A * stride] = p.ks * sec.area;
   bond[KN_I * stride] = p.kn * sec.inertia;
@@ -44,9 +44,10 @@ void bond_batch_set_constants(double *data, int stride, int e, const ParallelBon
   bond[POLAR * stride] = sec.polar;
 }
 
-void bond_batch_set_state(double *data, int stride, int e, const ParallelBondState &s)
+void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s)
 {
   using namespace bond_column;
+  double *const data = bonds;
   data[LENGTH0 * stride + e] = s.length0;
   data[MT * stride + e] = s.mt;
   for (int k = 0; k < 3; ++k) {
@@ -56,9 +57,10 @@ void bond_batch_set_state(double *data, int stride, int e, const ParallelBondSta
   }
 }
 
-void bond_batch_get_state(const double *data, int stride, int e, ParallelBondState &s)
+void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondState &s)
 {
   using namespace bond_column;
+  const double *const data = bonds;
   s.length0 = data[LENGTH0 * stride + e];
   s.mt = data[MT * stride + e];
   for (int k = 0; k < 3; ++k) {
@@ -69,16 +71,19 @@ void bond_batch_get_state(const double *data, int stride, int e, ParallelBondSta
 }
 
 FLEXNET_VECTOR_VARIANTS
-void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_stresses)
+void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
+                         bool with_stresses)
 {
   using namespace bond_column;
-  double *const d = data;
+  using namespace work_column;
+  double *__restrict__ const d = bonds;
+  double *__restrict__ const w = work;
   const int s = stride;
 #pragma GCC ivdep
   for (int e = 0; e < n; ++e) {
     // the axis n from i to j and the factor 1 / (1 + a.n) of the smallest rotation taking the
     // previous axis a to n (a is zero before the first step: then a projection onto n's plane)
-    const double dx0 = d[DX * s + e], dx1 = d[(DX + 1) * s + e], dx2 = d[(DX + 2) * s + e];
+    const double dx0 = w[DX * s + e], dx1 = w[(DX + 1) * s + e], dx2 = w[(DX + 2) * s + e];
     const double length = std::sqrt(dx0 * dx0 + dx1 * dx1 + dx2 * dx2);
     const double inv_length = 1.0 / length;
     const double n0 = dx0 * inv_length, n1 = dx1 * inv_length, n2 = dx2 * inv_length;
@@ -100,11 +105,11 @@ void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_s
 
     // Velocity of j's surface point at the bond centre relative to i's (rigid-body motion).
     const double arm_i = d[SHARE_I * s + e] * length, arm_j = length - arm_i;
-    const double wi0 = d[WI * s + e], wi1 = d[(WI + 1) * s + e], wi2 = d[(WI + 2) * s + e];
-    const double wj0 = d[WJ * s + e], wj1 = d[(WJ + 1) * s + e], wj2 = d[(WJ + 2) * s + e];
-    const double vr0 = d[DV * s + e] - arm_j * (wj1 * n2 - wj2 * n1) - arm_i * (wi1 * n2 - wi2 * n1);
-    const double vr1 = d[(DV + 1) * s + e] - arm_j * (wj2 * n0 - wj0 * n2) - arm_i * (wi2 * n0 - wi0 * n2);
-    const double vr2 = d[(DV + 2) * s + e] - arm_j * (wj0 * n1 - wj1 * n0) - arm_i * (wi0 * n1 - wi1 * n0);
+    const double wi0 = w[WI * s + e], wi1 = w[(WI + 1) * s + e], wi2 = w[(WI + 2) * s + e];
+    const double wj0 = w[WJ * s + e], wj1 = w[(WJ + 1) * s + e], wj2 = w[(WJ + 2) * s + e];
+    const double vr0 = w[DV * s + e] - arm_j * (wj1 * n2 - wj2 * n1) - arm_i * (wi1 * n2 - wi2 * n1);
+    const double vr1 = w[(DV + 1) * s + e] - arm_j * (wj2 * n0 - wj0 * n2) - arm_i * (wi2 * n0 - wi0 * n2);
+    const double vr2 = w[(DV + 2) * s + e] - arm_j * (wj0 * n1 - wj1 * n0) - arm_i * (wi0 * n1 - wi1 * n0);
     const double vn = vr0 * n0 + vr1 * n1 + vr2 * n2;
     const double vt0 = vr0 - vn * n0, vt1 = vr1 - vn * n1, vt2 = vr2 - vn * n2;
     const double wr0 = wj0 - wi0, wr1 = wj1 - wi1, wr2 = wj2 - wi2;
@@ -132,27 +137,27 @@ void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_s
     d[AXIS * s + e] = n0;
     d[(AXIS + 1) * s + e] = n1;
     d[(AXIS + 2) * s + e] = n2;
-    d[LENGTH * s + e] = length;
-    d[FN * s + e] = fn;
+    w[LENGTH * s + e] = length;
+    w[FN * s + e] = fn;
 
     // i is pulled towards j in tension and dragged along with j's relative motion; the shear
     // force acts at the bond centre: arm_i n x F on i, and (-arm_j n) x (-F) on j.
     const double damp_t = d[DAMP_T * s + e], damp_r = d[DAMP_R * s + e];
     const double f0 = fs0 + damp_t * vt0, f1 = fs1 + damp_t * vt1, f2 = fs2 + damp_t * vt2;
     const double axial = fn + d[DAMP_N * s + e] * vn;
-    d[FI * s + e] = axial * n0 + f0;
-    d[(FI + 1) * s + e] = axial * n1 + f1;
-    d[(FI + 2) * s + e] = axial * n2 + f2;
+    w[FI * s + e] = axial * n0 + f0;
+    w[(FI + 1) * s + e] = axial * n1 + f1;
+    w[(FI + 2) * s + e] = axial * n2 + f2;
     const double nf0 = n1 * f2 - n2 * f1, nf1 = n2 * f0 - n0 * f2, nf2 = n0 * f1 - n1 * f0;
     const double m0 = mt * n0 + mb0 + damp_r * wr0;
     const double m1 = mt * n1 + mb1 + damp_r * wr1;
     const double m2 = mt * n2 + mb2 + damp_r * wr2;
-    d[TI * s + e] = arm_i * nf0 + m0;
-    d[(TI + 1) * s + e] = arm_i * nf1 + m1;
-    d[(TI + 2) * s + e] = arm_i * nf2 + m2;
-    d[TJ * s + e] = arm_j * nf0 - m0;
-    d[(TJ + 1) * s + e] = arm_j * nf1 - m1;
-    d[(TJ + 2) * s + e] = arm_j * nf2 - m2;
+    w[TI * s + e] = arm_i * nf0 + m0;
+    w[(TI + 1) * s + e] = arm_i * nf1 + m1;
+    w[(TI + 2) * s + e] = arm_i * nf2 + m2;
+    w[TJ * s + e] = arm_j * nf0 - m0;
+    w[(TJ + 1) * s + e] = arm_j * nf1 - m1;
+    w[(TJ + 2) * s + e] = arm_j * nf2 - m2;
   }
   if (!with_stresses) return;
   // the stresses at the bond's periphery, P&C 2004 Eq. 15, as parallel_bond_stresses
@@ -161,9 +166,9 @@ void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_s
     const double mb0 = d[MB * s + e], mb1 = d[(MB + 1) * s + e], mb2 = d[(MB + 2) * s + e];
     const double fs0 = d[FS * s + e], fs1 = d[(FS + 1) * s + e], fs2 = d[(FS + 2) * s + e];
     const double radius = d[RADIUS * s + e], area = d[AREA * s + e];
-    d[SIGMA * s + e] = d[FN * s + e] / area +
+    w[SIGMA * s + e] = w[FN * s + e] / area +
                        std::sqrt(mb0 * mb0 + mb1 * mb1 + mb2 * mb2) * radius / d[INERTIA * s + e];
-    d[TAU * s + e] = std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area +
+    w[TAU * s + e] = std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area +
                      std::fabs(d[MT * s + e]) * radius / d[POLAR * s + e];
   }
 }
@@ -173,27 +178,27 @@ ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondS
                                       const double wj[3], double ri, double rj, double dt,
                                       bool with_stresses)
 {
-  using namespace bond_column;
-  double data[COUNT] = {0.0};
-  bond_batch_set_constants(data, 1, 0, p, ri, rj);
-  bond_batch_set_state(data, 1, 0, s);
+  using namespace work_column;
+  double bond[bond_column::COUNT] = {0.0}, work[work_column::COUNT] = {0.0};
+  bond_batch_set_constants(bond, 1, 0, p, ri, rj);
+  bond_batch_set_state(bond, 1, 0, s);
   for (int k = 0; k < 3; ++k) {
-    data[DX + k] = dx[k];
-    data[DV + k] = dv[k];
-    data[WI + k] = wi[k];
-    data[WJ + k] = wj[k];
+    work[DX + k] = dx[k];
+    work[DV + k] = dv[k];
+    work[WI + k] = wi[k];
+    work[WJ + k] = wj[k];
   }
-  parallel_bond_batch(1, 1, data, dt, with_stresses);
-  bond_batch_get_state(data, 1, 0, s);
+  parallel_bond_batch(1, 1, bond, work, dt, with_stresses);
+  bond_batch_get_state(bond, 1, 0, s);
   ParallelBondResult r;
   for (int k = 0; k < 3; ++k) {
-    r.fi[k] = data[FI + k];
-    r.ti[k] = data[TI + k];
-    r.tj[k] = data[TJ + k];
+    r.fi[k] = work[FI + k];
+    r.ti[k] = work[TI + k];
+    r.tj[k] = work[TJ + k];
   }
-  r.fn = data[FN];
-  r.sigma_max = data[SIGMA];
-  r.tau_max = data[TAU];
+  r.fn = work[FN];
+  r.sigma_max = work[SIGMA];
+  r.tau_max = work[TAU];
   return r;
 }
 

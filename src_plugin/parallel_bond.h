@@ -89,35 +89,46 @@ inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBo
 
 /* A batch of bonds in columns (a structure of arrays), so that one loop advances many bonds
    with the processor's vector instructions: value c of bond e is data[c * stride + e], for
-   stride >= the number of bonds. Vectors take three consecutive columns (x, y, z). */
+   stride >= the number of bonds. Vectors take three consecutive columns (x, y, z). A batch has
+   two parts: what its bonds keep from step to step (bond_column), and a step's inputs and
+   results (work_column), needed only while that step handles the batch, so that a caller can
+   reuse one small work area (cache-resident) for many batches. */
 namespace bond_column {
+enum {
+  // the reference length L0 (m, part of the state), then the bond's constants
+  // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the
+  // centre line on i's side r_i / (r_i + r_j), the damping (N s/m, N s/m, N m s) and the
+  // section R (m), A (m^2), I, J (m^4)
+  LENGTH0 = 0, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
+  // the state (ParallelBondState, bond_batch_set_state / bond_batch_get_state)
+  FS = 13, MT = 16, MB = 17, AXIS = 20,
+  COUNT = 23
+};
+}
+namespace work_column {
 enum {
   // the step's inputs: dx = x_j - x_i (m), dv = v_j - v_i (m/s), the two angular velocities (rad/s)
   DX = 0, DV = 3, WI = 6, WJ = 9,
-  // the reference length L0 (m, part of the state), then the bond's constants
-  // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the centre line on i's side r_i / (r_i + r_j), the damping (N s/m,
-  // N s/m, N m s) and the section R (m), A (m^2), I, J (m^4)
-  LENGTH0 = 12, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
-  // the state (ParallelBondState, bond_batch_set_state / bond_batch_get_state)
-  FS = 25, MT = 28, MB = 29, AXIS = 32,
   // the results: force on i (j feels -FI), torques on i and j, length (m), elastic normal force
   // (N, tension positive) and, when asked for, the stresses of P&C 2004, Eq. 15 (Pa)
-  FI = 35, TI = 38, TJ = 41, LENGTH = 44, FN, SIGMA, TAU,
+  FI = 12, TI = 15, TJ = 18, LENGTH = 21, FN, SIGMA, TAU,
   COUNT
 };
 }
 
-void bond_batch_set_constants(double *data, int stride, int e, const ParallelBondParams &p,
+void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p,
                               double ri, double rj);
-void bond_batch_set_state(double *data, int stride, int e, const ParallelBondState &s);
-void bond_batch_get_state(const double *data, int stride, int e, ParallelBondState &s);
+void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s);
+void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondState &s);
 
-/* Advances the n bonds of a batch by one step of length dt and writes their action on i and j
-   (the results columns). dt = 0 evaluates the forces without advancing the state (a run's
+/* Advances the n bonds of a batch (bonds: bond_column, work: work_column, both with the same
+   stride, not overlapping) by one step of length dt and writes their action on i and j (the
+   results columns of work). dt = 0 evaluates the forces without advancing the state (a run's
    setup, where no step has been taken). The stresses cost two square roots and four
    divisions per bond, so they are computed only when asked for (with_stresses), else left
    alone. */
-void parallel_bond_batch(int n, int stride, double *data, double dt, bool with_stresses);
+void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
+                         bool with_stresses);
 
 /* One bond by itself (a batch of one): dx = x_j - x_i (m), dv = v_j - v_i (m/s), wi, wj the
    angular velocities (rad/s), ri, rj the particle radii (m). Without with_stresses,

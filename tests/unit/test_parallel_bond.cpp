@@ -127,9 +127,10 @@ TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
   // 13 bonds (vector lanes plus a remainder) of different lengths, radii, motions and damping
   // in one batch: every result and state equal to the bond's own step, bit for bit, so that
   // the fix's batches of any size (any number of MPI ranks) advance a bond identically.
-  using namespace flexnet::bond_column;
+  using namespace flexnet::work_column;
   const int n = 13, stride = 16;
-  std::vector<double> data(COUNT * stride, 0.0);
+  std::vector<double> bonds(flexnet::bond_column::COUNT * stride, 0.0);
+  std::vector<double> work(flexnet::work_column::COUNT * stride, 0.0);
   std::vector<ParallelBondState> alone(n);
   std::vector<ParallelBondResult> expect(n);
   for (int e = 0; e < n; ++e) {
@@ -146,33 +147,33 @@ TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
     const double dx[3] = {kL0 + 1e-6 * e, 1e-5 * (e % 4), -2e-6 * e};
     const double dv[3] = {0.01 * e, -0.02, 0.003 * e};
     const double wi[3] = {0.5, -0.1 * e, 2.0}, wj[3] = {-0.3 * e, 0.7, 0.0};
-    flexnet::bond_batch_set_constants(&data[0], stride, e, p, ri, rj);
-    flexnet::bond_batch_set_state(&data[0], stride, e, s);
+    flexnet::bond_batch_set_constants(&bonds[0], stride, e, p, ri, rj);
+    flexnet::bond_batch_set_state(&bonds[0], stride, e, s);
     for (int k = 0; k < 3; ++k) {
-      data[(DX + k) * stride + e] = dx[k];
-      data[(DV + k) * stride + e] = dv[k];
-      data[(WI + k) * stride + e] = wi[k];
-      data[(WJ + k) * stride + e] = wj[k];
+      work[(DX + k) * stride + e] = dx[k];
+      work[(DV + k) * stride + e] = dv[k];
+      work[(WI + k) * stride + e] = wi[k];
+      work[(WJ + k) * stride + e] = wj[k];
     }
     alone[e] = s;
     expect[e] = flexnet::parallel_bond_step(p, alone[e], dx, dv, wi, wj, ri, rj, kDt);
   }
-  flexnet::parallel_bond_batch(n, stride, &data[0], kDt, true);
+  flexnet::parallel_bond_batch(n, stride, &bonds[0], &work[0], kDt, true);
   for (int e = 0; e < n; ++e) {
     ParallelBondState s;
-    flexnet::bond_batch_get_state(&data[0], stride, e, s);
+    flexnet::bond_batch_get_state(&bonds[0], stride, e, s);
     for (int k = 0; k < 3; ++k) {
-      EXPECT_EQ(data[(FI + k) * stride + e], expect[e].fi[k]);
-      EXPECT_EQ(data[(TI + k) * stride + e], expect[e].ti[k]);
-      EXPECT_EQ(data[(TJ + k) * stride + e], expect[e].tj[k]);
+      EXPECT_EQ(work[(FI + k) * stride + e], expect[e].fi[k]);
+      EXPECT_EQ(work[(TI + k) * stride + e], expect[e].ti[k]);
+      EXPECT_EQ(work[(TJ + k) * stride + e], expect[e].tj[k]);
       EXPECT_EQ(s.fs[k], alone[e].fs[k]);
       EXPECT_EQ(s.mb[k], alone[e].mb[k]);
       EXPECT_EQ(s.n[k], alone[e].n[k]);
     }
     EXPECT_EQ(s.mt, alone[e].mt);
-    EXPECT_EQ(data[FN * stride + e], expect[e].fn);
-    EXPECT_EQ(data[SIGMA * stride + e], expect[e].sigma_max);
-    EXPECT_EQ(data[TAU * stride + e], expect[e].tau_max);
+    EXPECT_EQ(work[FN * stride + e], expect[e].fn);
+    EXPECT_EQ(work[SIGMA * stride + e], expect[e].sigma_max);
+    EXPECT_EQ(work[TAU * stride + e], expect[e].tau_max);
     EXPECT_GT(expect[e].sigma_max, 0.0);
   }
 }
