@@ -430,7 +430,7 @@ void FixBondParallel::setup(int)
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
   build_bond_list();
-  compute_bonds(0.0, true, update->atime, true);
+  compute_bonds(0.0, true, update->atime, false);
   end_of_step();
 }
 
@@ -444,7 +444,7 @@ void FixBondParallel::post_force(int)
 {
   stats_step = -1;
   if (substep_request == 0) {
-    compute_bonds(update->dt, update->ntimestep == output->next_dump_any, step_end_time(), true);
+    compute_bonds(update->dt, update->ntimestep == output->next_dump_any, step_end_time(), false);
     log_breaks();
     return;
   }
@@ -471,12 +471,16 @@ void FixBondParallel::add_bond_forces()
    fix nve/sphere, so the run is the unsubstepped one bit for bit. */
 void FixBondParallel::initial_integrate(int)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  copy_net_in();
+  double **f = atom->f, **torque = atom->torque;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const double h = update->dt / nsub;
   const double dtf = 0.5 * h * force->ftm2v;
   const double dtfrotate = dtf / kInertia;
   const int nmove = static_cast<int>(moving_here.size());
+  double *const x = net_x.empty() ? NULL : &net_x[0];
+  double *const v = net_v.empty() ? NULL : &net_v[0];
+  double *const omega = net_omega.empty() ? NULL : &net_omega[0];
 
   // the other forces: this step's total less the bonds' share; and each atom's two kicks of
   // the sub-steps after the first (dt/m and dt/I of a whole sub-step)
@@ -484,9 +488,10 @@ void FixBondParallel::initial_integrate(int)
   for (int m = 0; m < nmove; ++m) {
     const int i = moving_here[m];
     double *held = &held_ft[8 * m];
+    const double *ft = &member_ft[6 * static_cast<size_t>(moving_members[m])];
     for (int k = 0; k < 3; ++k) {
-      held[k] = f[i][k] - bond_ft[i][k];
-      held[3 + k] = torque[i][k] - bond_ft[i][3 + k];
+      held[k] = f[i][k] - ft[k];
+      held[3 + k] = torque[i][k] - ft[3 + k];
     }
     held[6] = 2.0 * dtf / rmass[i];
     held[7] = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
@@ -496,28 +501,70 @@ void FixBondParallel::initial_integrate(int)
   const bool rows = update->ntimestep == output->next_dump_any;
   for (int sub = 0; sub < nsub; ++sub) {
     for (int m = 0; m < nmove; ++m) {
-      const int i = moving_here[m];
+      const int i = moving_here[m], p = moving_members[m];
       const double *held = &held_ft[8 * m];
+      double *xp = x + 3 * p, *vp = v + 3 * p, *wp = omega + 3 * p;
       if (sub == 0) {
         // half kick with the last total force, drift (fix nve/sphere's operations)
         const double dtfm = dtf / rmass[i];
-        for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
-        for (int k = 0; k < 3; ++k) x[i][k] += h * v[i][k];
+        for (int k = 0; k < 3; ++k) vp[k] += dtfm * f[i][k];
+        for (int k = 0; k < 3; ++k) xp[k] += h * vp[k];
         const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
-        for (int k = 0; k < 3; ++k) omega[i][k] += dtirotate * torque[i][k];
+        for (int k = 0; k < 3; ++k) wp[k] += dtirotate * torque[i][k];
       } else {
         // the closing half kick of the last sub-step and the opening one of this, then drift
+        const double *ft = &member_ft[6 * static_cast<size_t>(p)];
         for (int k = 0; k < 3; ++k) {
-          v[i][k] += held[6] * (held[k] + bond_ft[i][k]);
-          omega[i][k] += held[7] * (held[3 + k] + bond_ft[i][3 + k]);
-          x[i][k] += h * v[i][k];
+          vp[k] += held[6] * (held[k] + ft[k]);
+          wp[k] += held[7] * (held[3 + k] + ft[3 + k]);
+          xp[k] += h * vp[k];
         }
       }
     }
     comm->forward_comm_variable_fix(this);
-    compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, false);
+    compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, true);
   }
+  copy_net_out(false);
   log_breaks();
+}
+
+/* The sub-steps' copy of the group's atoms: in from the atom arrays before the sub-steps,
+   out after them (the local atoms; the ghosts get theirs from the communication that follows
+   the integration) or, with ghosts, before the bond list is rebuilt in the middle of them. */
+void FixBondParallel::copy_net_in()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const size_t places = net_atom.size(), members = members_here.size();
+  net_x.resize(3 * places);
+  net_v.resize(3 * places);
+  net_omega.resize(3 * places);
+  for (size_t p = 0; p < places; ++p) {
+    const int i = net_atom[p];
+    for (int k = 0; k < 3; ++k) {
+      net_x[3 * p + k] = x[i][k];
+      net_v[3 * p + k] = v[i][k];
+      net_omega[3 * p + k] = omega[i][k];
+    }
+  }
+  member_ft.resize(6 * members);
+  for (size_t m = 0; m < members; ++m)
+    for (int k = 0; k < 6; ++k) member_ft[6 * m + k] = bond_ft[members_here[m]][k];
+}
+
+void FixBondParallel::copy_net_out(bool ghosts)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const size_t places = ghosts ? net_atom.size() : members_here.size();
+  for (size_t p = 0; p < places; ++p) {
+    const int i = net_atom[p];
+    for (int k = 0; k < 3; ++k) {
+      x[i][k] = net_x[3 * p + k];
+      v[i][k] = net_v[3 * p + k];
+      omega[i][k] = net_omega[3 * p + k];
+    }
+  }
+  for (size_t m = 0; m < members_here.size(); ++m)
+    for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = member_ft[6 * m + k];
 }
 
 void FixBondParallel::final_integrate()
@@ -539,7 +586,6 @@ void FixBondParallel::final_integrate()
    move; both sides skip every other atom (ghosts carry their mask), so only the net travels. */
 int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const int *mask = atom->mask;
   double shift[3] = {0.0, 0.0, 0.0};
   if (pbc_flag) {
@@ -555,23 +601,24 @@ int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int 
   for (int ii = 0; ii < n; ++ii) {
     const int i = list[ii];
     if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
-    for (int k = 0; k < 3; ++k) buf[m++] = x[i][k] + shift[k];
-    for (int k = 0; k < 3; ++k) buf[m++] = v[i][k];
-    for (int k = 0; k < 3; ++k) buf[m++] = omega[i][k];
+    const int p = 3 * net_place[i];
+    for (int k = 0; k < 3; ++k) buf[m++] = net_x[p + k] + shift[k];
+    for (int k = 0; k < 3; ++k) buf[m++] = net_v[p + k];
+    for (int k = 0; k < 3; ++k) buf[m++] = net_omega[p + k];
   }
   return m;
 }
 
 void FixBondParallel::unpack_comm(int n, int first, double *buf)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const int *mask = atom->mask;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
-    for (int k = 0; k < 3; ++k) x[i][k] = buf[m++];
-    for (int k = 0; k < 3; ++k) v[i][k] = buf[m++];
-    for (int k = 0; k < 3; ++k) omega[i][k] = buf[m++];
+    const int p = 3 * net_place[i];
+    for (int k = 0; k < 3; ++k) net_x[p + k] = buf[m++];
+    for (int k = 0; k < 3; ++k) net_v[p + k] = buf[m++];
+    for (int k = 0; k < 3; ++k) net_omega[p + k] = buf[m++];
   }
 }
 
@@ -636,14 +683,26 @@ void FixBondParallel::build_bond_list()
 {
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag, *mask = atom->mask;
+  const int nall = nlocal + atom->nghost;
   bonds_here.clear();
   members_here.clear();
   moving_here.clear();
+  moving_members.clear();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
+    if (mask[i] & substep_bit) {
+      moving_here.push_back(i);
+      moving_members.push_back(static_cast<int>(members_here.size()));
+    }
     members_here.push_back(i);
-    if (mask[i] & substep_bit) moving_here.push_back(i);
   }
+  // the sub-steps' places: the local members, then every ghost of the group (a ghost that no
+  // bond here uses may still pass its values on to another rank in the forward communication)
+  net_atom = members_here;
+  for (int i = nlocal; i < nall; ++i)
+    if (mask[i] & groupbit) net_atom.push_back(i);
+  net_place.assign(nall, -1);
+  for (size_t p = 0; p < net_atom.size(); ++p) net_place[net_atom[p]] = static_cast<int>(p);
   for (int i = 0; i < nlocal; ++i)
     for (int b = 0; b < nbond[i]; ++b) {
       const int t = partner[i][b];
@@ -656,6 +715,15 @@ void FixBondParallel::build_bond_list()
       ref.slot = b;
       ref.partner = j;
       ref.partner_slot = j < nlocal ? find_slot(j, tag[i]) : -1;
+      ref.lo_net = net_place[ref.lo];
+      ref.hi_net = net_place[ref.hi];
+      if (ref.lo_net < 0 || ref.hi_net < 0) {
+        // the fix's forces and sub-steps reach the group's atoms only
+        char msg[200];
+        snprintf(msg, sizeof(msg), "fix bond/parallel: bond %d-%d: atom %d is not in group %s",
+                 tag[i], t, ref.lo_net < 0 ? tag[ref.lo] : tag[ref.hi], group->names[igroup]);
+        flexnet::error_one(lmp, msg);
+      }
       bonds_here.push_back(ref);
     }
   // the batch, in blocks of kBlock bonds, each block a batch in columns of its own
@@ -726,15 +794,15 @@ void FixBondParallel::post_run()
 
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
    does it, so that the two copies of its state and the breakage decision stay identical.
-   The bonds advance by dt (0 at setup: no time has passed, nothing breaks) and their forces
-   and torques on the local atoms go to bond_ft, and are added to the atoms' forces and torques
-   too with add_to_atoms; a bond that breaks is recorded with the given time. */
-void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool add_to_atoms)
+   The bonds advance by dt (0 at setup: no time has passed, nothing breaks); their forces and
+   torques on the local atoms go to bond_ft and are added to the atoms' forces and torques, or,
+   in the sub-steps (substeps), they come from and go to the sub-steps' copy (net_x, ...,
+   member_ft). A bond that breaks is recorded with the given time. */
+void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool substeps)
 {
   using namespace flexnet::work_column;
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const bool breakable = this->breakable();
   std::vector<int> broken;  // (local atom, partner ID) pairs whose slots go
 
@@ -749,10 +817,20 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
 
   // Block by block: gather the inputs, advance the bonds (parallel_bond_batch), handle breaks
   // and output rows, and leave each end's force and torque in its atom's row; then each atom
-  // sums its rows. The per-atom arrays are contiguous (LIGGGHTS's memory->create), so they are
-  // indexed from their first row.
+  // sums its rows. The inputs come from the sub-steps' copy of the group (its places) or from
+  // the atom arrays, which are contiguous (LIGGGHTS's memory->create), so they are indexed from
+  // their first row.
   const int n = static_cast<int>(bonds_here.size()), s = kBlock;
-  const double *xs = n ? x[0] : NULL, *vs = n ? v[0] : NULL, *ws = n ? omega[0] : NULL;
+  const double *xs = NULL, *vs = NULL, *ws = NULL;
+  if (substeps && !net_atom.empty()) {
+    xs = &net_x[0];
+    vs = &net_v[0];
+    ws = &net_omega[0];
+  } else if (!substeps && n) {
+    xs = atom->x[0];
+    vs = atom->v[0];
+    ws = atom->omega[0];
+  }
   work.resize(static_cast<size_t>(kWorkValues));
   double *const w = &work[0];
   for (int first = 0; first < n; first += kBlock) {
@@ -760,7 +838,8 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     double *const d = &batch[static_cast<size_t>(first / kBlock) * kBlockValues];
     const BondRef *refs = &bonds_here[first];
     for (int e = 0; e < count; ++e) {
-      const int lo = 3 * refs[e].lo, hi = 3 * refs[e].hi;
+      const int lo = 3 * (substeps ? refs[e].lo_net : refs[e].lo);
+      const int hi = 3 * (substeps ? refs[e].hi_net : refs[e].hi);
       for (int k = 0; k < 3; ++k) {
         w[(DX + k) * s + e] = xs[hi + k] - xs[lo + k];
         w[(DV + k) * s + e] = vs[hi + k] - vs[lo + k];
@@ -777,13 +856,15 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
       // A bond that breaks in this step exerts no force in it: it is gone.
       if (dt > 0.0 && breakable && flexnet::parallel_bond_breaks(sigma_c, tau_c, w[SIGMA * s + e], w[TAU * s + e])) {
         if (lo < nlocal) {
+          const double *xlo = xs + 3 * (substeps ? ref.lo_net : lo);
+          const double *xhi = xs + 3 * (substeps ? ref.hi_net : hi);
           const double rec[kBreakRecord] = {static_cast<double>(update->ntimestep),
                                             time,
                                             static_cast<double>(tag[lo]),
                                             static_cast<double>(tag[hi]),
-                                            0.5 * (x[lo][0] + x[hi][0]),
-                                            0.5 * (x[lo][1] + x[hi][1]),
-                                            0.5 * (x[lo][2] + x[hi][2]),
+                                            0.5 * (xlo[0] + xhi[0]),
+                                            0.5 * (xlo[1] + xhi[1]),
+                                            0.5 * (xlo[2] + xhi[2]),
                                             w[SIGMA * s + e],
                                             w[TAU * s + e]};
           pending_breaks.insert(pending_breaks.end(), rec, rec + kBreakRecord);
@@ -841,19 +922,24 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int end = member_ends_start[m]; end < member_ends_start[m + 1]; ++end)
       for (int k = 0; k < 6; ++k) sum[k] += rows[6 * end + k];
+    if (substeps) {
+      for (int k = 0; k < 6; ++k) member_ft[6 * m + k] = sum[k];
+      continue;
+    }
     const int i = members_here[m];
     for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
-    if (add_to_atoms)
-      for (int k = 0; k < 3; ++k) {
-        atom->f[i][k] += sum[k];
-        atom->torque[i][k] += sum[3 + k];
-      }
+    for (int k = 0; k < 3; ++k) {
+      atom->f[i][k] += sum[k];
+      atom->torque[i][k] += sum[3 + k];
+    }
   }
 
   if (!broken.empty()) {
     flush_states();
+    if (substeps) copy_net_out(true);  // the rebuilt list has new places
     for (size_t k = 0; k < broken.size(); k += 2) remove_slot(broken[k], find_slot(broken[k], broken[k + 1]));
     build_bond_list();
+    if (substeps) copy_net_in();
   }
   if (want_rows) array_local = local_rows;
 }

@@ -99,6 +99,7 @@ private:
     int owner, slot;           // the local atom and slot whose state is stored
     int partner;               // the other atom's index
     int partner_slot;          // its slot for this bond if it is local, else -1
+    int lo_net, hi_net;        // lo's and hi's places in the sub-steps' copy (net_x, ...)
   };
   std::vector<BondRef> bonds_here;
   // the same bonds as batches in columns (parallel_bond.h), in blocks of a few dozen bonds:
@@ -115,8 +116,16 @@ private:
   std::vector<int> member_ends_start, end_slot;
   std::vector<double> end_ft;
   std::vector<int> moving_here;    // local atoms this fix integrates (substep)
+  std::vector<int> moving_members; // their places in members_here
   std::vector<double> held_ft;     // per atom: its other forces and torques, held over the
                                    // sub-steps, and its two kick factors (8 values)
+  // The sub-steps work on a copy of the group's positions, velocities and spins, side by side
+  // (the local members first, in members_here's order, then the group's ghosts), and of the
+  // members' bond forces, so that they do not visit the atom arrays, where the net's atoms lie
+  // scattered among the grains: net_atom[p] is the atom at place p, net_place[i] atom i's place
+  // (-1: not in the group).
+  std::vector<int> net_atom, net_place;
+  std::vector<double> net_x, net_v, net_omega, member_ft;
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
 
   // per-bond output of the last dumped step (local array)
@@ -133,7 +142,9 @@ private:
   flexnet::ParallelBondParams params_for(const flexnet::ParallelBondState &s, int i, int j) const;
   void build_bond_list();
   void flush_states();
-  void compute_bonds(double dt, bool want_rows, double time, bool add_to_atoms);
+  void compute_bonds(double dt, bool want_rows, double time, bool substeps);
+  void copy_net_in();
+  void copy_net_out(bool ghosts);
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   void add_bond_forces();
   void check_integrators();

@@ -76,3 +76,16 @@ def test_time_step_check_can_warn(tmp_path):
     run = run_deck("in.net_gravity", tmp_path, {"dt": 1e-5, "dtcheck": "warn", "nsteps": 10,
                                                 "every": 10})
     assert "WARNING: fix bond/parallel: time step 1e-05 s exceeds" in run.output
+
+
+def test_bonded_atom_outside_the_group(tmp_path):
+    # bonds read back from a restart file by a fix whose group holds only some of their atoms:
+    # the fix reaches the group's atoms only, so this is an error, not a silent half bond
+    first = tmp_path / "first"
+    first.mkdir()
+    run_deck("in.net_gravity", first, {"nsteps": 10, "every": 10, "restart": 1})
+    (tmp_path / "restart.net").write_bytes((first / "restart.net").read_bytes())
+    conftest.expect_error("in.net_gravity_restart", tmp_path, {"nsteps": 10, "every": 10},
+                          ["fix bond/parallel: bond ", "is not in group one"],
+                          replace("fix             bonds all bond/parallel",
+                                  "group           one id 1\nfix             bonds one bond/parallel"))
