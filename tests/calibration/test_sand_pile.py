@@ -1,5 +1,6 @@
 """The sand-pile deck (calibration/sand_pile/in.sand_pile), shortened (a 0.5 m tube, lifted
-at 0.5 m/s), runs from the repository root, keeps its grains (at most one may bounce out of the
+at 0.5 m/s), runs from the repository root, stops lifting once the tube has cleared the
+grains (before its edge passes the filled column's top), keeps its grains (at most one may bounce out of the
 box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
 the pile it leaves (its silhouette and phi3's height and base radius). With the base of fixed
 spheres (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it
@@ -35,6 +36,12 @@ def test_short_sand_pile(tmp_path, base_spheres):
     assert proc.returncode == 0, proc.stdout[-3000:]
     filled = [line for line in proc.stdout.splitlines() if line.startswith("sand pile:")][0]
     inserted = int(filled.split()[2])
+    # the lift stops once the tube's edge clears the grains, before it passes the filled top
+    top = float(filled.split()[-2])
+    cleared = [line for line in proc.stdout.splitlines() if "the tube cleared the grains" in line]
+    assert len(cleared) == 1
+    t_clear = float(cleared[0].split("t = ")[1].split()[0])
+    assert 0.3 + (top - 0.02) / 0.5 > t_clear >= 0.3 + 0.02 / 0.5
     atoms = read_last(out / "pile.dump")
     assert inserted > 20 and len(atoms) >= inserted - 1
     if base_spheres:
