@@ -47,26 +47,24 @@ void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBo
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s)
 {
   using namespace bond_column;
-  double *const data = bonds;
-  data[LENGTH0 * stride + e] = s.length0;
-  data[MT * stride + e] = s.mt;
+  bonds[LENGTH0 * stride + e] = s.length0;
+  bonds[MT * stride + e] = s.mt;
   for (int k = 0; k < 3; ++k) {
-    data[(FS + k) * stride + e] = s.fs[k];
-    data[(MB + k) * stride + e] = s.mb[k];
-    data[(AXIS + k) * stride + e] = s.n[k];
+    bonds[(FS + k) * stride + e] = s.fs[k];
+    bonds[(MB + k) * stride + e] = s.mb[k];
+    bonds[(AXIS + k) * stride + e] = s.n[k];
   }
 }
 
 void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondState &s)
 {
   using namespace bond_column;
-  const double *const data = bonds;
-  s.length0 = data[LENGTH0 * stride + e];
-  s.mt = data[MT * stride + e];
+  s.length0 = bonds[LENGTH0 * stride + e];
+  s.mt = bonds[MT * stride + e];
   for (int k = 0; k < 3; ++k) {
-    s.fs[k] = data[(FS + k) * stride + e];
-    s.mb[k] = data[(MB + k) * stride + e];
-    s.n[k] = data[(AXIS + k) * stride + e];
+    s.fs[k] = bonds[(FS + k) * stride + e];
+    s.mb[k] = bonds[(MB + k) * stride + e];
+    s.n[k] = bonds[(AXIS + k) * stride + e];
   }
 }
 
