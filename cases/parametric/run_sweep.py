@@ -394,10 +394,27 @@ def case_row(case, overrides, d90=None):
     return row
 
 
+def earlier_rows(path):
+    """The rows of an earlier summary at path, by case ({} if there is none)."""
+    if not Path(path).exists():
+        return {}
+    table = pd.read_csv(path, dtype={"case": str})
+    return {row["case"]: row for row in table.to_dict("records")}
+
+
 def summary(overrides, path):
     """Every Table 5 case with a run (not only the ones this call ran: a sweep done in several
-    calls keeps all its rows), as summary.csv at path."""
-    rows = [row for row in (case_row(case, overrides) for case in CASES) if row is not None]
+    calls keeps all its rows), as summary.csv at path. A case whose output folder has gone
+    (moved, cleaned, a new machine) keeps its row from the summary already at path."""
+    kept = earlier_rows(path)
+    rows = []
+    for case in CASES:
+        row = case_row(case, overrides)
+        if row is None and case in kept:
+            print(f"{case}: no output folder; its row is kept from {path}")
+            row = kept[case]
+        if row is not None:
+            rows.append(row)
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)

@@ -180,6 +180,20 @@ def test_summary_keeps_cases_run_by_earlier_calls(tmp_path, monkeypatch):
     assert list(table["case"]) == ["1-2", "1-3"] and list(table["P_final_percent"]) == [5.6, 7.1]
 
 
+def test_summary_keeps_rows_whose_output_has_gone(tmp_path, monkeypatch):
+    # 1-1 and 2-2 are in the summary of an earlier machine, only 2-2 and 2-3 have output here:
+    # 1-1 keeps its old row, 2-2's row comes from its output, 2-3 is added
+    path = tmp_path / "summary.csv"
+    pd.DataFrame({"case": ["1-1", "2-2"], "P_final_percent": [4.1, 9.9]}).to_csv(path, index=False)
+    here = {"2-2": 9.3, "2-3": 12.0}
+    monkeypatch.setattr(rs, "case_row", lambda case, overrides:
+                        {"case": case, "P_final_percent": here[case]} if case in here else None)
+    rs.main(["--summary-only", "--summary", str(path)])
+    table = pd.read_csv(path, dtype={"case": str})
+    assert list(table["case"]) == ["1-1", "2-2", "2-3"]
+    assert list(table["P_final_percent"]) == [4.1, 9.3, 12.0]
+
+
 def test_an_out_folder_without_the_case_name_is_refused(capsys):
     with pytest.raises(SystemExit):
         rs.main(["1-2", "--var", "out", "/somewhere/1-2"])
