@@ -14,7 +14,9 @@ from the step before.
 - A 1.4 kg ball dropped at 2 m/s onto a steel-wire net (critical step 6.3e-7 s): sub-stepped
   at dt = 5e-6 s (10 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
   The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
-  (measured on this machine: 0.013 %, 0.002 % and 0.05 %).
+  (measured on this machine: 0.013 %, 0.002 % and 0.05 %). The same with the barrier decks'
+  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their default step, 1e-5 s
+  in 20 sub-steps: the deepest point and the ball's lowest within 0.5 %, the rebound within 1 %.
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
   1e-8 of the net's sag: round-off)."""
 import math
@@ -147,6 +149,41 @@ def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single
     assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=5e-3)
     assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
     # and along the way: the net's deepest point within 2 % of its largest excursion
+    assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
+
+
+# The barrier decks' contacts (Table 4's moduli times their E_scale of 0.01: net 2 GPa, grains
+# 0.7 GPa) and their default step, 1e-5 s (20 sub-steps), for a grain of 1.4 kg at 4 m/s: a
+# stiffer and faster impact, resolved by the grains' step only.
+BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
+
+
+@pytest.fixture(scope="module")
+def single_step_barrier_ball(tmp_path_factory):
+    dt = 5e-7
+    run = ball_run(tmp_path_factory.mktemp("ball_single_step_barrier"), nsub=0, dt=dt,
+                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **BARRIER)
+    return ball_history(run, dt)
+
+
+@pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
+def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
+                                                                      single_step_barrier_ball):
+    # measured on this machine (1 rank): deepest point -0.001 %, ball's lowest point +0.016 %,
+    # rebound speed -0.51 % (the ball's own step is 20 times longer), largest bond tension -0.06 %
+    dt = 1e-5
+    run = ball_run(tmp_path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
+                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **BARRIER)
+    assert "(time step 1e-05 s in 20 sub-steps of 5e-07 s)" in run.output
+    t, sub = ball_history(run, dt)
+    t_ref, ref = single_step_barrier_ball
+    np.testing.assert_allclose(t, t_ref, rtol=1e-12)
+    assert ref["nzmin"].min() < -2e-3           # the net bulged by more than 2 mm
+    assert ref["bvz"][-1] > 3.0                 # and threw the ball back
+    assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
+    assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
+    assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=1e-2)
+    assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
     assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
 
 
