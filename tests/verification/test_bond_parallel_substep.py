@@ -133,23 +133,35 @@ def single_step_ball(tmp_path_factory):
     return ball_history(run, dt)
 
 
-@pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
-def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single_step_ball):
-    dt = 5e-6
-    run = ball_run(tmp_path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
-                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt))
-    assert "(time step 5e-06 s in 10 sub-steps of 5e-07 s)" in run.output
-    t, sub = ball_history(run, dt)
-    t_ref, ref = single_step_ball
+def substepped_ball(path, grid, dt, steps_line, **variables):
+    """The ball's history sub-stepped at dt (auto sub-steps), checking the count it reports."""
+    run = ball_run(path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
+                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **variables)
+    assert steps_line in run.output
+    return ball_history(run, dt)
+
+
+def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel):
+    """The sub-stepped ball (sub_run) against the single step (ref_run): the net's deepest
+    point, the ball's lowest point within 0.5 %, its rebound speed within rebound_rel, the
+    largest bond tension within 1 %, and the deepest point along the way within 2 % of its
+    largest excursion; the reference bulged below depth (m) and threw the ball back faster
+    than rebound (m/s)."""
+    (t, sub), (t_ref, ref) = sub_run, ref_run
     np.testing.assert_allclose(t, t_ref, rtol=1e-12)
-    assert ref["nzmin"].min() < -5e-4           # the net bulged by most of a millimetre
-    assert ref["bvz"][-1] > 1.0                 # and threw the ball back
+    assert ref["nzmin"].min() < depth
+    assert ref["bvz"][-1] > rebound
     assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
     assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
-    assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=5e-3)
+    assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=rebound_rel)
     assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
-    # and along the way: the net's deepest point within 2 % of its largest excursion
     assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
+
+
+@pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
+def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single_step_ball):
+    sub = substepped_ball(tmp_path, grid, 5e-6, "(time step 5e-06 s in 10 sub-steps of 5e-07 s)")
+    assert_ball_matches(sub, single_step_ball, -5e-4, 1.0, 5e-3)
 
 
 # The barrier decks' contacts (Table 4's moduli times their E_scale of 0.01: net 2 GPa, grains
@@ -171,20 +183,9 @@ def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, 
                                                                       single_step_barrier_ball):
     # measured on this machine (1 rank): deepest point -0.001 %, ball's lowest point +0.016 %,
     # rebound speed -0.51 % (the ball's own step is 20 times longer), largest bond tension -0.06 %
-    dt = 1e-5
-    run = ball_run(tmp_path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
-                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **BARRIER)
-    assert "(time step 1e-05 s in 20 sub-steps of 5e-07 s)" in run.output
-    t, sub = ball_history(run, dt)
-    t_ref, ref = single_step_barrier_ball
-    np.testing.assert_allclose(t, t_ref, rtol=1e-12)
-    assert ref["nzmin"].min() < -2e-3           # the net bulged by more than 2 mm
-    assert ref["bvz"][-1] > 3.0                 # and threw the ball back
-    assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
-    assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
-    assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=1e-2)
-    assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
-    assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
+    sub = substepped_ball(tmp_path, grid, 1e-5, "(time step 1e-05 s in 20 sub-steps of 5e-07 s)",
+                          **BARRIER)
+    assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1e-2)
 
 
 def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
