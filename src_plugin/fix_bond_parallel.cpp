@@ -84,7 +84,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
       zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
       substep_request(0), substep_bit(0), nsub(1),
       nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), bond_ft(NULL),
-      states_stale(false), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
+      states_stale(false), nmoving(0), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -477,7 +477,7 @@ void FixBondParallel::initial_integrate(int)
   const double h = update->dt / nsub;
   const double dtf = 0.5 * h * force->ftm2v;
   const double dtfrotate = dtf / kInertia;
-  const int nmove = static_cast<int>(moving_here.size());
+  const int nmove = nmoving;
   double *const x = net_x.empty() ? NULL : &net_x[0];
   double *const v = net_v.empty() ? NULL : &net_v[0];
   double *const omega = net_omega.empty() ? NULL : &net_omega[0];
@@ -486,9 +486,9 @@ void FixBondParallel::initial_integrate(int)
   // the sub-steps after the first (dt/m and dt/I of a whole sub-step)
   held_ft.resize(8 * static_cast<size_t>(nmove));
   for (int m = 0; m < nmove; ++m) {
-    const int i = moving_here[m];
+    const int i = members_here[m];
     double *held = &held_ft[8 * m];
-    const double *ft = &member_ft[6 * static_cast<size_t>(moving_members[m])];
+    const double *ft = &member_ft[6 * static_cast<size_t>(m)];
     for (int k = 0; k < 3; ++k) {
       held[k] = f[i][k] - ft[k];
       held[3 + k] = torque[i][k] - ft[3 + k];
@@ -499,27 +499,30 @@ void FixBondParallel::initial_integrate(int)
 
   const double t_end = step_end_time();
   const bool rows = update->ntimestep == output->next_dump_any;
+  const double *const held_all = held_ft.empty() ? NULL : &held_ft[0];
   for (int sub = 0; sub < nsub; ++sub) {
-    for (int m = 0; m < nmove; ++m) {
-      const int i = moving_here[m], p = moving_members[m];
-      const double *held = &held_ft[8 * m];
-      double *xp = x + 3 * p, *vp = v + 3 * p, *wp = omega + 3 * p;
-      if (sub == 0) {
-        // half kick with the last total force, drift (fix nve/sphere's operations)
+    if (sub == 0) {
+      // half kick with the last total force, drift (fix nve/sphere's operations)
+      for (int m = 0; m < nmove; ++m) {
+        const int i = members_here[m];
+        double *xp = x + 3 * m, *vp = v + 3 * m, *wp = omega + 3 * m;
         const double dtfm = dtf / rmass[i];
         for (int k = 0; k < 3; ++k) vp[k] += dtfm * f[i][k];
         for (int k = 0; k < 3; ++k) xp[k] += h * vp[k];
         const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
         for (int k = 0; k < 3; ++k) wp[k] += dtirotate * torque[i][k];
-      } else {
-        // the closing half kick of the last sub-step and the opening one of this, then drift
-        const double *ft = &member_ft[6 * static_cast<size_t>(p)];
-        for (int k = 0; k < 3; ++k) {
-          vp[k] += held[6] * (held[k] + ft[k]);
-          wp[k] += held[7] * (held[3 + k] + ft[3 + k]);
-          xp[k] += h * vp[k];
-        }
       }
+    } else {
+      // the closing half kick of the last sub-step and the opening one of this, then drift
+      const double *__restrict__ const ft = member_ft.empty() ? NULL : &member_ft[0];
+      const double *__restrict__ const held = held_all;
+      double *__restrict__ const xr = x, *__restrict__ const vr = v, *__restrict__ const wr = omega;
+      for (int m = 0; m < nmove; ++m)
+        for (int k = 0; k < 3; ++k) {
+          vr[3 * m + k] += held[8 * m + 6] * (held[8 * m + k] + ft[6 * m + k]);
+          wr[3 * m + k] += held[8 * m + 7] * (held[8 * m + 3 + k] + ft[6 * m + 3 + k]);
+          xr[3 * m + k] += h * vr[3 * m + k];
+        }
     }
     comm->forward_comm_variable_fix(this);
     compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, true);
@@ -573,8 +576,8 @@ void FixBondParallel::final_integrate()
   const double *rmass = atom->rmass, *radius = atom->radius;
   const double dtf = 0.5 * (update->dt / nsub) * force->ftm2v;
   const double dtfrotate = dtf / kInertia;
-  for (size_t m = 0; m < moving_here.size(); ++m) {
-    const int i = moving_here[m];
+  for (int m = 0; m < nmoving; ++m) {
+    const int i = members_here[m];
     const double dtfm = dtf / rmass[i];
     for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
     const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
@@ -686,16 +689,11 @@ void FixBondParallel::build_bond_list()
   const int nall = nlocal + atom->nghost;
   bonds_here.clear();
   members_here.clear();
-  moving_here.clear();
-  moving_members.clear();
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    if (mask[i] & substep_bit) {
-      moving_here.push_back(i);
-      moving_members.push_back(static_cast<int>(members_here.size()));
-    }
-    members_here.push_back(i);
-  }
+  for (int i = 0; i < nlocal; ++i)
+    if ((mask[i] & groupbit) && (mask[i] & substep_bit)) members_here.push_back(i);
+  nmoving = static_cast<int>(members_here.size());
+  for (int i = 0; i < nlocal; ++i)
+    if ((mask[i] & groupbit) && !(mask[i] & substep_bit)) members_here.push_back(i);
   // the sub-steps' places: the local members, then every ghost of the group (a ghost that no
   // bond here uses may still pass its values on to another rank in the forward communication)
   net_atom = members_here;
@@ -740,23 +738,13 @@ void FixBondParallel::build_bond_list()
   }
   states_stale = false;
 
-  // The rows of each local member's bond ends, in bond order (the order in which its forces
-  // are summed, the same on every rank): each block leaves its results there while they are
-  // in the cache, and each atom then sums its own rows, which lie side by side.
-  std::vector<int> member_of(nlocal, -1);
-  for (size_t m = 0; m < members_here.size(); ++m) member_of[members_here[m]] = static_cast<int>(m);
-  member_ends_start.assign(members_here.size() + 1, 0);
+  // Where each block adds its bonds' action on their local ends while the results are in the
+  // cache: each member's sum runs over its bonds in bond order, the same on every rank.
+  // (The members' places are also their places in the sub-steps' copy.)
+  end_member.assign(2 * static_cast<size_t>(n), -1);
   for (int e = 0; e < n; ++e) {
-    if (bonds_here[e].lo < nlocal) ++member_ends_start[member_of[bonds_here[e].lo] + 1];
-    if (bonds_here[e].hi < nlocal) ++member_ends_start[member_of[bonds_here[e].hi] + 1];
-  }
-  for (size_t m = 0; m < members_here.size(); ++m) member_ends_start[m + 1] += member_ends_start[m];
-  end_ft.assign(6 * static_cast<size_t>(member_ends_start.back()), 0.0);
-  end_slot.assign(2 * static_cast<size_t>(n), -1);
-  std::vector<int> fill(member_ends_start.begin(), member_ends_start.end() - 1);
-  for (int e = 0; e < n; ++e) {
-    if (bonds_here[e].lo < nlocal) end_slot[2 * e] = fill[member_of[bonds_here[e].lo]]++;
-    if (bonds_here[e].hi < nlocal) end_slot[2 * e + 1] = fill[member_of[bonds_here[e].hi]]++;
+    if (bonds_here[e].lo < nlocal) end_member[2 * e] = bonds_here[e].lo_net;
+    if (bonds_here[e].hi < nlocal) end_member[2 * e + 1] = bonds_here[e].hi_net;
   }
 }
 
@@ -833,6 +821,10 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
   }
   work.resize(static_cast<size_t>(kWorkValues));
   double *const w = &work[0];
+  // each member's bond forces and torques, summed block by block (from all-zero bits: +0.0)
+  member_ft.resize(6 * members_here.size());
+  double *const sums = member_ft.empty() ? NULL : &member_ft[0];
+  if (sums) std::memset(sums, 0, member_ft.size() * sizeof(double));
   for (int first = 0; first < n; first += kBlock) {
     const int count = std::min(kBlock, n - first);
     double *const d = &batch[static_cast<size_t>(first / kBlock) * kBlockValues];
@@ -898,41 +890,35 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     }
 
     // what each end does to its atom: i feels FI and TI, j -FI and TJ
-    const int *slots = &end_slot[2 * static_cast<size_t>(first)];
+    const int *ends = &end_member[2 * static_cast<size_t>(first)];
     for (int e = 0; e < count; ++e) {
-      if (slots[2 * e] >= 0) {
-        double *row = &end_ft[6 * static_cast<size_t>(slots[2 * e])];
+      if (ends[2 * e] >= 0) {
+        double *sum = sums + 6 * ends[2 * e];
         for (int k = 0; k < 3; ++k) {
-          row[k] = w[(FI + k) * s + e];
-          row[3 + k] = w[(TI + k) * s + e];
+          sum[k] += w[(FI + k) * s + e];
+          sum[3 + k] += w[(TI + k) * s + e];
         }
       }
-      if (slots[2 * e + 1] >= 0) {
-        double *row = &end_ft[6 * static_cast<size_t>(slots[2 * e + 1])];
+      if (ends[2 * e + 1] >= 0) {
+        double *sum = sums + 6 * ends[2 * e + 1];
         for (int k = 0; k < 3; ++k) {
-          row[k] = -w[(FI + k) * s + e];
-          row[3 + k] = w[(TJ + k) * s + e];
+          sum[k] += -w[(FI + k) * s + e];
+          sum[3 + k] += w[(TJ + k) * s + e];
         }
       }
     }
   }
 
-  const double *rows = end_ft.empty() ? NULL : &end_ft[0];
-  for (size_t m = 0; m < members_here.size(); ++m) {
-    double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int end = member_ends_start[m]; end < member_ends_start[m + 1]; ++end)
-      for (int k = 0; k < 6; ++k) sum[k] += rows[6 * end + k];
-    if (substeps) {
-      for (int k = 0; k < 6; ++k) member_ft[6 * m + k] = sum[k];
-      continue;
+  if (!substeps)
+    for (size_t m = 0; m < members_here.size(); ++m) {
+      const int i = members_here[m];
+      const double *sum = sums + 6 * m;
+      for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
+      for (int k = 0; k < 3; ++k) {
+        atom->f[i][k] += sum[k];
+        atom->torque[i][k] += sum[3 + k];
+      }
     }
-    const int i = members_here[m];
-    for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
-    for (int k = 0; k < 3; ++k) {
-      atom->f[i][k] += sum[k];
-      atom->torque[i][k] += sum[3 + k];
-    }
-  }
 
   if (!broken.empty()) {
     flush_states();
@@ -1212,5 +1198,5 @@ void FixBondParallel::restart(char *buf)
 double FixBondParallel::memory_usage()
 {
   const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + (3 + kDispColumns + 6) * sizeof(double);
-  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity() + work.capacity() + end_ft.capacity()) * sizeof(double);
+  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity() + work.capacity() + member_ft.capacity()) * sizeof(double);
 }

@@ -108,22 +108,19 @@ private:
   std::vector<double> batch;
   std::vector<double> work;   // one block's inputs and results, reused by every block
   bool states_stale;          // the per-atom copies of the states lag behind the batch
-  std::vector<int> members_here;   // local atoms of the group
-  // each local member's bond ends in a row of its own, the members' rows one after the other
-  // (member_ends_start) and each member's in bond order: end_ft holds a step's force and
-  // torque on the atom from each end, end_slot which rows a bond's two ends fill (-1: the
-  // atom is a ghost)
-  std::vector<int> member_ends_start, end_slot;
-  std::vector<double> end_ft;
-  std::vector<int> moving_here;    // local atoms this fix integrates (substep)
-  std::vector<int> moving_members; // their places in members_here
+  // local atoms of the group, those this fix integrates (substep) first: members_here[m] for
+  // m < nmoving, so that the sub-steps' loops run over consecutive places
+  std::vector<int> members_here;
+  int nmoving;
+  std::vector<int> end_member;     // per bond here: lo's and hi's places in members_here (-1: a ghost)
   std::vector<double> held_ft;     // per atom: its other forces and torques, held over the
                                    // sub-steps, and its two kick factors (8 values)
   // The sub-steps work on a copy of the group's positions, velocities and spins, side by side
   // (the local members first, in members_here's order, then the group's ghosts), and of the
   // members' bond forces, so that they do not visit the atom arrays, where the net's atoms lie
   // scattered among the grains: net_atom[p] is the atom at place p, net_place[i] atom i's place
-  // (-1: not in the group).
+  // (-1: not in the group); member_ft also collects each member's bond forces and torques as
+  // compute_bonds sums them, with or without sub-steps.
   std::vector<int> net_atom, net_place;
   std::vector<double> net_x, net_v, net_omega, member_ft;
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
