@@ -13,7 +13,23 @@ and, with --tolerance-P and --tolerance-deflection, whether each run is within t
 code is 1 if one is not). Writes a CSV (--csv) and prints a table.
 
   /usr/bin/python3 postprocess/compare_runs.py REF.csv RUN.csv [RUN.csv ...] --labels ref a b
+
+A granular flow is chaotic: another time step or seed is another realisation, and two single
+runs differ by the realisations' spread (in the demo, about 2 points of P). With --ensemble N
+the first N files are runs of the reference setting (different seeds) and the rest runs of
+the compared one, and the two settings are compared by their means: for the final P, the
+largest deflection and the final deposit height, the difference of the means, its 95 %
+confidence interval (Welch: standard error sqrt(s1^2/n1 + s2^2/n2), Student's t with the
+Welch-Satterthwaite degrees of freedom) and a verdict against the tolerance (P in points,
+deflection and deposit relative to the reference's mean): "equivalent" when the whole interval
+lies within the tolerance, "different" when it lies wholly outside it, "not resolved"
+otherwise (more seeds narrow the interval). The exit code is 1 unless every quantity with a
+tolerance is equivalent.
+
+  /usr/bin/python3 postprocess/compare_runs.py --ensemble 3 A1.csv A2.csv A3.csv B1.csv B2.csv \
+      --tolerance-P 1.0 --tolerance-deflection 0.1 --tolerance-deposit 0.05
 """
+import math
 import sys
 
 import numpy as np
@@ -53,6 +69,78 @@ def within(row, tolerance_p=None, tolerance_deflection=None):
     return bool(ok)
 
 
+# Student's t, two-sided 95 % (the 0.975 quantile), for 1-30 degrees of freedom
+T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+        2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
+
+
+def t975(dof):
+    """Student's t 0.975 quantile for dof degrees of freedom (>= 1; linear between the table's
+    integers, 1.96 beyond 30)."""
+    if dof >= len(T975):
+        return 1.96
+    low = max(int(math.floor(dof)), 1)
+    frac = dof - low
+    high = min(low + 1, len(T975))
+    return T975[low - 1] + frac * (T975[high - 1] - T975[low - 1])
+
+
+def run_figures(frame):
+    """The figures an ensemble compares, of one run: final P (%), largest deflection (m),
+    final deposit height (m)."""
+    return {"P_final_percent": float(frame["P_percent"].iloc[-1]),
+            "deflection_max_m": largest_deflection(frame),
+            "deposit_final_m": float(frame["deposit_m"].iloc[-1])}
+
+
+def mean_difference(reference, runs):
+    """Difference of the means (runs - reference) of two samples (two values each at least),
+    with its Welch standard error, degrees of freedom and 95 % confidence interval."""
+    a, b = np.asarray(reference, dtype=float), np.asarray(runs, dtype=float)
+    if len(a) < 2 or len(b) < 2:
+        raise ValueError("an ensemble needs at least two runs of each setting")
+    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
+    se = math.sqrt(va + vb)
+    diff = float(b.mean() - a.mean())
+    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if se > 0 else np.inf
+    half = t975(dof) * se
+    return {"mean_reference": float(a.mean()), "sd_reference": float(a.std(ddof=1)),
+            "mean_runs": float(b.mean()), "sd_runs": float(b.std(ddof=1)),
+            "difference": diff, "se": se, "dof": dof,
+            "ci_low": diff - half, "ci_high": diff + half}
+
+
+def verdict(ci_low, ci_high, tolerance):
+    """Equivalent (the interval within +-tolerance), different (wholly outside it) or not
+    resolved."""
+    if -tolerance <= ci_low and ci_high <= tolerance:
+        return "equivalent"
+    if ci_low > tolerance or ci_high < -tolerance:
+        return "different"
+    return "not resolved"
+
+
+def compare_ensembles(reference_frames, run_frames, tolerances):
+    """One row per figure (run_figures): the two settings' means and spreads, the difference
+    and its interval (P in points, the others relative to the reference's mean) and, where
+    tolerances (same units, by figure) gives one, the verdict."""
+    rows = []
+    for key in ("P_final_percent", "deflection_max_m", "deposit_final_m"):
+        row = {"figure": key}
+        row.update(mean_difference([run_figures(f)[key] for f in reference_frames],
+                                   [run_figures(f)[key] for f in run_frames]))
+        scale = 1.0 if key == "P_final_percent" else row["mean_reference"]
+        row["unit"] = "points" if key == "P_final_percent" else "relative"
+        for name in ("difference", "se", "ci_low", "ci_high"):
+            row[name] = row[name] / scale
+        tolerance = tolerances.get(key)
+        row["tolerance"] = tolerance if tolerance is not None else np.nan
+        row["verdict"] = verdict(row["ci_low"], row["ci_high"], tolerance) if tolerance is not None else ""
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("reference", help="timeseries.csv of the reference run")
@@ -61,8 +149,27 @@ def main(argv=None):
     parser.add_argument("--tolerance-P", type=float, help="largest |dP| allowed (percentage points)")
     parser.add_argument("--tolerance-deflection", type=float,
                         help="largest relative deflection difference allowed (e.g. 0.02)")
+    parser.add_argument("--tolerance-deposit", type=float,
+                        help="with --ensemble: largest relative deposit difference (e.g. 0.05)")
+    parser.add_argument("--ensemble", type=int, metavar="N",
+                        help="the first N files are the reference setting's runs, the rest the "
+                             "compared setting's: compare the means (see above)")
     parser.add_argument("--csv", help="write the comparison table here")
     args = parser.parse_args(argv)
+    if args.ensemble is not None:
+        files = [args.reference] + args.runs
+        if not 2 <= args.ensemble <= len(files) - 2:
+            parser.error("--ensemble N needs at least two runs on each side of the N-th file")
+        frames = [read_timeseries(path) for path in files]
+        table = compare_ensembles(frames[:args.ensemble], frames[args.ensemble:],
+                                  {"P_final_percent": args.tolerance_P,
+                                   "deflection_max_m": args.tolerance_deflection,
+                                   "deposit_final_m": args.tolerance_deposit})
+        if args.csv:
+            table.to_csv(args.csv, index=False)
+        print(table.to_string(index=False))
+        checked = table[table["verdict"] != ""]
+        return 0 if (checked["verdict"] == "equivalent").all() else 1
     labels = args.labels or [args.reference] + args.runs
     if len(labels) != 1 + len(args.runs):
         parser.error("give one label for the reference and one per run")

@@ -57,3 +57,63 @@ def test_command_line(tmp_path, capsys):
     table = pd.read_csv(tmp_path / "cmp.csv")
     assert table["dP_max_pp"].iloc[0] == pytest.approx(0.5)
     assert "dP_max_pp" in capsys.readouterr().out
+
+
+def test_t_quantiles_of_the_table_and_between():
+    assert cr.t975(1) == pytest.approx(12.706)
+    assert cr.t975(4) == pytest.approx(2.776)
+    assert cr.t975(4.5) == pytest.approx(0.5 * (2.776 + 2.571))
+    assert cr.t975(200) == pytest.approx(1.96)
+
+
+def test_mean_difference_by_hand():
+    # samples 1, 2, 3 (mean 2, variance 1) and 4, 6 (mean 5, variance 2): difference 3,
+    # se = sqrt(1/3 + 2/2), Welch dof = (4/3)^2 / ((1/3)^2/2 + 1^2/1) = 1.6842
+    row = cr.mean_difference([1.0, 2.0, 3.0], [4.0, 6.0])
+    se = (1.0 / 3.0 + 1.0) ** 0.5
+    dof = (4.0 / 3.0) ** 2 / ((1.0 / 3.0) ** 2 / 2 + 1.0)
+    assert row["difference"] == pytest.approx(3.0) and row["se"] == pytest.approx(se)
+    assert row["dof"] == pytest.approx(dof)
+    assert row["ci_high"] - row["difference"] == pytest.approx(cr.t975(dof) * se)
+    with pytest.raises(ValueError):
+        cr.mean_difference([1.0], [2.0, 3.0])
+
+
+@pytest.mark.parametrize("low, high, expected", [(-0.2, 0.3, "equivalent"), (0.6, 0.9, "different"),
+                                                 (-0.9, -0.6, "different"), (0.2, 0.7, "not resolved")])
+def test_verdicts(low, high, expected):
+    assert cr.verdict(low, high, 0.5) == expected
+
+
+def ensemble(offsets, **kwargs):
+    return [series(dp=dp, **kwargs) for dp in offsets]
+
+
+def test_ensembles_of_the_same_setting_are_equivalent_and_shifted_ones_different():
+    ref = ensemble([-0.3, 0.0, 0.3])
+    same = cr.compare_ensembles(ref, ensemble([-0.25, 0.05, 0.2]), {"P_final_percent": 1.0})
+    row = same.set_index("figure").loc["P_final_percent"]
+    assert row["difference"] == pytest.approx(0.0, abs=1e-9) and row["verdict"] == "equivalent"
+    shifted = cr.compare_ensembles(ref, ensemble([2.7, 3.0, 3.3], defl_scale=1.2),
+                                   {"P_final_percent": 1.0, "deflection_max_m": 0.02})
+    rows = shifted.set_index("figure")
+    assert rows.loc["P_final_percent", "difference"] == pytest.approx(3.0)
+    assert rows.loc["P_final_percent", "verdict"] == "different"
+    # every run's deflection is 1.2 times the reference's (no spread): +20 %, outside 2 %
+    assert rows.loc["deflection_max_m", "difference"] == pytest.approx(0.2)
+    assert rows.loc["deflection_max_m", "verdict"] == "different"
+    assert rows.loc["deposit_final_m", "verdict"] == ""
+
+
+def test_ensemble_command_line(tmp_path, capsys):
+    paths = []
+    for k, dp in enumerate([-0.3, 0.0, 0.3, -0.2, 0.1, 0.4]):
+        path = tmp_path / f"run{k}.csv"
+        series(dp=dp).to_csv(path, index=False)
+        paths.append(str(path))
+    out = tmp_path / "ensemble.csv"
+    assert cr.main(["--ensemble", "3"] + paths + ["--tolerance-P", "1.0", "--csv", str(out)]) == 0
+    assert pd.read_csv(out)["verdict"].iloc[0] == "equivalent"
+    assert cr.main(["--ensemble", "3"] + paths + ["--tolerance-P", "0.05"]) == 1
+    with pytest.raises(SystemExit):
+        cr.main(["--ensemble", "1"] + paths)
