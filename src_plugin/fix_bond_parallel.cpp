@@ -783,7 +783,8 @@ void FixBondParallel::post_run()
 /* Every bond is computed from its lower-ID atom lo to its higher-ID atom hi, whichever rank
    does it, so that the two copies of its state and the breakage decision stay identical.
    The bonds advance by dt (0 at setup: no time has passed, nothing breaks); their forces and
-   torques on the local atoms go to bond_ft and are added to the atoms' forces and torques, or,
+   torques on the local atoms are added to the atoms' forces and torques (and kept in bond_ft
+   when the fix sub-steps), or,
    in the sub-steps (substeps), they come from and go to the sub-steps' copy (net_x, ...,
    member_ft). A bond that breaks is recorded with the given time. */
 void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool substeps)
@@ -909,16 +910,21 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     }
   }
 
-  if (!substeps)
+  if (!substeps) {
+    // the sub-steps (substep) take the bonds' share out of the atoms' forces: keep it for them
+    const bool keep = substep_request != 0;
+    double **f = atom->f, **torque = atom->torque;
     for (size_t m = 0; m < members_here.size(); ++m) {
       const int i = members_here[m];
       const double *sum = sums + 6 * m;
-      for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
+      if (keep)
+        for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
       for (int k = 0; k < 3; ++k) {
-        atom->f[i][k] += sum[k];
-        atom->torque[i][k] += sum[3 + k];
+        f[i][k] += sum[k];
+        torque[i][k] += sum[3 + k];
       }
     }
+  }
 
   if (!broken.empty()) {
     flush_states();
