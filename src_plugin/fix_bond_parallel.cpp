@@ -739,8 +739,9 @@ void FixBondParallel::build_bond_list()
   states_stale = false;
 
   // Where each block adds its bonds' action on their local ends while the results are in the
-  // cache: each member's sum runs over its bonds in bond order, the same on every rank.
-  // (The members' places are also their places in the sub-steps' copy.)
+  // cache: each member's sum runs over its bonds in the list's order (which follows the local
+  // atoms' order, so that sums on other numbers of ranks agree to round-off). The members'
+  // places are also their places in the sub-steps' copy.
   end_member.assign(2 * static_cast<size_t>(n), -1);
   for (int e = 0; e < n; ++e) {
     if (bonds_here[e].lo < nlocal) end_member[2 * e] = bonds_here[e].lo_net;
