@@ -203,8 +203,12 @@ def run_local(case, nprocs, exe, redo, overrides, every):
     start = time.time()
     with open(out / "screen.txt", "a") as screen:
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
-        while proc.poll() is None:
-            time.sleep(every)
+        while True:
+            try:  # back as soon as the run ends, so that its wall time is not rounded up
+                proc.wait(timeout=every)
+                break
+            except subprocess.TimeoutExpired:
+                pass
             record_wall(out, start, time.time() - start)
             t_now, p_now = latest(out)
             if not np.isnan(t_now):

@@ -114,6 +114,14 @@ def test_resume_command_names_the_newest_restart(tmp_path, monkeypatch):
                    "cases/parametric/output/1-3/restart.a"]
 
 
+def test_wall_time_is_not_rounded_up_to_the_progress_interval(tmp_path, monkeypatch):
+    # a 0.2 s "run" watched with progress lines every 60 s: its recorded wall time is its own
+    monkeypatch.setattr(rs, "case_command", lambda *args: [sys.executable, "-c",
+                                                            "import time; time.sleep(0.2)"])
+    rs.run_local("1-3", 1, "lmp_auto", False, [("out", str(tmp_path / "${test}"))], 60.0)
+    assert 0.2 <= rs.wall_seconds(tmp_path / "1-3") < 10.0
+
+
 def test_progress_estimate():
     # 1 s of simulated time in 10 min: 4.6 s left take 46 min
     line = rs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 1.0 / 600.0)
