@@ -499,7 +499,7 @@ void FixBondParallel::initial_integrate(int)
 
   const double t_end = step_end_time();
   const bool rows = update->ntimestep == output->next_dump_any;
-  const double *const held_all = held_ft.empty() ? NULL : &held_ft[0];
+  const double *const held = held_ft.empty() ? NULL : &held_ft[0];
   for (int sub = 0; sub < nsub; ++sub) {
     if (sub == 0) {
       // half kick with the last total force, drift (fix nve/sphere's operations)
@@ -514,14 +514,12 @@ void FixBondParallel::initial_integrate(int)
       }
     } else {
       // the closing half kick of the last sub-step and the opening one of this, then drift
-      const double *__restrict__ const ft = member_ft.empty() ? NULL : &member_ft[0];
-      const double *__restrict__ const held = held_all;
-      double *__restrict__ const xr = x, *__restrict__ const vr = v, *__restrict__ const wr = omega;
+      const double *const ft = member_ft.empty() ? NULL : &member_ft[0];
       for (int m = 0; m < nmove; ++m)
         for (int k = 0; k < 3; ++k) {
-          vr[3 * m + k] += held[8 * m + 6] * (held[8 * m + k] + ft[6 * m + k]);
-          wr[3 * m + k] += held[8 * m + 7] * (held[8 * m + 3 + k] + ft[6 * m + 3 + k]);
-          xr[3 * m + k] += h * vr[3 * m + k];
+          v[3 * m + k] += held[8 * m + 6] * (held[8 * m + k] + ft[6 * m + k]);
+          omega[3 * m + k] += held[8 * m + 7] * (held[8 * m + 3 + k] + ft[6 * m + 3 + k]);
+          x[3 * m + k] += h * v[3 * m + k];
         }
     }
     comm->forward_comm_variable_fix(this);
