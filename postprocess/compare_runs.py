@@ -125,11 +125,12 @@ def compare_ensembles(reference_frames, run_frames, tolerances):
     """One row per figure (run_figures): the two settings' means and spreads, the difference
     and its interval (P in points, the others relative to the reference's mean) and, where
     tolerances (same units, by figure) gives one, the verdict."""
+    reference = [run_figures(f) for f in reference_frames]
+    runs = [run_figures(f) for f in run_frames]
     rows = []
     for key in ("P_final_percent", "deflection_max_m", "deposit_final_m"):
         row = {"figure": key}
-        row.update(mean_difference([run_figures(f)[key] for f in reference_frames],
-                                   [run_figures(f)[key] for f in run_frames]))
+        row.update(mean_difference([r[key] for r in reference], [r[key] for r in runs]))
         scale = 1.0 if key == "P_final_percent" else row["mean_reference"]
         row["unit"] = "points" if key == "P_final_percent" else "relative"
         for name in ("difference", "se", "ci_low", "ci_high"):

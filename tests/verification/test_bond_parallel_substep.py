@@ -125,12 +125,17 @@ def ball_history(run, dt):
     return t, {key: np.array([r[key] for r in rows]) for key in ("nzmin", "bz", "bvz", "fnmax")}
 
 
+def single_step_ball_history(path, **variables):
+    """The ball's history in one step of 5e-7 s (the steel bonds' stable step)."""
+    dt = 5e-7
+    run = ball_run(path, nsub=0, dt=dt, nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt),
+                   **variables)
+    return ball_history(run, dt)
+
+
 @pytest.fixture(scope="module")
 def single_step_ball(tmp_path_factory):
-    dt = 5e-7
-    run = ball_run(tmp_path_factory.mktemp("ball_single_step"), nsub=0, dt=dt,
-                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt))
-    return ball_history(run, dt)
+    return single_step_ball_history(tmp_path_factory.mktemp("ball_single_step"))
 
 
 def substepped_ball(path, grid, dt, steps_line, **variables):
@@ -172,10 +177,7 @@ BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
 
 @pytest.fixture(scope="module")
 def single_step_barrier_ball(tmp_path_factory):
-    dt = 5e-7
-    run = ball_run(tmp_path_factory.mktemp("ball_single_step_barrier"), nsub=0, dt=dt,
-                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **BARRIER)
-    return ball_history(run, dt)
+    return single_step_ball_history(tmp_path_factory.mktemp("ball_single_step_barrier"), **BARRIER)
 
 
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
