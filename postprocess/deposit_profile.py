@@ -6,9 +6,10 @@ z normal to the bed, the net at x = x_net).
 
 - profile: the wedge's surface, the highest grain top (z + radius) in bins of x upstream of the
   net, for grains at rest (speed below --v-rest);
-- segregation: in the wedge (the --length upstream of the net), the share of the grains'
-  mass in each height bin that belongs to the small groups (types 1, 2) and to the large ones
-  (types 3, 4); reverse segregation shows as small grains low and large grains high.
+- segregation: in the wedge's part next to the net (the --seg-length upstream of it, by
+  default the --length), the share of the grains' mass in each height bin that belongs to the
+  small groups (types 1, 2) and to the large ones (types 3, 4); reverse segregation shows as
+  small grains low and large grains high.
 Writes deposit_profile.csv, segregation.csv and deposit_profile.png.
 """
 import sys
@@ -89,6 +90,8 @@ def main(argv=None):
     parser.add_argument("--x-net", type=float, required=True, help="net position (m)")
     parser.add_argument("--length", type=float, default=1.0,
                         help="wedge length upstream of the net (m, default 1)")
+    parser.add_argument("--seg-length", type=float, default=None,
+                        help="length upstream of the net the segregation counts (m, default: --length)")
     parser.add_argument("--bin", type=float, default=0.05, help="bin size (m, default 0.05)")
     parser.add_argument("--v-rest", type=float, default=0.05,
                         help="speed below which a grain is at rest (m/s, default 0.05)")
@@ -96,7 +99,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     atoms = at_rest(read_last(args.dump), args.v_rest)
     profile = wedge_profile(atoms, args.x_net, args.length, args.bin)
-    seg = segregation(atoms, args.x_net, args.length, args.bin)
+    seg_length = args.length if args.seg_length is None else args.seg_length
+    seg = segregation(atoms, args.x_net, seg_length, args.bin)
     args.out_dir.mkdir(parents=True, exist_ok=True)
     profile.to_csv(args.out_dir / "deposit_profile.csv", index=False)
     seg.to_csv(args.out_dir / "segregation.csv", index=False)
