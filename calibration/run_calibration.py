@@ -40,7 +40,8 @@ Run from the repository root:
       (with the real-size settings: --var ampl 1.0 --var lift_v 0.05 --var tube_l 0.75
       --var t_max 30)
 Each run goes to calibration/<part>/output/<case>_seed<seed>[_<var><value>...]/; a run whose
-result file exists is not run again unless --redo is given. --var settings (deck variables)
+result file exists, or (sand piles) whose angles are in sand_pile/angles.csv while its
+folder has gone, is not run again unless --redo is given. --var settings (deck variables)
 apply to every run and are named in the summary.
 """
 import argparse
@@ -50,6 +51,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -128,6 +130,20 @@ def save_runs(path, runs, replace_label=None):
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
 
 
+def recorded_run(path, match):
+    """The last row of a runs CSV (angles.csv) whose columns equal match (a dict), as a dict;
+    None if there is none. The result of a run whose output folder has gone (a new machine),
+    so that the suite does not run it again."""
+    if not path.exists():
+        return None
+    table = pd.read_csv(path, dtype={"settings": str})
+    table["settings"] = table["settings"].fillna("")
+    hit = pd.Series(True, index=table.index)
+    for key, value in match.items():
+        hit &= table[key] == value if isinstance(value, str) else np.isclose(table[key], value)
+    return table[hit].iloc[-1].to_dict() if hit.any() else None
+
+
 def base_top(variables):
     """Height of the sand pile's base (m) for these deck settings: the top of the layer of
     fixed spheres with base_spheres 1, the plane z = 0 without it."""
@@ -141,8 +157,15 @@ def pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, settings, plot=False):
     with the fitted shoulders as calibration/sand_pile/pile_<pair><settings>.png."""
     out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", settings)
     variables = dict(settings, mu_r=mu_r, mu_s=mu_s, seed=seed)
-    run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump",
-                    f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}", variables, nprocs, redo)
+    what = f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}"
+    if not redo and not (out / "pile.dump").exists():
+        row = recorded_run(ROOT / "calibration/sand_pile/angles.csv",
+                           {"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
+                            "settings": settings_label(settings)})
+        if row is not None:
+            print(f"{what}: done before (angles.csv; its output folder is gone)", flush=True)
+            return row
+    run_unless_done(exe, SAND_PILE_DECK, out, "pile.dump", what, variables, nprocs, redo)
     atoms, base_z = read_last(out / "pile.dump"), base_top(variables)
     result = repose_angle.repose_angles(atoms, bin_width=SILHOUETTE_BIN, base_z=base_z)
     if plot:

@@ -162,3 +162,30 @@ def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, caps
     # C2-3 (13.5) is the 120 kg case closest to the original 120 kg system (C1-2, 14.0)
     assert "C2-3 mean final P differs from the original system's by -0.50 points" in out
     assert "closest to the original 120 kg system: C2-3" in out
+
+
+def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatch):
+    # the pile of seed 1 ran on an earlier machine: its angles are in angles.csv, its folder
+    # is gone, so it is not run again; seed 2 has no record and runs
+    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    (tmp_path / "calibration/sand_pile").mkdir(parents=True)
+    settings = [("ampl", "1.0")]
+    pd.DataFrame([{"phi1_deg": 27.0, "phi2_deg": 28.0, "phi3_deg": 29.0, "repose_deg": 28.0,
+                   "H_m": 0.2, "B_m": 0.36, "mu_r": 0.068, "mu_s": 0.6, "seed": rc.SEEDS[0],
+                   "settings": "ampl=1.0"},
+                  {"phi1_deg": 20.0, "phi2_deg": 20.0, "phi3_deg": 20.0, "repose_deg": 20.0,
+                   "H_m": 0.1, "B_m": 0.3, "mu_r": 0.068, "mu_s": 0.6, "seed": rc.SEEDS[0],
+                   "settings": ""}]).to_csv(tmp_path / "calibration/sand_pile/angles.csv",
+                                            index=False)
+    ran = []
+    monkeypatch.setattr(rc, "run_unless_done", lambda *args: ran.append(args[2].name))
+    monkeypatch.setattr(rc, "read_last", lambda path: None)
+    monkeypatch.setattr(rc, "base_top", lambda variables: 0.0)
+    monkeypatch.setattr(rc.repose_angle, "repose_angles",
+                        lambda atoms, bin_width, base_z: {"repose_deg": 31.0})
+    first = rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[0], 1, False, settings)
+    assert first["repose_deg"] == 28.0 and ran == []     # the row of these settings
+    second = rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[1], 1, False, settings)
+    assert second["repose_deg"] == 31.0 and ran == [f"mur0.068_mus0.6_seed{rc.SEEDS[1]}_ampl1.0"]
+    rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[0], 1, True, settings)   # --redo runs it
+    assert ran[-1] == f"mur0.068_mus0.6_seed{rc.SEEDS[0]}_ampl1.0"
