@@ -3,10 +3,11 @@
 case after another on this machine or as one Slurm job per case, and writes
 cases/parametric/output/summary.csv.
 
-Resumable: a finished case (its time series reaches the end of the flow) is skipped unless
---redo; an interrupted one continues from the newest of its restart files (restart.end,
-restart.a, restart.b). While a case runs, a progress line every --every seconds gives the
-case, simulated time, P so far and the estimated wall time left.
+Resumable: a finished case (its time series reaches the end of the flow, or its flow ended
+early at rest: `--var rest_v V`, see cases/common/in.barrier_run) is skipped unless --redo;
+an interrupted one continues from the newest of its restart files (restart.end, restart.a,
+restart.b). While a case runs, a progress line every --every seconds gives the case,
+simulated time, P so far and the estimated wall time left.
 
 Cases (Table 5; 2-1 has the settings of 1-2 and is the same run):
   1-1 1-2 1-3 1-4      Group 1: angle of repose 35, 30, 24, 19 deg, 75 mm flexible net
@@ -19,7 +20,7 @@ D_rm_paper with the paper's d90 of 43 mm, t_contact_s, P_final_percent, t_stable
 first contact until P grows by less than STABLE_RATE percentage points per second over every
 later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end of the run),
 deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the run's wall time over all
-the calls that ran it, see wall_seconds).
+the calls that ran it, see wall_seconds), finished (at the end of the flow or at rest).
 
   /usr/bin/python3 cases/parametric/run_sweep.py                    # all, 1 rank each
   /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
@@ -110,12 +111,23 @@ def last_time(out):
     return latest(out)[0]
 
 
+# what cases/common/in.barrier_run prints when a run with -var rest_v ends its flow early
+REST_MARK = "flow ended at rest at t = "
+
+
+def ended_at_rest(out):
+    """True if the run's log says that its flow ended early, the grains at rest (rest_v > 0)."""
+    log = Path(out) / "log.liggghts"
+    return log.exists() and REST_MARK in log.read_text(errors="replace")
+
+
 def case_state(out, values):
-    """'done' (restart.end written and the time series at the end of the flow), 'interrupted'
-    (a restart file to continue from) or 'new'."""
+    """'done' (restart.end written and the time series at the end of the flow, or the flow
+    ended at rest), 'interrupted' (a restart file to continue from) or 'new'."""
     out = Path(out)
     step = float(values["dt"]) * float(values["out_every"])
-    if (out / "restart.end").exists() and last_time(out) >= t_end(values) - 1.5 * step:
+    if (out / "restart.end").exists() and (last_time(out) >= t_end(values) - 1.5 * step
+                                          or ended_at_rest(out)):
         return "done"
     if any((out / name).exists() for name in ("restart.end", "restart.a", "restart.b")):
         return "interrupted"
@@ -354,7 +366,7 @@ def d90_of_run(out, values):
     return ampl * result["D90"] / 1e3
 
 
-def summary_row(case, values, frame, d90, wall):
+def summary_row(case, values, frame, d90, wall, at_rest=False):
     mesh = float(values["mesh"])
     basic = barrier_plots.summary_row(case, frame)
     return {"case": case, "tests": TESTS.get(case, case), "phi_deg": float(values["phi_deg"]),
@@ -366,7 +378,7 @@ def summary_row(case, values, frame, d90, wall):
             "deflection_max_m": basic["deflection_max_m"],
             "deposit_final_m": basic["deposit_final_m"],
             "t_end_s": float(frame["time_s"].iloc[-1]), "wall_s": wall,
-            "finished": bool(frame["time_s"].iloc[-1] >= t_end(values) - 1e-6)}
+            "finished": bool(at_rest or frame["time_s"].iloc[-1] >= t_end(values) - 1e-6)}
 
 
 def route_percentages(path, values, total_kg):
@@ -391,7 +403,7 @@ def case_row(case, overrides, d90=None):
         return None
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
     row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
-                      wall_seconds(out))
+                      wall_seconds(out), ended_at_rest(out))
     if (out / "crossings.dump").exists():
         total = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
         row.update(route_percentages(out / "crossings.dump", values, total))

@@ -125,6 +125,30 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     assert set(routes["route"]) <= set(crossings.ROUTES)
 
 
+def test_flow_ends_at_rest_and_its_pieces_are_one_run(tmp_path):
+    # -var rest_v: the flow runs in pieces of rest_check (0.1 s) and stops at the first check
+    # at which the grains' rms speed sqrt(2 ke / m) is below rest_v, as at the check before,
+    # with no grain passed between the two; those pieces are one trajectory: time series,
+    # crossings and final dump equal those of one run command to the same step, byte for byte
+    rest = dict(PASSING, t_flow=2.5, rest_v=0.5, rest_check=0.1)
+    screen = run_case("cases/demo/in.barrier", tmp_path / "pieces", rest)
+    assert "flow ended at rest at t = " in screen
+    series = pd.read_csv(tmp_path / "pieces" / "timeseries.csv")
+    after_door = series["time_s"] - PASSING["t_settle"]
+    checks = series[np.isclose(after_door / 0.1, np.round(after_door / 0.1)) & (after_door > 0.05)]
+    speed = np.sqrt(2.0 * checks["ke_J"] / (checks["passed_kg"] + checks["retained_kg"]))
+    at_rest = ((speed < 0.5) & (speed.shift(1) < 0.5) &
+               (checks["passed_kg"] == checks["passed_kg"].shift(1))).to_numpy()
+    assert at_rest.any() and at_rest[-1] and not at_rest[:-1].any()
+    t_stop = float(series["time_s"].iloc[-1])
+    assert t_stop == pytest.approx(float(checks["time_s"].iloc[-1]))
+    assert t_stop < PASSING["t_settle"] + 2.5 - 0.1 and series["P_percent"].iloc[-1] > 1.0
+    one = dict(PASSING, t_flow=round(t_stop - PASSING["t_settle"], 6))
+    run_case("cases/demo/in.barrier", tmp_path / "one", one)
+    for name in ("timeseries.csv", "crossings.dump", "grains.final.dump"):
+        assert (tmp_path / "pieces" / name).read_bytes() == (tmp_path / "one" / name).read_bytes(), name
+
+
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_resumed_run_finishes_the_settling_and_the_flow(tmp_path, nprocs):
     # a run stopped after 6000 steps (run_steps), in its settling, resumed from restart.end on

@@ -95,6 +95,11 @@ def test_resume_decisions(tmp_path):
     os.utime(out / "restart.a", (1000, 1000))
     assert rs.case_state(out, values) == "interrupted"
     assert rs.resume_file(out) == out / "restart.end"
+    write_series(out, np.arange(0.0, 6.0 + 0.005, 0.01))       # ended early (rest_v) ...
+    (out / "log.liggghts").write_text("flow ended at rest at t = 6 s: grains rms speed ...\n")
+    assert rs.case_state(out, values) == "done"                   # ... at rest: done
+    (out / "log.liggghts").write_text("Loop time of 10 on 1 procs\n")
+    assert rs.case_state(out, values) == "interrupted"
     write_series(out, np.arange(0.0, 9.6 + 0.005, 0.01))
     assert rs.case_state(out, values) == "done"
     cmd = rs.case_command("1-3", 2, "lmp_auto", "new", out, [])
@@ -176,6 +181,9 @@ def test_summary_row_uses_the_generated_d90():
     assert row["D_rm_paper"] == pytest.approx(3.14, abs=0.01)     # the paper's value, Eq. 5
     assert row["P_final_percent"] == pytest.approx(2.0) and row["finished"]
     assert row["t_contact_s"] == pytest.approx(2.0)
+    early = frame[frame["time_s"] <= 6.0]                       # a flow that ended at rest
+    assert not rs.summary_row("2-3", values, early, 0.0774, 3600.0)["finished"]
+    assert rs.summary_row("2-3", values, early, 0.0774, 3600.0, at_rest=True)["finished"]
 
 
 def test_summary_keeps_cases_run_by_earlier_calls(tmp_path, monkeypatch):
