@@ -3,12 +3,12 @@
 from the deposit_profile.csv and segregation.csv that postprocess/deposit_profile.py wrote for
 each run into its own folder.
 
-Per run (wedges.csv, or --name): the wedge's height at the net (the surface in the bin next to it), its
-length (from the net upstream to the first bin where the surface is lower than --threshold)
-and the small groups' share of the mass in the lowest height bin of the segregation and in
-its upper half (the bins above half the highest; small low and large high is reverse
-segregation). wedges.png: the surfaces over
-each other (left) and the small groups' share along the height (right).
+Per run (wedges.csv, or NAME.csv with --name): the wedge's height at the net (the surface in
+the bin next to it), its length (from the net upstream to the first bin where the surface is
+lower than --threshold) and the small groups' share of the mass in the lowest height bin of
+the segregation and in its upper half (the bins above half the highest; small low and large
+high is reverse segregation). wedges.png: the surfaces over each other (left) and the small
+groups' share along the height (right).
 
   /usr/bin/python3 postprocess/wedge_overlay.py cases/parametric/reference/1-{1,2,3,4} \\
       --labels "35 deg" "30 deg" "24 deg" "19 deg" --out-dir cases/parametric/reference
