@@ -4,7 +4,7 @@ grains (before its edge passes the filled column's top), keeps its grains (at mo
 box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
 the pile it leaves (its silhouette and phi3's height and base radius). With the base of fixed
 spheres (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it
-away. The angles themselves are compared with Table 1 in calibration/summary.md, not here:
+away; with base_own 1 the base takes the grains' own friction. The angles themselves are compared with Table 1 in calibration/summary.md, not here:
 this is the pipeline's test."""
 import os
 import subprocess
@@ -23,17 +23,22 @@ BASE_D = 0.02043   # the deck's default base sphere diameter (m)
 BASE_W = 1.2       # and the width of their layer (m)
 
 
-@pytest.mark.parametrize("base_spheres", [0, 1])
-def test_short_sand_pile(tmp_path, base_spheres):
+@pytest.mark.parametrize("base_spheres, base_own", [(0, 0), (1, 0), (1, 1)],
+                         ids=["plane", "spheres", "spheres-own-friction"])
+def test_short_sand_pile(tmp_path, base_spheres, base_own):
     exe = os.environ.get("LMP_AUTO", "lmp_auto")
     out = tmp_path / "pile"
     cmd = [exe, "-in", "calibration/sand_pile/in.sand_pile", "-var", "out", str(out),
            "-var", "tube_l", "0.5", "-var", "t_fill", "0.3", "-var", "lift_v", "0.5",
            "-var", "t_max", "2.0", "-var", "thermo_every", "50000",
-           "-var", "base_spheres", str(base_spheres)]
+           "-var", "base_spheres", str(base_spheres), "-var", "base_own", str(base_own)]
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
                           timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:]
+    # the rough base's friction (1.0, 0.5), or with base_own the grains' own (mu_s 0.6, mu_r
+    # 0.068 by default)
+    base = "friction 0.6, rolling friction 0.068" if base_own else "friction 1.0, rolling friction 0.5"
+    assert f"base of the sand pile: {base}" in proc.stdout
     filled = [line for line in proc.stdout.splitlines() if line.startswith("sand pile:")][0]
     inserted = int(filled.split()[2])
     # the lift stops once the tube's edge clears the grains, before it passes the filled top
@@ -49,7 +54,8 @@ def test_short_sand_pile(tmp_path, base_spheres):
         # centre at D/2 + sqrt((r + D/2)^2 - D^2/2) >= D (r >= D/2, the smallest grains)
         on_layer = atoms[(atoms["x"].abs() < 0.5 * BASE_W - BASE_D)
                          & (atoms["y"].abs() < 0.5 * BASE_W - BASE_D)]
-        assert len(on_layer) > 20
+        # on the grains' own friction they spread further, many of them off the layer
+        assert len(on_layer) > (10 if base_own else 20)
         assert on_layer["z"].min() > 0.99 * BASE_D
         atoms = repose_angle.above_base(atoms, BASE_D)
     # a pile of some 40 grains is two grains high: too low for the shoulder fit, enough for
