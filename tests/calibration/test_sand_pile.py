@@ -4,8 +4,8 @@ grains (before its edge passes the filled column's top), keeps its grains (at mo
 box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
 the pile it leaves (its silhouette and phi3's height and base radius). With the base of fixed
 spheres (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it
-away; with base_own 1 the base takes the grains' own friction. The angles themselves are compared with Table 1 in calibration/summary.md, not here:
-this is the pipeline's test."""
+away; with base_own 1 the base takes the grains' own friction. The angles themselves are
+compared with Table 1 in calibration/summary.md, not here: this is the pipeline's test."""
 import os
 import subprocess
 import sys
