@@ -77,6 +77,18 @@ void unpack_state(const double *buf, ParallelBondState &s)
   s.n[2] = buf[10];
 }
 
+// An atom's displacement from its initial position x0 (columns 0-2, its length in 3) and the
+// peaks of their magnitudes so far (4-7). Peaks over every step: a net's largest deflection
+// lasts a few milliseconds, shorter than a time series' output interval, so sampling the
+// current value would miss it.
+inline void track_displacement(const double *x, const double *x0, double *d)
+{
+  for (int k = 0; k < 3; ++k) d[k] = x[k] - x0[k];
+  d[3] = std::sqrt(flexnet::dot3(d, d));
+  for (int k = 0; k < 3; ++k) d[4 + k] = std::max(d[4 + k], std::fabs(d[k]));
+  d[7] = std::max(d[7], d[3]);
+}
+
 }  // namespace
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
@@ -190,7 +202,7 @@ FixBondParallel::~FixBondParallel()
 
 int FixBondParallel::setmask()
 {
-  int mask = PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE | END_OF_STEP;
+  int mask = PRE_EXCHANGE | PRE_NEIGHBOR | POST_FORCE;
   if (substep_request != 0) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
   return mask;
 }
@@ -431,7 +443,6 @@ void FixBondParallel::setup(int)
   stats_step = -1;
   build_bond_list();
   compute_bonds(0.0, true, update->atime, false);
-  end_of_step();
 }
 
 // Time at the end of the step in progress (s).
@@ -563,7 +574,10 @@ void FixBondParallel::copy_net_out(bool ghosts)
       v[i][k] = net_v[3 * p + k];
       omega[i][k] = net_omega[3 * p + k];
     }
+    // after the last sub-step the positions are the step's final ones
+    if (!ghosts) track_displacement(x[i], x0[i], disp[i]);
   }
+  if (!ghosts) array_atom = disp;
   for (size_t m = 0; m < members_here.size(); ++m)
     for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = member_ft[6 * m + k];
 }
@@ -912,7 +926,7 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
   if (!substeps) {
     // the sub-steps (substep) take the bonds' share out of the atoms' forces: keep it for them
     const bool keep = substep_request != 0;
-    double **f = atom->f, **torque = atom->torque;
+    double **x = atom->x, **f = atom->f, **torque = atom->torque;
     for (size_t m = 0; m < members_here.size(); ++m) {
       const int i = members_here[m];
       const double *sum = sums + 6 * m;
@@ -922,7 +936,10 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
         f[i][k] += sum[k];
         torque[i][k] += sum[3 + k];
       }
+      // the step's positions are final here (the integrators' second half moves no atom)
+      track_displacement(x[i], x0[i], disp[i]);
     }
+    array_atom = disp;
   }
 
   if (!broken.empty()) {
@@ -1005,22 +1022,6 @@ void FixBondParallel::compute_critical_dt()
   }
   MPI_Allreduce(&mine, &dt_critical, 1, MPI_DOUBLE, MPI_MIN, world);
   stats_step = -1;
-}
-
-void FixBondParallel::end_of_step()
-{
-  double **x = atom->x;
-  for (size_t m = 0; m < members_here.size(); ++m) {
-    const int i = members_here[m];
-    double *d = disp[i];
-    for (int k = 0; k < 3; ++k) d[k] = x[i][k] - x0[i][k];
-    d[3] = std::sqrt(flexnet::dot3(d, d));
-    // Peaks over every step: a net's largest deflection lasts a few milliseconds, shorter
-    // than a time series' output interval, so sampling the current value would miss it.
-    for (int k = 0; k < 3; ++k) d[4 + k] = std::max(d[4 + k], std::fabs(d[k]));
-    d[7] = std::max(d[7], d[3]);
-  }
-  array_atom = disp;
 }
 
 void FixBondParallel::compute_stats()
@@ -1120,7 +1121,7 @@ int FixBondParallel::unpack_bonds(int i, const double *buf, bool with_peaks)
     m += kStateSize;
   }
   for (int k = 0; k < 3; ++k) x0[i][k] = buf[m++];
-  for (int k = 0; k < 4; ++k) disp[i][k] = 0.0;  // the current displacement: end_of_step
+  for (int k = 0; k < 4; ++k) disp[i][k] = 0.0;  // the current displacement: set in the step
   for (int k = 4; k < kDispColumns; ++k) disp[i][k] = with_peaks ? buf[m++] : 0.0;
   return m;
 }

@@ -42,7 +42,6 @@ public:
   void pre_exchange();
   void pre_neighbor();
   void post_force(int);
-  void end_of_step();
   void post_run();
   double extend_cut_ghost();
   double compute_vector(int);
