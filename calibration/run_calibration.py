@@ -30,15 +30,13 @@ Parts:
               column slides at the target tilt.
 
 Run from the repository root:
-  /usr/bin/python3 calibration/run_calibration.py sand_pile --seeds 2 --np 2
-  /usr/bin/python3 calibration/run_calibration.py sand_pile --var ampl 1.0 --var lift_v 0.05
+  /usr/bin/python3 calibration/run_calibration.py sand_pile --seeds 3
+  /usr/bin/python3 calibration/run_calibration.py sand_pile --var base_spheres 0 --var base_own 0
   /usr/bin/python3 calibration/run_calibration.py sliding --seeds 3
   /usr/bin/python3 calibration/run_calibration.py invert --test sliding --target 21 --range 0.2 0.6
-  /usr/bin/python3 calibration/run_calibration.py stiffness --var ampl 1.0 --var lift_v 0.05 \
-      --var tube_l 0.75 --var t_max 30
-  /usr/bin/python3 calibration/run_calibration.py invert --target 28 --mu-r 0.068 --seeds 1
-      (with the real-size settings: --var ampl 1.0 --var lift_v 0.05 --var tube_l 0.75
-      --var t_max 30)
+  /usr/bin/python3 calibration/run_calibration.py stiffness --mu-r 0.068 --mu-s 0.6 --seeds 2
+  /usr/bin/python3 calibration/run_calibration.py invert --target 22 --range 0.364 0.6
+
 Each run goes to calibration/<part>/output/<case>_seed<seed>[_<var><value>...]/; a run whose
 result file exists, or (sand piles) whose angles are in sand_pile/angles.csv while its
 folder has gone, is not run again unless --redo is given. --var settings (deck variables)
@@ -121,12 +119,17 @@ def run_folder(part, name, settings):
     return ROOT / "calibration" / part / "output" / f"{name}{settings_tag(settings)}"
 
 
-def save_runs(path, runs, replace_label=None):
+def save_runs(path, runs, replace_label=None, keys=None):
     """Appends these runs to a runs CSV; with replace_label, earlier runs of the same
-    settings label are replaced by them."""
-    previous = pd.read_csv(path) if path.exists() else pd.DataFrame()
+    settings label are replaced by them; with keys (column names), earlier runs that equal
+    a new one in all of them."""
+    previous = pd.read_csv(path, dtype={"settings": str}) if path.exists() else pd.DataFrame()
     if replace_label is not None and not previous.empty and "settings" in previous:
         previous = previous[previous["settings"].fillna("") != replace_label]
+    if keys and not previous.empty:
+        old = previous[keys].astype(str).fillna("").agg("|".join, axis=1)
+        new = pd.DataFrame(runs)[keys].astype(str).fillna("").agg("|".join, axis=1)
+        previous = previous[~old.isin(set(new))]
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
 
 
@@ -215,8 +218,11 @@ def stiffness(exe, mu_r, mu_s, factor, tolerance, seeds, nprocs, redo, settings)
     stiff = stiffer_settings(settings, factor)
     means, rows = {}, []
     for which in (settings, stiff):
-        angles = pd.Series([pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, which)["repose_deg"]
-                            for seed in SEEDS[:seeds]])
+        runs = [pile_angles(exe, mu_r, mu_s, seed, nprocs, redo, which) for seed in SEEDS[:seeds]]
+        # kept with the other piles, so that a new machine does not build them again
+        save_runs(ROOT / "calibration/sand_pile/angles.csv", runs,
+                  keys=["mu_r", "mu_s", "seed", "settings"])
+        angles = pd.Series([run["repose_deg"] for run in runs])
         e_scale = deck_variables(ROOT / SAND_PILE_DECK, which)["E_scale"]
         means[e_scale] = angles.mean()
         rows.append({"quantity": f"angle of repose, mu_r {mu_r}, mu_s {mu_s}, E_scale {e_scale} (deg)",
@@ -400,13 +406,12 @@ def amplification(exe, seeds, nprocs, redo, settings):
     `seeds` grain seeds) and the difference of the means from the original-size system's; P(t)
     of the first seed's runs in amplification/passing_ratio.png."""
     import barrier_plots
-    base = ROOT / "calibration/amplification/output"
     mean_p, series, labels, rows = {}, [], [], []
     label = settings_label(settings)
     for test, mesh, mass, ampl in TABLE2:
         finals = []
         for seed in GRAIN_SEEDS[:seeds]:
-            out = base / f"{test}_seed{seed}"
+            out = run_folder("amplification", f"{test}_seed{seed}", settings)
             variables = dict(settings)
             variables.update(amplification_variables(mesh, mass, ampl), seed_grains=seed)
             run_unless_done(exe, AMPLIFICATION_DECK, out, "restart.end",
@@ -424,7 +429,8 @@ def amplification(exe, seeds, nprocs, redo, settings):
                      "spread": finals.std() if len(finals) > 1 else float("nan"),
                      "runs": len(finals), "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
                      "seeds": " ".join(str(s) for s in GRAIN_SEEDS[:seeds])})
-    barrier_plots.plot_passing_ratio(list(zip(labels, series)), base.parent / "passing_ratio.png")
+    barrier_plots.plot_passing_ratio(list(zip(labels, series)),
+                                     ROOT / "calibration/amplification/passing_ratio.png")
     differences, best = closest_to_original(mean_p)
     for test, difference in differences.items():
         print(f"amplification: {test} mean final P differs from the original system's by "

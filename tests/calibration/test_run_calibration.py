@@ -117,22 +117,32 @@ def test_stiffer_settings_scale_the_moduli_and_the_step_as_the_contact_time():
 
 
 @pytest.mark.parametrize("shift, verdict", [(1.5, "within"), (2.5, "NOT within")])
-def test_stiffness_part_compares_the_mean_angles(monkeypatch, capsys, shift, verdict):
+def test_stiffness_part_compares_the_mean_angles(tmp_path, monkeypatch, capsys, shift, verdict):
     # a fake sand pile: 28 deg at the deck's stiffness and 28 + shift at the stiffer one, with a
     # seed-dependent scatter of +-1 deg that cancels in the means
+    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    (tmp_path / "calibration/sand_pile").mkdir(parents=True)
     scatter = dict(zip(rc.SEEDS, [-1.0, 1.0, 0.0]))
 
     def fake_pile(exe, mu_r, mu_s, seed, nprocs, redo, settings):
         stiff = "E_scale" in dict(settings)
-        return {"repose_deg": 28.0 + (shift if stiff else 0.0) + scatter[seed]}
+        return {"repose_deg": 28.0 + (shift if stiff else 0.0) + scatter[seed], "mu_r": mu_r,
+                "mu_s": mu_s, "seed": seed, "settings": rc.settings_label(settings)}
 
     monkeypatch.setattr(rc, "pile_angles", fake_pile)
-    rows = rc.stiffness("lmp_auto", 0.068, 0.6, 10.0, 2.0, 3, 1, False, [["ampl", "1.0"]])
+    monkeypatch.setattr(rc, "deck_variables", lambda deck, settings=(): dict(
+        {"E_scale": "0.01", "dt": "5e-6"}, **dict(settings)))
+    for _ in range(2):   # the second call replaces the first one's piles in angles.csv
+        rows = rc.stiffness("lmp_auto", 0.068, 0.6, 10.0, 2.0, 3, 1, False, [("ampl", "1.0")])
     soft, stiff, difference = rows
     assert soft["ours"] == pytest.approx(28.0) and soft["paper"] == 30.0 and soft["runs"] == 3
     assert stiff["ours"] == pytest.approx(28.0 + shift) and "E_scale=0.1" in stiff["deck"]
     assert difference["ours"] == pytest.approx(shift) and "tolerance 2" in difference["quantity"]
     assert f"{shift:+.2f} deg, {verdict} the tolerance of 2.0 deg" in capsys.readouterr().out
+    # all six piles are kept with the others, once each
+    piles = pd.read_csv(tmp_path / "calibration/sand_pile/angles.csv")
+    assert len(piles) == 6 and set(piles["settings"]) == {"ampl=1.0",
+                                                          "ampl=1.0 E_scale=0.1 dt=1.99e-06"}
 
 
 def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, capsys):
@@ -162,6 +172,25 @@ def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, caps
     # C2-3 (13.5) is the 120 kg case closest to the original 120 kg system (C1-2, 14.0)
     assert "C2-3 mean final P differs from the original system's by -0.50 points" in out
     assert "closest to the original 120 kg system: C2-3" in out
+
+
+def test_amplification_runs_with_other_settings_get_their_own_folders(tmp_path, monkeypatch):
+    # a run with --var dt 5e-6 must not be taken for the default run of the same case and seed
+    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    seen = []
+
+    def fake_run(exe, deck, out, marker, what, variables, nprocs, redo):
+        seen.append((out.name, variables["dt"]))
+        t = np.round(np.arange(0.0, 2.0, 0.01), 10)
+        out.mkdir(parents=True)
+        pd.DataFrame({"time_s": t, "P_percent": 10.0 * np.clip(t - 1.0, 0.0, 1.0),
+                      "deposit_m": 0.1, "deflection_m": 0.01, "near_net": (t >= 1.0).astype(int),
+                      "door_open": 1}).to_csv(out / "timeseries.csv", index=False)
+
+    monkeypatch.setattr(rc, "run_unless_done", fake_run)
+    rows = rc.amplification("lmp_auto", 1, 1, False, [("dt", "5e-6")])
+    assert ("C2-3_seed1000003_dt5e-6", "5e-6") in seen and len(seen) == 6
+    assert all(r["deck"] == "cases/demo/in.barrier dt=5e-6" for r in rows)
 
 
 def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatch):

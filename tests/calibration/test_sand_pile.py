@@ -1,11 +1,12 @@
-"""The sand-pile deck (calibration/sand_pile/in.sand_pile), shortened (a 0.5 m tube, lifted
-at 0.5 m/s), runs from the repository root, stops lifting once the tube has cleared the
-grains (before its edge passes the filled column's top), keeps its grains (at most one may bounce out of the
-box, which the deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
-the pile it leaves (its silhouette and phi3's height and base radius). With the base of fixed
-spheres (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it
-away; with base_own 1 the base takes the grains' own friction. The angles themselves are
-compared with Table 1 in calibration/summary.md, not here: this is the pipeline's test."""
+"""The sand-pile deck (calibration/sand_pile/in.sand_pile), shortened (a 0.5 m tube of the
+amplified grains, lifted at 0.5 m/s, on a 1.2 m base: about 40 grains), runs from the
+repository root, stops lifting once the tube has cleared the grains (before its edge passes
+the filled column's top), keeps its grains (at most one may bounce out of the box, which the
+deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures the pile it
+leaves (its silhouette and phi3's height and base radius). With the base of fixed spheres
+(base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it away;
+with base_own 1 the base takes the grains' own friction. The angles themselves are compared
+with Table 1 in calibration/summary.md, not here: this is the pipeline's test."""
 import os
 import subprocess
 import sys
@@ -20,7 +21,7 @@ from dumps import read_last  # noqa: E402
 
 
 BASE_D = 0.02043   # the deck's default base sphere diameter (m)
-BASE_W = 1.2       # and the width of their layer (m)
+BASE_W = 1.2       # and the width of their layer here (m; the deck's default is 1.6)
 
 
 @pytest.mark.parametrize("base_spheres, base_own", [(0, 0), (1, 0), (1, 1)],
@@ -30,7 +31,8 @@ def test_short_sand_pile(tmp_path, base_spheres, base_own):
     out = tmp_path / "pile"
     cmd = [exe, "-in", "calibration/sand_pile/in.sand_pile", "-var", "out", str(out),
            "-var", "tube_l", "0.5", "-var", "t_fill", "0.3", "-var", "lift_v", "0.5",
-           "-var", "t_max", "2.0", "-var", "thermo_every", "50000",
+           "-var", "t_max", "2.0", "-var", "thermo_every", "50000", "-var", "ampl", "1.8",
+           "-var", "base_w", str(BASE_W),
            "-var", "base_spheres", str(base_spheres), "-var", "base_own", str(base_own)]
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
                           timeout=900)
