@@ -286,12 +286,15 @@ def bench_cases(exe, quick, restart=None):
     rows.append({"figure": f"full scale: wall time to solution, defaults (dt {dt:g} s), 2 ranks",
                  "value": time_to_solution(per_step[2], dt, FULL_SCALE_TIME), "unit": "h"})
     if dt != PREVIOUS_DT:
-        before = run_case(exe, "cases/full_scale/in.barrier", dict(resumed, dt=PREVIOUS_DT), 2)[0]
+        # t_settle 0: at another step the restart file's step count would fall inside the
+        # settling and the deck would close the door again on the flowing grains
+        before = run_case(exe, "cases/full_scale/in.barrier",
+                          dict(resumed, dt=PREVIOUS_DT, t_settle=0), 2)[0]
         rows.append({"figure": f"full scale: wall time to solution, the previous default dt "
                                f"{PREVIOUS_DT:g} s, 2 ranks",
                      "value": time_to_solution(before[-1][0] / before[-1][2], PREVIOUS_DT,
                                                FULL_SCALE_TIME), "unit": "h"})
-    # the same state at the paper's step: the door is long gone (t_settle 0)
+    # the same state at the paper's step, the door long gone as above
     paper = run_case(exe, "cases/full_scale/in.barrier",
                      dict(resumed, dt=PAPER_DT, n_sub=1, t_settle=0), 2)[0]
     paper_step = paper[-1][0] / paper[-1][2]
