@@ -127,8 +127,8 @@ def save_runs(path, runs, replace_label=None, keys=None):
     if replace_label is not None and not previous.empty and "settings" in previous:
         previous = previous[previous["settings"].fillna("") != replace_label]
     if keys and not previous.empty:
-        old = previous[keys].astype(str).fillna("").agg("|".join, axis=1)
-        new = pd.DataFrame(runs)[keys].astype(str).fillna("").agg("|".join, axis=1)
+        old = previous[keys].fillna("").astype(str).agg("|".join, axis=1)
+        new = pd.DataFrame(runs)[keys].fillna("").astype(str).agg("|".join, axis=1)
         previous = previous[~old.isin(set(new))]
     pd.concat([previous, pd.DataFrame(runs)], ignore_index=True).to_csv(path, index=False)
 

@@ -577,7 +577,6 @@ void FixBondParallel::copy_net_out(bool ghosts)
     // after the last sub-step the positions are the step's final ones
     if (!ghosts) track_displacement(x[i], x0[i], disp[i]);
   }
-  if (!ghosts) array_atom = disp;
   for (size_t m = 0; m < members_here.size(); ++m)
     for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = member_ft[6 * m + k];
 }
@@ -939,7 +938,6 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
       // the step's positions are final here (the integrators' second half moves no atom)
       track_displacement(x[i], x0[i], disp[i]);
     }
-    array_atom = disp;
   }
 
   if (!broken.empty()) {

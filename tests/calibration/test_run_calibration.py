@@ -218,3 +218,14 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
     assert second["repose_deg"] == 31.0 and ran == [f"mur0.068_mus0.6_seed{rc.SEEDS[1]}_ampl1.0"]
     rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[0], 1, True, settings)   # --redo runs it
     assert ran[-1] == f"mur0.068_mus0.6_seed{rc.SEEDS[0]}_ampl1.0"
+
+
+def test_save_runs_by_keys_replaces_a_run_of_the_deck_defaults(tmp_path):
+    # a run of the defaults has the empty settings label, read back from the CSV as missing:
+    # saving it again must replace it, not add a second row
+    path = tmp_path / "angles.csv"
+    run = {"repose_deg": 25.0, "mu_r": 0.068, "mu_s": 0.6, "seed": 15485863, "settings": ""}
+    for angle in (25.0, 26.0):
+        rc.save_runs(path, [dict(run, repose_deg=angle)], keys=["mu_r", "mu_s", "seed", "settings"])
+    saved = pd.read_csv(path)
+    assert len(saved) == 1 and saved["repose_deg"].iloc[0] == 26.0
