@@ -24,6 +24,7 @@
 #include "modify.h"
 #include "output.h"
 #include "update.h"
+#include "net_kernels.h"
 #include "vec3.h"
 
 using namespace LAMMPS_NS;
@@ -43,7 +44,7 @@ const double kInertia = 0.4;  // solid spheres, as fix nve/sphere
 // Bonds per block of the batch: a block's columns and the work area (about 24 kB) stay in the L1
 // cache from the gathering of its inputs to the scattering of its forces; a multiple of the
 // widest vector.
-const int kBlock = 64;
+const int kBlock = flexnet::kBondBlock;
 const int kBlockValues = flexnet::bond_column::COUNT * kBlock;
 const int kWorkValues = flexnet::work_column::COUNT * kBlock;
 
@@ -494,23 +495,26 @@ void FixBondParallel::initial_integrate(int)
   double *const omega = net_omega.empty() ? NULL : &net_omega[0];
 
   // the other forces: this step's total less the bonds' share; and each atom's two kicks of
-  // the sub-steps after the first (dt/m and dt/I of a whole sub-step)
-  held_ft.resize(8 * static_cast<size_t>(nmove));
+  // the sub-steps after the first (dt/m and dt/I of a whole sub-step), once per component
+  const size_t nvalues = 3 * static_cast<size_t>(nmove);
+  held_f.resize(nvalues);
+  held_t.resize(nvalues);
+  kick_v.resize(nvalues);
+  kick_w.resize(nvalues);
   for (int m = 0; m < nmove; ++m) {
     const int i = members_here[m];
-    double *held = &held_ft[8 * m];
-    const double *ft = &member_ft[6 * static_cast<size_t>(m)];
+    const double kv = 2.0 * dtf / rmass[i];
+    const double kw = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
     for (int k = 0; k < 3; ++k) {
-      held[k] = f[i][k] - ft[k];
-      held[3 + k] = torque[i][k] - ft[3 + k];
+      held_f[3 * m + k] = f[i][k] - member_f[3 * m + k];
+      held_t[3 * m + k] = torque[i][k] - member_t[3 * m + k];
+      kick_v[3 * m + k] = kv;
+      kick_w[3 * m + k] = kw;
     }
-    held[6] = 2.0 * dtf / rmass[i];
-    held[7] = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
   }
 
   const double t_end = step_end_time();
   const bool rows = update->ntimestep == output->next_dump_any;
-  const double *const held = held_ft.empty() ? NULL : &held_ft[0];
   for (int sub = 0; sub < nsub; ++sub) {
     if (sub == 0) {
       // half kick with the last total force, drift (fix nve/sphere's operations)
@@ -523,15 +527,10 @@ void FixBondParallel::initial_integrate(int)
         const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
         for (int k = 0; k < 3; ++k) wp[k] += dtirotate * torque[i][k];
       }
-    } else {
+    } else if (nmove > 0) {
       // the closing half kick of the last sub-step and the opening one of this, then drift
-      const double *const ft = member_ft.empty() ? NULL : &member_ft[0];
-      for (int m = 0; m < nmove; ++m)
-        for (int k = 0; k < 3; ++k) {
-          v[3 * m + k] += held[8 * m + 6] * (held[8 * m + k] + ft[6 * m + k]);
-          omega[3 * m + k] += held[8 * m + 7] * (held[8 * m + 3 + k] + ft[6 * m + 3 + k]);
-          x[3 * m + k] += h * v[3 * m + k];
-        }
+      flexnet::substep_kick_drift(static_cast<int>(nvalues), h, &kick_v[0], &kick_w[0], &held_f[0],
+                                  &held_t[0], &member_f[0], &member_t[0], x, v, omega);
     }
     comm->forward_comm_variable_fix(this);
     compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, true);
@@ -558,9 +557,13 @@ void FixBondParallel::copy_net_in()
       net_omega[3 * p + k] = omega[i][k];
     }
   }
-  member_ft.resize(6 * members);
+  member_f.resize(3 * members);
+  member_t.resize(3 * members);
   for (size_t m = 0; m < members; ++m)
-    for (int k = 0; k < 6; ++k) member_ft[6 * m + k] = bond_ft[members_here[m]][k];
+    for (int k = 0; k < 3; ++k) {
+      member_f[3 * m + k] = bond_ft[members_here[m]][k];
+      member_t[3 * m + k] = bond_ft[members_here[m]][3 + k];
+    }
 }
 
 void FixBondParallel::copy_net_out(bool ghosts)
@@ -578,7 +581,10 @@ void FixBondParallel::copy_net_out(bool ghosts)
     if (!ghosts) track_displacement(x[i], x0[i], disp[i]);
   }
   for (size_t m = 0; m < members_here.size(); ++m)
-    for (int k = 0; k < 6; ++k) bond_ft[members_here[m]][k] = member_ft[6 * m + k];
+    for (int k = 0; k < 3; ++k) {
+      bond_ft[members_here[m]][k] = member_f[3 * m + k];
+      bond_ft[members_here[m]][3 + k] = member_t[3 * m + k];
+    }
 }
 
 void FixBondParallel::final_integrate()
@@ -754,9 +760,16 @@ void FixBondParallel::build_bond_list()
   // atoms' order, so that sums on other numbers of ranks agree to round-off). The members'
   // places are also their places in the sub-steps' copy.
   end_member.assign(2 * static_cast<size_t>(n), -1);
+  end_place.resize(2 * static_cast<size_t>(n));
+  end_atom.resize(2 * static_cast<size_t>(n));
   for (int e = 0; e < n; ++e) {
-    if (bonds_here[e].lo < nlocal) end_member[2 * e] = bonds_here[e].lo_net;
-    if (bonds_here[e].hi < nlocal) end_member[2 * e + 1] = bonds_here[e].hi_net;
+    const BondRef &ref = bonds_here[e];
+    if (ref.lo < nlocal) end_member[2 * e] = ref.lo_net;
+    if (ref.hi < nlocal) end_member[2 * e + 1] = ref.hi_net;
+    end_place[2 * e] = 3 * ref.lo_net;
+    end_place[2 * e + 1] = 3 * ref.hi_net;
+    end_atom[2 * e] = 3 * ref.lo;
+    end_atom[2 * e + 1] = 3 * ref.hi;
   }
 }
 
@@ -798,7 +811,7 @@ void FixBondParallel::post_run()
    torques on the local atoms are added to the atoms' forces and torques (and kept in bond_ft
    when the fix sub-steps), or,
    in the sub-steps (substeps), they come from and go to the sub-steps' copy (net_x, ...,
-   member_ft). A bond that breaks is recorded with the given time. */
+   member_f, member_t). A bond that breaks is recorded with the given time. */
 void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool substeps)
 {
   using namespace flexnet::work_column;
@@ -835,16 +848,21 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
   work.resize(static_cast<size_t>(kWorkValues));
   double *const w = &work[0];
   // each member's bond forces and torques, summed block by block (from all-zero bits: +0.0)
-  member_ft.resize(6 * members_here.size());
-  double *const sums = member_ft.empty() ? NULL : &member_ft[0];
-  if (sums) std::memset(sums, 0, member_ft.size() * sizeof(double));
+  member_f.resize(3 * members_here.size());
+  member_t.resize(3 * members_here.size());
+  double *const sum_f = member_f.empty() ? NULL : &member_f[0];
+  double *const sum_t = member_t.empty() ? NULL : &member_t[0];
+  if (sum_f) {
+    std::memset(sum_f, 0, member_f.size() * sizeof(double));
+    std::memset(sum_t, 0, member_t.size() * sizeof(double));
+  }
   for (int first = 0; first < n; first += kBlock) {
     const int count = std::min(kBlock, n - first);
     double *const d = &batch[static_cast<size_t>(first / kBlock) * kBlockValues];
     const BondRef *refs = &bonds_here[first];
+    const int *in = &(substeps ? end_place : end_atom)[2 * static_cast<size_t>(first)];
     for (int e = 0; e < count; ++e) {
-      const int lo = 3 * (substeps ? refs[e].lo_net : refs[e].lo);
-      const int hi = 3 * (substeps ? refs[e].hi_net : refs[e].hi);
+      const int lo = in[2 * e], hi = in[2 * e + 1];
       for (int k = 0; k < 3; ++k) {
         w[(DX + k) * s + e] = xs[hi + k] - xs[lo + k];
         w[(DV + k) * s + e] = vs[hi + k] - vs[lo + k];
@@ -906,17 +924,17 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     const int *ends = &end_member[2 * static_cast<size_t>(first)];
     for (int e = 0; e < count; ++e) {
       if (ends[2 * e] >= 0) {
-        double *sum = sums + 6 * ends[2 * e];
+        double *sf = sum_f + 3 * ends[2 * e], *st = sum_t + 3 * ends[2 * e];
         for (int k = 0; k < 3; ++k) {
-          sum[k] += w[(FI + k) * s + e];
-          sum[3 + k] += w[(TI + k) * s + e];
+          sf[k] += w[(FI + k) * s + e];
+          st[k] += w[(TI + k) * s + e];
         }
       }
       if (ends[2 * e + 1] >= 0) {
-        double *sum = sums + 6 * ends[2 * e + 1];
+        double *sf = sum_f + 3 * ends[2 * e + 1], *st = sum_t + 3 * ends[2 * e + 1];
         for (int k = 0; k < 3; ++k) {
-          sum[k] += -w[(FI + k) * s + e];
-          sum[3 + k] += w[(TJ + k) * s + e];
+          sf[k] += -w[(FI + k) * s + e];
+          st[k] += w[(TJ + k) * s + e];
         }
       }
     }
@@ -928,12 +946,15 @@ void FixBondParallel::compute_bonds(double dt, bool want_rows, double time, bool
     double **x = atom->x, **f = atom->f, **torque = atom->torque;
     for (size_t m = 0; m < members_here.size(); ++m) {
       const int i = members_here[m];
-      const double *sum = sums + 6 * m;
+      const double *sf = sum_f + 3 * m, *st = sum_t + 3 * m;
       if (keep)
-        for (int k = 0; k < 6; ++k) bond_ft[i][k] = sum[k];
+        for (int k = 0; k < 3; ++k) {
+          bond_ft[i][k] = sf[k];
+          bond_ft[i][3 + k] = st[k];
+        }
       for (int k = 0; k < 3; ++k) {
-        f[i][k] += sum[k];
-        torque[i][k] += sum[3 + k];
+        f[i][k] += sf[k];
+        torque[i][k] += st[k];
       }
       // the step's positions are final here (the integrators' second half moves no atom)
       track_displacement(x[i], x0[i], disp[i]);
@@ -1202,5 +1223,7 @@ void FixBondParallel::restart(char *buf)
 double FixBondParallel::memory_usage()
 {
   const double per_atom = sizeof(int) + maxbond * (sizeof(int) + sizeof(ParallelBondState)) + (3 + kDispColumns + 6) * sizeof(double);
-  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity() + work.capacity() + member_ft.capacity()) * sizeof(double);
+  return atom->nmax * per_atom + (maxlocal_rows * kLocalColumns + batch.capacity() + work.capacity() + member_f.capacity() + member_t.capacity() +
+          held_f.capacity() + held_t.capacity() + kick_v.capacity() + kick_w.capacity()) * sizeof(double) +
+         (end_member.capacity() + end_place.capacity() + end_atom.capacity()) * sizeof(int);
 }

@@ -112,16 +112,19 @@ private:
   std::vector<int> members_here;
   int nmoving;
   std::vector<int> end_member;     // per bond here: lo's and hi's places in members_here (-1: a ghost)
-  std::vector<double> held_ft;     // per atom: its other forces and torques, held over the
-                                   // sub-steps, and its two kick factors (8 values)
+  std::vector<int> end_place, end_atom;  // per bond here: where lo's and hi's values start in the
+                                         // sub-steps' copy (3 p) and in the atom arrays (3 i)
+  // per moving member, three values each (x, y, z): its other forces and torques, held over
+  // the sub-steps, and its two kick factors (h / m, h / I), for flexnet::substep_kick_drift
+  std::vector<double> held_f, held_t, kick_v, kick_w;
   // The sub-steps work on a copy of the group's positions, velocities and spins, side by side
   // (the local members first, in members_here's order, then the group's ghosts), and of the
   // members' bond forces, so that they do not visit the atom arrays, where the net's atoms lie
   // scattered among the grains: net_atom[p] is the atom at place p, net_place[i] atom i's place
-  // (-1: not in the group); member_ft also collects each member's bond forces and torques as
-  // compute_bonds sums them, with or without sub-steps.
+  // (-1: not in the group); member_f and member_t also collect each member's bond forces and
+  // torques (three values each) as compute_bonds sums them, with or without sub-steps.
   std::vector<int> net_atom, net_place;
-  std::vector<double> net_x, net_v, net_omega, member_ft;
+  std::vector<double> net_x, net_v, net_omega, member_f, member_t;
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
 
   // per-bond output of the last dumped step (local array)

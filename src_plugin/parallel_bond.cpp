@@ -5,21 +5,14 @@
    The bonds of a net are independent within a step, so the loop over them
    has no dependence from one bond to the next; written over columns, the
    compiler turns it into vector instructions (two, four or eight bonds at a
-   time). x86-64 processors run it in AVX2 when they have it: the function is
-   compiled twice and the dynamic loader picks the variant once. Neither
-   variant contracts a*b+c into one fused operation (no FMA), so both give
-   the same bits, on any machine and any number of MPI ranks.
+   time), in a variant per instruction set with the same bits
+   (vector_variants.h).
 ------------------------------------------------------------------------- */
 
 #include "parallel_bond.h"
 
 #include <cmath>
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define FLEXNET_VECTOR_VARIANTS __attribute__((target_clones("avx2", "default")))
-#else
-#define FLEXNET_VECTOR_VARIANTS
-#endif
+#include "vector_variants.h"
 
 namespace flexnet {
 
@@ -68,15 +61,20 @@ void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondSt
   }
 }
 
-FLEXNET_VECTOR_VARIANTS
-void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
-                         bool with_stresses)
+namespace {
+
+/* The batch loop, for a stride known at compile time (Stride > 0: every column's address is
+   then one register plus a constant, and the loop's many columns fit the registers) or given
+   at run time (Stride 0). */
+template <int Stride>
+inline __attribute__((always_inline)) void batch_loop(int n, int stride, double *bonds,
+                                                      double *work, double dt, bool with_stresses)
 {
   using namespace bond_column;
   using namespace work_column;
   double *__restrict__ const d = bonds;
   double *__restrict__ const w = work;
-  const int s = stride;
+  const int s = Stride > 0 ? Stride : stride;
 #pragma GCC ivdep
   for (int e = 0; e < n; ++e) {
     // the axis n from i to j and the factor 1 / (1 + a.n) of the smallest rotation taking the
@@ -169,6 +167,18 @@ void parallel_bond_batch(int n, int stride, double *bonds, double *work, double 
     w[TAU * s + e] = std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area +
                      std::fabs(d[MT * s + e]) * radius / d[POLAR * s + e];
   }
+}
+
+}  // namespace
+
+FLEXNET_VECTOR_VARIANTS
+void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
+                         bool with_stresses)
+{
+  if (stride == kBondBlock)
+    batch_loop<kBondBlock>(n, stride, bonds, work, dt, with_stresses);
+  else
+    batch_loop<0>(n, stride, bonds, work, dt, with_stresses);
 }
 
 ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,

@@ -116,6 +116,9 @@ enum {
 };
 }
 
+// The stride that parallel_bond_batch is fastest with: blocks of this many bonds.
+const int kBondBlock = 64;
+
 void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p,
                               double ri, double rj);
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s);
@@ -126,7 +129,7 @@ void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondSt
    results columns of work). dt = 0 evaluates the forces without advancing the state (a run's
    setup, where no step has been taken). The stresses cost two square roots and four
    divisions per bond, so they are computed only when asked for (with_stresses), else left
-   alone. */
+   alone. Any stride works; kBondBlock is the fastest (a loop compiled for it). */
 void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
                          bool with_stresses);
 

@@ -122,13 +122,13 @@ TEST(ParallelBond, ShearForceAndMomentFollowTheRotatingBond)
   EXPECT_NEAR(s.n[0], b[0], 1e-15);  // and the state now remembers the new axis
 }
 
-TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
+// 13 bonds (vector lanes plus a remainder) of different lengths, radii, motions and damping
+// in one batch: every result and state equal to the bond's own step, bit for bit, so that
+// the fix's batches of any size (any number of MPI ranks) advance a bond identically.
+void check_batch_against_single_bonds(int stride)
 {
-  // 13 bonds (vector lanes plus a remainder) of different lengths, radii, motions and damping
-  // in one batch: every result and state equal to the bond's own step, bit for bit, so that
-  // the fix's batches of any size (any number of MPI ranks) advance a bond identically.
   using namespace flexnet::work_column;
-  const int n = 13, stride = 16;
+  const int n = 13;
   std::vector<double> bonds(flexnet::bond_column::COUNT * stride, 0.0);
   std::vector<double> work(flexnet::work_column::COUNT * stride, 0.0);
   std::vector<ParallelBondState> alone(n);
@@ -176,6 +176,17 @@ TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
     EXPECT_EQ(work[TAU * stride + e], expect[e].tau_max);
     EXPECT_GT(expect[e].sigma_max, 0.0);
   }
+}
+
+TEST(ParallelBond, BatchGivesEachBondWhatItGetsAlone)
+{
+  check_batch_against_single_bonds(16);
+}
+
+TEST(ParallelBond, BatchOfTheFixsBlockStrideGivesEachBondWhatItGetsAlone)
+{
+  // the loop compiled for the fix's stride (kBondBlock) does the same arithmetic
+  check_batch_against_single_bonds(flexnet::kBondBlock);
 }
 
 TEST(ParallelBond, BatchStressesEqualTheStressesOfTheStoredState)

@@ -1,0 +1,81 @@
+// Unit tests of the net's sub-step loop (src_plugin/net_kernels.h): velocity Verlet under a
+// constant force against the closed-form uniform acceleration, and the vector loop against the
+// same arithmetic one atom at a time, bit for bit.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+#include "net_kernels.h"
+
+namespace {
+
+// n sub-steps of h as fix bond/parallel takes them: the first half kick and drift, the
+// kick-drift of the sub-steps after the first, the last half kick. With a constant force
+// velocity Verlet is exact: x = x0 + v0 t + a t^2 / 2, v = v0 + a t.
+TEST(NetKernels, ConstantForceIsUniformAcceleration)
+{
+  const double m = 4.0e-3, inertia = 4.0e-8, h = 5.0e-7;  // a 10 mm steel net particle
+  const int nsub = 20;
+  const double held_f[3] = {0.3, -1.2, 39.24}, held_t[3] = {1e-4, 0.0, -2e-4};
+  const double zero[3] = {0.0, 0.0, 0.0};
+  double x[3] = {6.5, 0.1, 0.7}, v[3] = {-0.4, 0.2, 2.5}, w[3] = {3.0, -1.0, 0.5};
+  const double x0[3] = {x[0], x[1], x[2]}, v0[3] = {v[0], v[1], v[2]}, w0[3] = {w[0], w[1], w[2]};
+  double kick_v[3], kick_w[3];
+  for (int k = 0; k < 3; ++k) {
+    kick_v[k] = h / m;
+    kick_w[k] = h / inertia;
+    v[k] += 0.5 * kick_v[k] * held_f[k];
+    w[k] += 0.5 * kick_w[k] * held_t[k];
+    x[k] += h * v[k];
+  }
+  for (int sub = 1; sub < nsub; ++sub)
+    flexnet::substep_kick_drift(3, h, kick_v, kick_w, held_f, held_t, zero, zero, x, v, w);
+  for (int k = 0; k < 3; ++k) {
+    v[k] += 0.5 * kick_v[k] * held_f[k];
+    w[k] += 0.5 * kick_w[k] * held_t[k];
+  }
+  const double t = nsub * h;
+  for (int k = 0; k < 3; ++k) {
+    const double a = held_f[k] / m, alpha = held_t[k] / inertia;
+    EXPECT_NEAR(x[k], x0[k] + v0[k] * t + 0.5 * a * t * t, 1e-14 * (1.0 + std::fabs(x0[k])));
+    EXPECT_NEAR(v[k], v0[k] + a * t, 1e-12 * (1.0 + std::fabs(a * t)));
+    EXPECT_NEAR(w[k], w0[k] + alpha * t, 1e-12 * (1.0 + std::fabs(alpha * t)));
+  }
+}
+
+// 37 atoms (111 values: the vector loop's remainder too) with random data: the result of each
+// value is the bits of the formula evaluated by itself.
+TEST(NetKernels, VectorLoopGivesTheScalarBits)
+{
+  const int n = 111;
+  const double h = 5.0e-7;
+  std::mt19937_64 gen(15485863);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> kv(n), kw(n), hf(n), ht(n), bf(n), bt(n), x(n), v(n), w(n);
+  for (int j = 0; j < n; ++j) {
+    kv[j] = 1e-4 * (1.5 + u(gen));
+    kw[j] = 10.0 * (1.5 + u(gen));
+    hf[j] = 40.0 * u(gen);
+    ht[j] = 1e-3 * u(gen);
+    bf[j] = 1e3 * u(gen);
+    bt[j] = 0.1 * u(gen);
+    x[j] = 6.0 + u(gen);
+    v[j] = 3.0 * u(gen);
+    w[j] = 50.0 * u(gen);
+  }
+  std::vector<double> xe(x), ve(v), we(w);
+  for (int j = 0; j < n; ++j) {
+    volatile double dv = kv[j] * (hf[j] + bf[j]), dw = kw[j] * (ht[j] + bt[j]);
+    ve[j] = ve[j] + dv;
+    we[j] = we[j] + dw;
+    volatile double dx = h * ve[j];
+    xe[j] = xe[j] + dx;
+  }
+  flexnet::substep_kick_drift(n, h, &kv[0], &kw[0], &hf[0], &ht[0], &bf[0], &bt[0], &x[0], &v[0], &w[0]);
+  EXPECT_EQ(0, std::memcmp(&x[0], &xe[0], n * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(&v[0], &ve[0], n * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(&w[0], &we[0], n * sizeof(double)));
+}
+
+}  // namespace
