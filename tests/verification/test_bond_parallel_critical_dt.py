@@ -1,0 +1,89 @@
+"""fix bond/parallel's critical time step (output 6) against the exact one of the net it reports
+it for.
+
+A free rhombic net (decks/in.net_gravity with `anchor none`: 151 particles of 10 mm, 158 bonds,
+75 mm mesh, E = 2 GPa, G = 0.8 GPa, undamped). Its bonds, linearised about the net as made
+(P&C 2004, Eqs. 12-13: axial k_n A, shear k_s A at the bond centre with the lever arms L/2,
+twisting k_s J, bending k_n I), give the stiffness matrix K of the 6 degrees of freedom per
+particle; with the masses m and the moments of inertia 2/5 m r^2, velocity Verlet is stable
+for dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1/2 K M^-1/2.
+
+- The fix's step is a safe bound, and not a loose one: 0.6 dt_exact <= dt_c <= dt_exact
+  (measured: dt_c = 8.156e-6 s, dt_exact = 1.0743e-5 s, 0.759).
+- dt_exact is the net's real limit, which checks the linearisation against the fix's own
+  arithmetic: started from random displacements of up to 0.1 micrometre, the net stays bounded
+  at 0.97 dt_exact for 400 steps and blows up within 400 steps at 1.03 dt_exact (measured:
+  kinetic energy 0.05 J at step 40, then lost atoms)."""
+import numpy as np
+
+from conftest import run_deck
+from test_bond_parallel_net import read_atoms, read_bonds
+
+E, G, RADIUS, DENSITY = 2e9, 0.8e9, 0.005, 7650.0   # the deck's wire and particles
+FREE_NET = {"anchor": "none", "zeta": 0, "E": E, "G": G, "dtcheck": "warn"}
+
+
+def skew(a):
+    """The matrix of a x (cross product with a)."""
+    return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+
+
+def exact_critical_step(atoms, bonds, young, shear, radius, density, lam=1.0):
+    """2 / omega_max of the linearised bonded particles: atoms rows id x y z ..., bonds rows
+    id_lo id_hi length ...; equal particles, moduli in Pa, radius in m, density in kg/m^3."""
+    index = {int(row[0]): k for k, row in enumerate(atoms)}
+    pos = atoms[:, 1:4]
+    n = len(atoms)
+    mass = density * 4.0 / 3.0 * np.pi * radius ** 3
+    inertia = 0.4 * mass * radius ** 2
+    r_bond = lam * radius
+    area, i_bend, j_twist = np.pi * r_bond ** 2, np.pi * r_bond ** 4 / 4, np.pi * r_bond ** 4 / 2
+    stiffness = np.zeros((6 * n, 6 * n))
+    for row in bonds:
+        i, j = index[int(row[0])], index[int(row[1])]
+        d = pos[j] - pos[i]
+        length = np.linalg.norm(d)
+        axis = d / length
+        kn, ks = young / length, shear / length   # per unit area (modulus mode: E / L0)
+        along = np.outer(axis, axis)
+        across = np.eye(3) - along
+        # relative displacement of j's bond point to i's: u_j - u_i - (a_j th_j + a_i th_i) x n
+        move = np.zeros((3, 12))
+        move[:, 0:3], move[:, 6:9] = -np.eye(3), np.eye(3)
+        move[:, 3:6] = move[:, 9:12] = 0.5 * length * skew(axis)
+        turn = np.zeros((3, 12))   # relative rotation th_j - th_i
+        turn[:, 3:6], turn[:, 9:12] = -np.eye(3), np.eye(3)
+        k_bond = (move.T @ (kn * area * along + ks * area * across) @ move
+                  + turn.T @ (ks * j_twist * along + kn * i_bend * across) @ turn)
+        dofs = list(range(6 * i, 6 * i + 6)) + list(range(6 * j, 6 * j + 6))
+        stiffness[np.ix_(dofs, dofs)] += k_bond
+    scale = np.sqrt(np.tile([1.0 / mass] * 3 + [1.0 / inertia] * 3, n))
+    omega2 = np.linalg.eigvalsh(scale[:, None] * stiffness * scale[None, :]).max()
+    return 2.0 / np.sqrt(omega2)
+
+
+def net_and_its_critical_steps(tmp_path):
+    run = run_deck("in.net_gravity", tmp_path, dict(FREE_NET, nsteps=1, every=1))
+    atoms, bonds = read_atoms(tmp_path / "atoms.dump"), read_bonds(tmp_path / "bonds.dump")
+    assert len(atoms) == 151 and len(bonds) == 158
+    return run.blocks[-1][-1]["dtc"], exact_critical_step(atoms, bonds, E, G, RADIUS, DENSITY)
+
+
+def test_reported_critical_step_is_a_safe_and_close_bound(tmp_path):
+    dt_c, dt_exact = net_and_its_critical_steps(tmp_path)
+    assert 0.6 * dt_exact <= dt_c <= dt_exact, (dt_c, dt_exact)
+
+
+def test_exact_critical_step_is_where_the_net_becomes_unstable(tmp_path):
+    for part in ("setup", "below", "above"):
+        (tmp_path / part).mkdir()
+    _, dt_exact = net_and_its_critical_steps(tmp_path / "setup")
+    jiggled = dict(FREE_NET, jiggle=1e-7, nsteps=400, every=20)
+    below = run_deck("in.net_gravity", tmp_path / "below", dict(jiggled, dt=0.97 * dt_exact))
+    # free fall under gravity for 400 steps gives 5e-4 J; the jiggle's vibration adds less
+    assert max(row["KinEng"] for row in below.blocks[-1]) < 2e-3
+    above = run_deck("in.net_gravity", tmp_path / "above", dict(jiggled, dt=1.03 * dt_exact),
+                     expect_ok=False)
+    rows = above.blocks[-1] if above.blocks else []
+    blew_up = above.returncode != 0 or not np.isfinite(rows[-1]["KinEng"]) or rows[-1]["KinEng"] > 1.0
+    assert blew_up, rows[-3:]
