@@ -13,7 +13,10 @@ for dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1/2 K M^-1/2.
 - dt_exact is the net's real limit, which checks the linearisation against the fix's own
   arithmetic: started from random displacements of up to 0.1 micrometre, the net stays bounded
   at 0.97 dt_exact for 400 steps and blows up within 400 steps at 1.03 dt_exact (measured:
-  kinetic energy 0.05 J at step 40, then lost atoms)."""
+  kinetic energy 0.05 J at step 40, then lost atoms).
+- With the bonds damped (zeta 0.05, as the barrier decks) the fix's step (6.33e-6 s) is still
+  safe: the net set vibrating stays bounded for 4000 steps at that step (measured: the damped
+  net's own limit lies between 0.82 and 0.83 dt_exact, so the step is 0.71 of it)."""
 import numpy as np
 
 from conftest import run_deck
@@ -87,3 +90,12 @@ def test_exact_critical_step_is_where_the_net_becomes_unstable(tmp_path):
     rows = above.blocks[-1] if above.blocks else []
     blew_up = above.returncode != 0 or not np.isfinite(rows[-1]["KinEng"]) or rows[-1]["KinEng"] > 1.0
     assert blew_up, rows[-3:]
+
+
+def test_damped_net_is_stable_at_the_reported_step(tmp_path):
+    (tmp_path / "setup").mkdir()
+    damped = dict(FREE_NET, zeta=0.05)
+    dt_c = run_deck("in.net_gravity", tmp_path / "setup", dict(damped, nsteps=1, every=1)).blocks[-1][-1]["dtc"]
+    run = run_deck("in.net_gravity", tmp_path, dict(damped, jiggle=1e-7, nsteps=4000, every=100, dt=dt_c))
+    # free fall under gravity for 4000 steps of 6.33e-6 s gives 0.0186 J
+    assert max(row["KinEng"] for row in run.blocks[-1]) < 0.03
