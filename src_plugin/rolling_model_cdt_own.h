@@ -19,6 +19,7 @@
 #include "force.h"
 #include "update.h"
 #include "rolling_torque.h"
+#include <vector>
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -30,7 +31,7 @@ template<>
 class RollingModel<ROLLING_CDT_OWN> : public RollingModelBase {
 public:
   RollingModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-    : RollingModelBase(lmp, hsetup, c), coeffRollFrict(NULL), stop_limit(true)
+    : RollingModelBase(lmp, hsetup, c), coeffRollFrict(NULL), stop_limit(true), in_pass(false)
   {
   }
 
@@ -48,6 +49,24 @@ public:
     if (force->cg_active()) error->cg(FLERR, "rolling model cdt/own");
   }
 
+  /* A pair style's pass over its contacts (begun and ended by these two; a wall's contacts
+     have no pass): each particle's spin state once, for all its contacts, since no spin
+     changes during the pass. */
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &)
+  {
+    // LIGGGHTS's per-atom vectors are contiguous (memory->create), so omega is indexed from its first row
+    const int nall = atom->nlocal + atom->nghost;
+    spins.resize(nall);
+    if (nall)
+      flexnet::spin_states(nall, atom->omega[0], atom->rmass, atom->radius, update->dt, stop_limit, &spins[0]);
+    in_pass = true;
+  }
+
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &)
+  {
+    in_pass = false;
+  }
+
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
   {
     const double mu_r = coeffRollFrict[sidata.itype][sidata.jtype];
@@ -55,31 +74,40 @@ public:
     // damping part changes sign with the normal velocity and would make the resisting torque
     // flip during rebound; at rest both readings are the same.
     const double fn = sidata.kn * sidata.deltan;
-    const double dt = update->dt;
     double torque[3];
 
     // Lever arm: LIGGGHTS's own contact point (radius - delta_n/2), the arm of the tangential torque.
-    flexnet::eq3_rolling_torque(atom->omega[sidata.i], mu_r, fn, sidata.cri,
-                                flexnet::sphere_inertia(sidata.mi, sidata.radi), dt, stop_limit, torque);
+    torque_on(sidata.i, sidata.mi, sidata.radi, mu_r, fn, sidata.cri, torque);
     i_forces.delta_torque[0] += torque[0];
     i_forces.delta_torque[1] += torque[1];
     i_forces.delta_torque[2] += torque[2];
 
     if (sidata.is_wall) return;
-    flexnet::eq3_rolling_torque(atom->omega[sidata.j], mu_r, fn, sidata.crj,
-                                flexnet::sphere_inertia(sidata.mj, sidata.radj), dt, stop_limit, torque);
+    torque_on(sidata.j, sidata.mj, sidata.radj, mu_r, fn, sidata.crj, torque);
     j_forces.delta_torque[0] += torque[0];
     j_forces.delta_torque[1] += torque[1];
     j_forces.delta_torque[2] += torque[2];
   }
 
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
 
 private:
+  // atom i's torque at one contact: from its spin state of the pass, or (a wall) computed here
+  void torque_on(int i, double mass, double radius, double mu_r, double fn, double lever,
+                 double torque[3]) const
+  {
+    if (in_pass)
+      flexnet::eq3_rolling_torque(spins[i], mu_r, fn, lever, torque);
+    else
+      flexnet::eq3_rolling_torque(atom->omega[i], mu_r, fn, lever,
+                                  flexnet::sphere_inertia(mass, radius), update->dt, stop_limit,
+                                  torque);
+  }
+
   double **coeffRollFrict;
   bool stop_limit;
+  std::vector<flexnet::SpinState> spins;  // of every local and ghost atom, during a pass
+  bool in_pass;
 };
 
 }  // namespace ContactModels

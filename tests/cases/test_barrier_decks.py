@@ -142,7 +142,8 @@ def test_flow_ends_at_rest_and_its_pieces_are_one_run(tmp_path):
     assert at_rest.any() and at_rest[-1] and not at_rest[:-1].any()
     t_stop = float(series["time_s"].iloc[-1])
     assert t_stop == pytest.approx(float(checks["time_s"].iloc[-1]))
-    assert t_stop < PASSING["t_settle"] + 2.5 - 0.1 and series["P_percent"].iloc[-1] > 1.0
+    # ended at a check before the flow's full 2.5 s (the check times are 0.1 s apart)
+    assert t_stop < PASSING["t_settle"] + 2.5 - 0.05 and series["P_percent"].iloc[-1] > 1.0
     one = dict(PASSING, t_flow=round(t_stop - PASSING["t_settle"], 6))
     run_case("cases/demo/in.barrier", tmp_path / "one", one)
     for name in ("timeseries.csv", "crossings.dump", "grains.final.dump"):

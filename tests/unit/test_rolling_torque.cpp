@@ -60,6 +60,32 @@ TEST(Eq3RollingTorque, WithoutStopLimitSlowSpinReverses)
   EXPECT_LT(omega[1] + kDt * t[1] / inertia, 0.0);
 }
 
+TEST(Eq3RollingTorque, NoSpinNoTorqueWithoutStopLimitToo)
+{
+  const double still[3] = {0.0, 0.0, 0.0};
+  double t[3] = {1.0, 1.0, 1.0};
+  EXPECT_EQ(flexnet::eq3_rolling_torque(still, kMuR, kFn, kLever, 1.0, kDt, false, t), 0.0);
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_EQ(t[1], 0.0);
+  EXPECT_EQ(t[2], 0.0);
+}
+
+TEST(Eq3RollingTorque, OneSpinStateServesEveryContact)
+{
+  // one particle, three contacts of different forces and levers: each gets
+  // -min(mu_r F_n r, I |omega| / dt) omega / |omega|, the cap shared
+  const double omega[3] = {2.0, -1.0, 2.0}, inertia = 1e-6;  // |omega| = 3, cap 0.3 N m
+  const flexnet::SpinState s = flexnet::spin_state(omega, inertia, kDt, true);
+  const double fns[3] = {2.0, 500.0, -1.0}, levers[3] = {0.01, 0.02, 0.01};
+  const double expect_mag[3] = {kMuR * 2.0 * 0.01, inertia * 3.0 / kDt, 0.0};
+  for (int c = 0; c < 3; ++c) {
+    double t[3];
+    const double mag = flexnet::eq3_rolling_torque(s, kMuR, fns[c], levers[c], t);
+    EXPECT_NEAR(mag, expect_mag[c], 1e-15 * expect_mag[1]);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(t[k], -expect_mag[c] * omega[k] / 3.0, 1e-15 * expect_mag[1]);
+  }
+}
+
 TEST(SphereInertia, TwoFifthsMR2)
 {
   EXPECT_DOUBLE_EQ(flexnet::sphere_inertia(2.0, 0.5), 0.2);
