@@ -100,6 +100,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
       states_stale(false), nmoving(0), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
+  comm_calls[0] = comm_calls[1] = 0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "fix bond/parallel: needs atom_style granular (radius, mass, omega, torque)");
   if (!atom->tag_enable || atom->map_style == 0)
@@ -532,6 +533,7 @@ void FixBondParallel::initial_integrate(int)
       flexnet::substep_kick_drift(static_cast<int>(nvalues), h, &kick_v[0], &kick_w[0], &held_f[0],
                                   &held_t[0], &member_f[0], &member_t[0], x, v, omega);
     }
+    comm_calls[0] = comm_calls[1] = 0;
     comm->forward_comm_variable_fix(this);
     compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, true);
   }
@@ -606,7 +608,6 @@ void FixBondParallel::final_integrate()
    move; both sides skip every other atom (ghosts carry their mask), so only the net travels. */
 int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
-  const int *mask = atom->mask;
   double shift[3] = {0.0, 0.0, 0.0};
   if (pbc_flag) {
     shift[0] = pbc[0] * domain->xprd;
@@ -617,11 +618,10 @@ int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int 
       shift[1] += pbc[3] * domain->yz;
     }
   }
+  const std::vector<int> &picked = comm_picks(0, list, n);
   int m = 0;
-  for (int ii = 0; ii < n; ++ii) {
-    const int i = list[ii];
-    if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
-    const int p = 3 * net_place[i];
+  for (size_t a = 0; a < picked.size(); ++a) {
+    const int p = 3 * net_place[picked[a]];
     for (int k = 0; k < 3; ++k) buf[m++] = net_x[p + k] + shift[k];
     for (int k = 0; k < 3; ++k) buf[m++] = net_v[p + k];
     for (int k = 0; k < 3; ++k) buf[m++] = net_omega[p + k];
@@ -631,15 +631,39 @@ int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int 
 
 void FixBondParallel::unpack_comm(int n, int first, double *buf)
 {
-  const int *mask = atom->mask;
+  const std::vector<int> &picked = comm_picks(1, NULL, n, first);
   int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    if (!(mask[i] & groupbit) || !(mask[i] & substep_bit)) continue;
-    const int p = 3 * net_place[i];
+  for (size_t a = 0; a < picked.size(); ++a) {
+    const int p = 3 * net_place[picked[a]];
     for (int k = 0; k < 3; ++k) net_x[p + k] = buf[m++];
     for (int k = 0; k < 3; ++k) net_v[p + k] = buf[m++];
     for (int k = 0; k < 3; ++k) net_omega[p + k] = buf[m++];
   }
+}
+
+/* The atoms of one swap of a forward communication that the sub-steps move (the group's, in
+   the substep group): the entries of the swap's send list (side 0) or of its ghost range
+   from `first` (side 1) in their order, kept from call to call (the swaps come in the same
+   order every time) until the bond list is rebuilt, which follows every new set of ghosts. */
+const std::vector<int> &FixBondParallel::comm_picks(int side, const int *list, int n, int first)
+{
+  std::vector<CommPick> &picks = comm_cache[side];
+  const size_t k = comm_calls[side]++;
+  if (k >= picks.size()) picks.resize(k + 1);
+  CommPick &pick = picks[k];
+  if (!pick.valid || pick.list != list || pick.first != first || pick.n != n) {
+    const int *mask = atom->mask;
+    pick.atoms.clear();
+    for (int e = 0; e < n; ++e) {
+      const int i = list ? list[e] : first + e;
+      if ((mask[i] & groupbit) && (mask[i] & substep_bit)) pick.atoms.push_back(i);
+    }
+    pick.list = list;
+    pick.first = first;
+    pick.n = n;
+    pick.valid = true;
+  }
+  return pick.atoms;
 }
 
 flexnet::ParallelBondParams FixBondParallel::params_for(const ParallelBondState &s, int i, int j) const
@@ -706,6 +730,8 @@ void FixBondParallel::build_bond_list()
   const int nall = nlocal + atom->nghost;
   bonds_here.clear();
   members_here.clear();
+  for (int side = 0; side < 2; ++side)
+    for (size_t k = 0; k < comm_cache[side].size(); ++k) comm_cache[side][k].valid = false;
   for (int i = 0; i < nlocal; ++i)
     if ((mask[i] & groupbit) && (mask[i] & substep_bit)) members_here.push_back(i);
   nmoving = static_cast<int>(members_here.size());

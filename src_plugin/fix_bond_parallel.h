@@ -126,6 +126,15 @@ private:
   std::vector<int> net_atom, net_place;
   std::vector<double> net_x, net_v, net_omega, member_f, member_t;
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
+  struct CommPick {                  // comm_picks' record of one swap
+    bool valid;
+    const int *list;
+    int first, n;
+    std::vector<int> atoms;
+    CommPick() : valid(false), list(NULL), first(0), n(0) {}
+  };
+  std::vector<CommPick> comm_cache[2];  // per swap: send side (0), receive side (1)
+  size_t comm_calls[2];                 // swaps packed / unpacked in this communication
 
   // per-bond output of the last dumped step (local array)
   int maxlocal_rows;          // rows local_rows can hold (size_local_rows: rows filled)
@@ -146,6 +155,7 @@ private:
   void copy_net_out(bool ghosts);
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   void add_bond_forces();
+  const std::vector<int> &comm_picks(int side, const int *list, int n, int first = 0);
   void check_integrators();
   double step_end_time() const;
   void compute_critical_dt();
