@@ -656,7 +656,7 @@ const std::vector<int> &FixBondParallel::comm_picks(int side, const int *list, i
     pick.atoms.clear();
     for (int e = 0; e < n; ++e) {
       const int i = list ? list[e] : first + e;
-      if ((mask[i] & groupbit) && (mask[i] & substep_bit)) pick.atoms.push_back(i);
+      if (substepped(mask[i])) pick.atoms.push_back(i);
     }
     pick.list = list;
     pick.first = first;
@@ -733,10 +733,10 @@ void FixBondParallel::build_bond_list()
   for (int side = 0; side < 2; ++side)
     for (size_t k = 0; k < comm_cache[side].size(); ++k) comm_cache[side][k].valid = false;
   for (int i = 0; i < nlocal; ++i)
-    if ((mask[i] & groupbit) && (mask[i] & substep_bit)) members_here.push_back(i);
+    if (substepped(mask[i])) members_here.push_back(i);
   nmoving = static_cast<int>(members_here.size());
   for (int i = 0; i < nlocal; ++i)
-    if ((mask[i] & groupbit) && !(mask[i] & substep_bit)) members_here.push_back(i);
+    if ((mask[i] & groupbit) && !substepped(mask[i])) members_here.push_back(i);
   // the sub-steps' places: the local members, then every ghost of the group (a ghost that no
   // bond here uses may still pass its values on to another rank in the forward communication)
   net_atom = members_here;

@@ -154,6 +154,8 @@ private:
   void copy_net_in();
   void copy_net_out(bool ghosts);
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
+  // an atom (by its mask) that the sub-steps move: in the fix's group and the substep group
+  bool substepped(int atom_mask) const { return (atom_mask & groupbit) && (atom_mask & substep_bit); }
   void add_bond_forces();
   const std::vector<int> &comm_picks(int side, const int *list, int n, int first = 0);
   void check_integrators();
