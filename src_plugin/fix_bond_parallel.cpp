@@ -181,6 +181,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
   local_freq = 1;
   nevery = 1;
   comm_forward = kForwardSize;
+  comm_reverse = 1;  // refresh_comm_picks' flags
   time_integrate = substep_request != 0 ? 1 : 0;
 
   grow_arrays(atom->nmax);
@@ -444,6 +445,7 @@ void FixBondParallel::setup(int)
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
   build_bond_list();
+  if (substep_request != 0) refresh_comm_picks();
   compute_bonds(0.0, true, update->atime, false);
 }
 
@@ -604,8 +606,8 @@ void FixBondParallel::final_integrate()
   }
 }
 
-/* The sub-steps need the current position, velocity and spin of the ghosts of the atoms they
-   move; both sides skip every other atom (ghosts carry their mask), so only the net travels. */
+/* The sub-steps need the current position, velocity and spin of the ghosts that their bonds
+   use; each swap carries only those (comm_picks), not the ghost layer's whole net. */
 int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
   double shift[3] = {0.0, 0.0, 0.0};
@@ -641,29 +643,71 @@ void FixBondParallel::unpack_comm(int n, int first, double *buf)
   }
 }
 
-/* The atoms of one swap of a forward communication that the sub-steps move (the group's, in
-   the substep group): the entries of the swap's send list (side 0) or of its ghost range
-   from `first` (side 1) in their order, kept from call to call (the swaps come in the same
-   order every time) until the bond list is rebuilt, which follows every new set of ghosts. */
+/* Which atoms each swap of the sub-steps' forward communication carries: a ghost that a bond
+   here uses and the sub-steps move, and any atom a later swap passes on to a rank that needs
+   it. Each rank flags the ghosts it needs and a reverse communication (last swap first) takes
+   the flags back along the swaps to the atoms' owners, so that both sides of a swap list the
+   same atoms in the same order. Found again for every new set of ghosts (pre_neighbor, setup);
+   a bond that breaks in between leaves the picks a superset of what is needed, which is
+   harmless, and finding them anew there would be a collective call on one rank. */
+void FixBondParallel::refresh_comm_picks()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  comm_need.assign(nlocal + atom->nghost, 0.0);
+  for (size_t e = 0; e < bonds_here.size(); ++e) {
+    const BondRef &ref = bonds_here[e];
+    const int ends[2] = {ref.lo, ref.hi};
+    for (int k = 0; k < 2; ++k)
+      if (ends[k] >= nlocal && substepped(mask[ends[k]])) comm_need[ends[k]] = 1.0;
+  }
+  comm_cache[0].clear();
+  comm_cache[1].clear();
+  comm->reverse_comm_variable_fix(this);
+  // the reverse communication visits the swaps in reverse order
+  std::reverse(comm_cache[0].begin(), comm_cache[0].end());
+  std::reverse(comm_cache[1].begin(), comm_cache[1].end());
+}
+
+// refresh_comm_picks: the receiving side's flags of one swap's ghosts, sent to their owners
+int FixBondParallel::pack_reverse_comm(int n, int first, double *buf)
+{
+  CommPick pick;
+  pick.list = NULL;
+  pick.first = first;
+  pick.n = n;
+  for (int e = 0; e < n; ++e) {
+    buf[e] = comm_need[first + e];
+    if (buf[e] != 0.0) pick.atoms.push_back(first + e);
+  }
+  comm_cache[1].push_back(pick);
+  return n;
+}
+
+// refresh_comm_picks: the sending side flags the atoms of its send list that are needed
+void FixBondParallel::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  CommPick pick;
+  pick.list = list;
+  pick.first = 0;
+  pick.n = n;
+  for (int e = 0; e < n; ++e)
+    if (buf[e] != 0.0) {
+      comm_need[list[e]] = 1.0;
+      pick.atoms.push_back(list[e]);
+    }
+  comm_cache[0].push_back(pick);
+}
+
+/* The atoms of the sub-steps' swap in progress on one side (0: send, 1: receive); the swaps
+   come in the order refresh_comm_picks recorded them, with the same arguments. */
 const std::vector<int> &FixBondParallel::comm_picks(int side, const int *list, int n, int first)
 {
-  std::vector<CommPick> &picks = comm_cache[side];
   const size_t k = comm_calls[side]++;
-  if (k >= picks.size()) picks.resize(k + 1);
-  CommPick &pick = picks[k];
-  if (!pick.valid || pick.list != list || pick.first != first || pick.n != n) {
-    const int *mask = atom->mask;
-    pick.atoms.clear();
-    for (int e = 0; e < n; ++e) {
-      const int i = list ? list[e] : first + e;
-      if (substepped(mask[i])) pick.atoms.push_back(i);
-    }
-    pick.list = list;
-    pick.first = first;
-    pick.n = n;
-    pick.valid = true;
-  }
-  return pick.atoms;
+  const std::vector<CommPick> &picks = comm_cache[side];
+  if (k >= picks.size() || picks[k].list != list || picks[k].first != first || picks[k].n != n)
+    error->one(FLERR, "fix bond/parallel: the communication's swaps changed since the ghosts were last set up");
+  return picks[k].atoms;
 }
 
 flexnet::ParallelBondParams FixBondParallel::params_for(const ParallelBondState &s, int i, int j) const
@@ -730,8 +774,6 @@ void FixBondParallel::build_bond_list()
   const int nall = nlocal + atom->nghost;
   bonds_here.clear();
   members_here.clear();
-  for (int side = 0; side < 2; ++side)
-    for (size_t k = 0; k < comm_cache[side].size(); ++k) comm_cache[side][k].valid = false;
   for (int i = 0; i < nlocal; ++i)
     if (substepped(mask[i])) members_here.push_back(i);
   nmoving = static_cast<int>(members_here.size());
@@ -802,6 +844,7 @@ void FixBondParallel::build_bond_list()
 void FixBondParallel::pre_neighbor()
 {
   build_bond_list();
+  if (substep_request != 0) refresh_comm_picks();
 }
 
 /* The bonds advance in the batch; their states go back to the per-atom arrays (both atoms'

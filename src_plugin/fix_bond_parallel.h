@@ -47,6 +47,8 @@ public:
   double compute_vector(int);
   int pack_comm(int, int *, double *, int, int *);
   void unpack_comm(int, int, double *);
+  int pack_reverse_comm(int, int, double *);
+  void unpack_reverse_comm(int, int *, double *);
 
   void grow_arrays(int);
   void copy_arrays(int, int, int);
@@ -126,14 +128,16 @@ private:
   std::vector<int> net_atom, net_place;
   std::vector<double> net_x, net_v, net_omega, member_f, member_t;
   std::vector<double> pending_breaks;  // break records of this step, logged at its end
-  struct CommPick {                  // comm_picks' record of one swap
-    bool valid;
+  // The atoms each swap of the sub-steps' forward communication carries, found once per new
+  // set of ghosts (refresh_comm_picks): the send list's entries (side 0) or the ghost range's
+  // (side 1), in their order, with the swap's arguments they were found for.
+  struct CommPick {
     const int *list;
     int first, n;
     std::vector<int> atoms;
-    CommPick() : valid(false), list(NULL), first(0), n(0) {}
   };
   std::vector<CommPick> comm_cache[2];  // per swap: send side (0), receive side (1)
+  std::vector<double> comm_need;        // per atom while the picks are found: 1 if sent
   size_t comm_calls[2];                 // swaps packed / unpacked in this communication
 
   // per-bond output of the last dumped step (local array)
@@ -157,6 +161,7 @@ private:
   // an atom (by its mask) that the sub-steps move: in the fix's group and the substep group
   bool substepped(int atom_mask) const { return (atom_mask & groupbit) && (atom_mask & substep_bit); }
   void add_bond_forces();
+  void refresh_comm_picks();
   const std::vector<int> &comm_picks(int side, const int *list, int n, int first = 0);
   void check_integrators();
   double step_end_time() const;
