@@ -17,6 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_wirenet.h"
+#include "lanczos.h"
 #include "style_io.h"
 #include "force.h"
 #include "group.h"
@@ -38,6 +39,11 @@ const int kStateSize = 11;    // doubles per ParallelBondState
 const int kLocalColumns = 10;
 const int kBreakRecord = 9;   // step, time, tag lo, tag hi, x, y, z, sigma_max, tau_max
 const int kForwardSize = 9;   // x, v, omega of a ghost atom of the group
+const int kDof = 6;           // per particle in the critical step's eigenproblem: u, theta
+// Lanczos for the critical step: converged when the largest Ritz value changes by at most
+// this over 10 iterations (the nets of tests/verification take 50 to 150 iterations)
+const int kLanczosMaxIterations = 1000;
+const double kLanczosTolerance = 1e-10;
 // substep auto: the inner step stays below this fraction of the bonds' critical step
 const double kAutoFraction = 0.8;
 const double kInertia = 0.4;  // solid spheres, as fix nve/sphere
@@ -97,7 +103,7 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
       zeta_n(0.0), zeta_t(0.0), zeta_r(0.0), damped(false), periodic(false), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true),
       substep_request(0), substep_bit(0), nsub(1),
       nbond(NULL), partner(NULL), state(NULL), x0(NULL), disp(NULL), bond_ft(NULL),
-      states_stale(false), nmoving(0), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
+      states_stale(false), nmoving(0), comm_vector(NULL), maxlocal_rows(0), local_rows(NULL), max_length0(0.0), broken_total(0.0), dt_critical(0.0),
       stats_step(-1)
 {
   comm_calls[0] = comm_calls[1] = 0;
@@ -415,6 +421,9 @@ double FixBondParallel::extend_cut_ghost()
 
 void FixBondParallel::setup(int)
 {
+  flush_states();
+  build_bond_list();
+  refresh_comm_picks();
   compute_critical_dt();
   nsub = 1;
   if (substep_request > 0) nsub = substep_request;
@@ -444,8 +453,6 @@ void FixBondParallel::setup(int)
   }
   // The setup step evaluates the bonds without advancing them: no time has passed.
   stats_step = -1;
-  build_bond_list();
-  if (substep_request != 0) refresh_comm_picks();
   compute_bonds(0.0, true, update->atime, false);
 }
 
@@ -607,7 +614,8 @@ void FixBondParallel::final_integrate()
 }
 
 /* The sub-steps need the current position, velocity and spin of the ghosts that their bonds
-   use; each swap carries only those (comm_picks), not the ghost layer's whole net. */
+   use; each swap carries only those (comm_picks), not the ghost layer's whole net. The
+   critical step's iteration sends its vector's values of the same atoms (comm_vector). */
 int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
   double shift[3] = {0.0, 0.0, 0.0};
@@ -622,6 +630,11 @@ int FixBondParallel::pack_comm(int n, int *list, double *buf, int pbc_flag, int 
   }
   const std::vector<int> &picked = comm_picks(0, list, n);
   int m = 0;
+  if (comm_vector) {
+    for (size_t a = 0; a < picked.size(); ++a)
+      for (int k = 0; k < kDof; ++k) buf[m++] = (*comm_vector)[kDof * net_place[picked[a]] + k];
+    return m;
+  }
   for (size_t a = 0; a < picked.size(); ++a) {
     const int p = 3 * net_place[picked[a]];
     for (int k = 0; k < 3; ++k) buf[m++] = net_x[p + k] + shift[k];
@@ -635,6 +648,11 @@ void FixBondParallel::unpack_comm(int n, int first, double *buf)
 {
   const std::vector<int> &picked = comm_picks(1, NULL, n, first);
   int m = 0;
+  if (comm_vector) {
+    for (size_t a = 0; a < picked.size(); ++a)
+      for (int k = 0; k < kDof; ++k) (*comm_vector)[kDof * net_place[picked[a]] + k] = buf[m++];
+    return;
+  }
   for (size_t a = 0; a < picked.size(); ++a) {
     const int p = 3 * net_place[picked[a]];
     for (int k = 0; k < 3; ++k) net_x[p + k] = buf[m++];
@@ -644,8 +662,8 @@ void FixBondParallel::unpack_comm(int n, int first, double *buf)
 }
 
 /* Which atoms each swap of the sub-steps' forward communication carries: a ghost that a bond
-   here uses and the sub-steps move, and any atom a later swap passes on to a rank that needs
-   it. Each rank flags the ghosts it needs and a reverse communication (last swap first) takes
+   here uses and that moves (integrated(): the sub-steps move it), and any atom a later swap
+   passes on to a rank that needs it. Each rank flags the ghosts it needs and a reverse communication (last swap first) takes
    the flags back along the swaps to the atoms' owners, so that both sides of a swap list the
    same atoms in the same order. Found again for every new set of ghosts (pre_neighbor, setup);
    a bond that breaks in between leaves the picks a superset of what is needed, which is
@@ -659,7 +677,7 @@ void FixBondParallel::refresh_comm_picks()
     const BondRef &ref = bonds_here[e];
     const int ends[2] = {ref.lo, ref.hi};
     for (int k = 0; k < 2; ++k)
-      if (ends[k] >= nlocal && substepped(mask[ends[k]])) comm_need[ends[k]] = 1.0;
+      if (ends[k] >= nlocal && integrated(mask[ends[k]])) comm_need[ends[k]] = 1.0;
   }
   comm_cache[0].clear();
   comm_cache[1].clear();
@@ -1080,35 +1098,96 @@ void FixBondParallel::log_breaks()
   }
 }
 
+/* The bonds' critical time step, that of the net as a whole: the bonds linearised about the
+   current positions (parallel_bond_linear_action) give the net's stiffness K and damping C
+   over 6 degrees of freedom per moving atom (integrated(); the others are held), with the
+   masses and moments of inertia in M. Velocity Verlet is stable below
+   dt_c = 2 / omega (sqrt(1 + zeta^2) - zeta) for a mode of frequency omega and damping ratio
+   zeta; omega_max^2 is the largest eigenvalue of M^-1/2 K M^-1/2, and zeta is taken as at most
+   lambda_max(M^-1/2 C M^-1/2) / (2 omega_max), both eigenvalues by Lanczos iteration over all
+   ranks (tests/verification/test_bond_parallel_critical_dt.py compares the result with the
+   exact limit of a test net). */
 void FixBondParallel::compute_critical_dt()
 {
-  flush_states();
-  double mine = HUGE_VAL;
+  const int *mask = atom->mask, *tag = atom->tag;
   const double *rmass = atom->rmass, *radius = atom->radius;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (nbond[i] == 0) continue;
-    flexnet::ParallelBondModes ksum = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, csum = ksum;
-    for (int b = 0; b < nbond[i]; ++b) {
-      const int j = partner_index(i, b);
-      const double l0 = state[i][b].length0;
-      const ParallelBondParams p = params_for(state[i][b], i, j);
-      const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(p, radius[i], radius[j], l0);
-      const flexnet::ParallelBondModes c = flexnet::parallel_bond_damping(p, radius[i], radius[j], l0);
-      ksum.axial += k.axial;
-      ksum.shear += k.shear;
-      ksum.bending += k.bending;
-      ksum.twisting += k.twisting;
-      ksum.lever_i += k.lever_i;
-      csum.axial += c.axial;
-      csum.shear += c.shear;
-      csum.bending += c.bending;
-      csum.twisting += c.twisting;
-      csum.lever_i += c.lever_i;
-    }
-    const double ip = 0.4 * rmass[i] * radius[i] * radius[i];
-    mine = std::min(mine, flexnet::parallel_bond_critical_dt(rmass[i], ip, ksum, csum));
+  double **x = atom->x;
+  const size_t places = net_atom.size(), members = members_here.size();
+  // per place: 1 / sqrt(m) and 1 / sqrt(I) (0 for an atom held still)
+  std::vector<double> scale(2 * places, 0.0);
+  for (size_t p = 0; p < places; ++p) {
+    const int i = net_atom[p];
+    if (!integrated(mask[i])) continue;
+    scale[2 * p] = 1.0 / std::sqrt(rmass[i]);
+    scale[2 * p + 1] = 1.0 / std::sqrt(kInertia * rmass[i] * radius[i] * radius[i]);
   }
-  MPI_Allreduce(&mine, &dt_critical, 1, MPI_DOUBLE, MPI_MIN, world);
+  struct Linear {
+    flexnet::ParallelBondModes k, c;
+    double n[3], arm_lo, arm_hi;
+  };
+  std::vector<Linear> linear(bonds_here.size());
+  for (size_t e = 0; e < bonds_here.size(); ++e) {
+    const BondRef &ref = bonds_here[e];
+    const ParallelBondState &st = state[ref.owner][ref.slot];
+    const flexnet::ParallelBondParams p = params_for(st, ref.lo, ref.hi);
+    const double rl = radius[ref.lo], rh = radius[ref.hi];
+    Linear &b = linear[e];
+    b.k = flexnet::parallel_bond_stiffness(p, rl, rh, st.length0);
+    b.c = flexnet::parallel_bond_damping(p, rl, rh, st.length0);
+    for (int k = 0; k < 3; ++k) b.n[k] = x[ref.hi][k] - x[ref.lo][k];
+    flexnet::normalise3(b.n);
+    b.arm_lo = st.length0 * rl / (rl + rh);
+    b.arm_hi = st.length0 - b.arm_lo;
+  }
+
+  // y = M^-1/2 A M^-1/2 q over the local members' entries, A = K or C: the ghosts' entries
+  // of q come from their owners, each bond adds its action on its local ends
+  std::vector<double> full(kDof * places, 0.0);
+  bool damping_matrix = false;
+  const std::function<void(const double *, double *)> apply = [&](const double *q, double *y) {
+    std::copy(q, q + kDof * members, full.begin());
+    comm_vector = &full;
+    comm_calls[0] = comm_calls[1] = 0;
+    comm->forward_comm_variable_fix(this);
+    comm_vector = NULL;
+    std::fill(y, y + kDof * members, 0.0);
+    for (size_t e = 0; e < bonds_here.size(); ++e) {
+      const Linear &b = linear[e];
+      const int p[2] = {bonds_here[e].lo_net, bonds_here[e].hi_net};
+      const int m[2] = {end_member[2 * e], end_member[2 * e + 1]};
+      double in[2 * kDof], out[2 * kDof];
+      for (int side = 0; side < 2; ++side)
+        for (int k = 0; k < kDof; ++k)
+          in[kDof * side + k] = scale[2 * p[side] + k / 3] * full[kDof * p[side] + k];
+      flexnet::parallel_bond_linear_action(damping_matrix ? b.c : b.k, b.n, b.arm_lo, b.arm_hi, in, out);
+      for (int side = 0; side < 2; ++side)
+        if (m[side] >= 0)
+          for (int k = 0; k < kDof; ++k)
+            y[kDof * m[side] + k] += scale[2 * p[side] + k / 3] * out[kDof * side + k];
+    }
+  };
+  const std::function<double(double)> sum = [&](double mine) {
+    double all = 0.0;
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  };
+  std::vector<double> start(kDof * members, 0.0);
+  for (size_t m = 0; m < members; ++m)
+    if (scale[2 * m] > 0.0)
+      for (int k = 0; k < kDof; ++k)
+        start[kDof * m + k] = flexnet::lanczos_start_entry(static_cast<long long>(tag[members_here[m]]) * kDof + k);
+  const int n = static_cast<int>(start.size());
+  const double *q0 = start.empty() ? NULL : &start[0];
+  const flexnet::LanczosResult stiff =
+      flexnet::lanczos_largest(n, q0, apply, sum, kLanczosMaxIterations, kLanczosTolerance);
+  damping_matrix = true;
+  const flexnet::LanczosResult damp = damped
+      ? flexnet::lanczos_largest(n, q0, apply, sum, kLanczosMaxIterations, kLanczosTolerance)
+      : flexnet::LanczosResult();
+  if ((!stiff.converged || (damped && !damp.converged)) && comm->me == 0)
+    error->warning(FLERR, "fix bond/parallel: the critical time step's Lanczos iteration did not converge");
+  dt_critical = stiff.value > 0.0 ? flexnet::damped_critical_dt(1.0, stiff.value, damped ? damp.value : 0.0)
+                                  : HUGE_VAL;
   stats_step = -1;
 }
 

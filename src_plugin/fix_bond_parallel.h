@@ -138,6 +138,7 @@ private:
   };
   std::vector<CommPick> comm_cache[2];  // per swap: send side (0), receive side (1)
   std::vector<double> comm_need;        // per atom while the picks are found: 1 if sent
+  std::vector<double> *comm_vector;     // non-NULL: the swaps carry this vector's 6 values per place
   size_t comm_calls[2];                 // swaps packed / unpacked in this communication
 
   // per-bond output of the last dumped step (local array)
@@ -160,6 +161,12 @@ private:
   bool breakable() const { return sigma_c > 0.0 || tau_c > 0.0; }  // a strength is given
   // an atom (by its mask) that the sub-steps move: in the fix's group and the substep group
   bool substepped(int atom_mask) const { return (atom_mask & groupbit) && (atom_mask & substep_bit); }
+  // an atom (by its mask) that moves under the bonds: with sub-steps the atoms they move, else
+  // the group's (which some other fix integrates)
+  bool integrated(int atom_mask) const
+  {
+    return substep_request != 0 ? substepped(atom_mask) : (atom_mask & groupbit) != 0;
+  }
   void add_bond_forces();
   void refresh_comm_picks();
   const std::vector<int> &comm_picks(int side, const int *list, int n, int first = 0);

@@ -12,6 +12,7 @@
 #include "parallel_bond.h"
 
 #include <cmath>
+#include "vec3.h"
 #include "vector_variants.h"
 
 namespace flexnet {
@@ -208,6 +209,32 @@ ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondS
   r.sigma_max = work[SIGMA];
   r.tau_max = work[TAU];
   return r;
+}
+
+void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i,
+                                 double arm_j, const double in[12], double out[12])
+{
+  const double *ui = in, *ti = in + 3, *uj = in + 6, *tj = in + 9;
+  double turn[3], lever[3], d[3], t[3], f[3], m[3];
+  for (int c = 0; c < 3; ++c) turn[c] = arm_i * ti[c] + arm_j * tj[c];
+  cross3(n, turn, lever);
+  for (int c = 0; c < 3; ++c) {
+    d[c] = uj[c] - ui[c] + lever[c];
+    t[c] = tj[c] - ti[c];
+  }
+  const double dn = dot3(d, n), tn = dot3(t, n);
+  for (int c = 0; c < 3; ++c) {
+    f[c] = k.axial * dn * n[c] + k.shear * (d[c] - dn * n[c]);
+    m[c] = k.twisting * tn * n[c] + k.bending * (t[c] - tn * n[c]);
+  }
+  double nf[3];
+  cross3(n, f, nf);
+  for (int c = 0; c < 3; ++c) {
+    out[c] = -f[c];
+    out[3 + c] = -arm_i * nf[c] - m[c];
+    out[6 + c] = f[c];
+    out[9 + c] = -arm_j * nf[c] + m[c];
+  }
 }
 
 }  // namespace flexnet

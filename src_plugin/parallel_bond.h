@@ -190,22 +190,18 @@ inline double damped_critical_dt(double m, double k, double c)
   return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
-/* Critical time step of one particle of mass m and moment of inertia ip, given the sums over
-   its bonds of each stiffness (k) and damping (c), with its own lever terms in lever_i.
-   By Gershgorin's theorem the highest frequency of the bonded system is at most
-   sqrt(2 sum(k) / m) per mode (and the damping at most 2 sum(c)), so each mode is bounded by
-   the damped oscillator with 2 sum(k) and 2 sum(c); for a particle inside a chain (two equal
-   undamped bonds) this is the exact sqrt(m / k). A rotation turns a bond by bending or by
-   twisting, and bending also shears it through the lever arm. */
-inline double parallel_bond_critical_dt(double m, double ip, const ParallelBondModes &k,
-                                        const ParallelBondModes &c)
-{
-  const double dt_axial = damped_critical_dt(m, 2.0 * k.axial, 2.0 * c.axial);
-  const double dt_shear = damped_critical_dt(m, 2.0 * k.shear, 2.0 * c.shear);
-  const double dt_bend = damped_critical_dt(ip, 2.0 * (k.bending + k.lever_i), 2.0 * (c.bending + c.lever_i));
-  const double dt_twist = damped_critical_dt(ip, 2.0 * k.twisting, 2.0 * c.twisting);
-  return std::min(std::min(dt_axial, dt_shear), std::min(dt_bend, dt_twist));
-}
+/* The linearised bond (about its current direction n, P&C 2004, Eqs. 12-13 for small
+   increments) applied to small displacements and rotations of its two particles,
+   in = (u_i, theta_i, u_j, theta_j): out = K_b in, the generalised forces (forces and moments
+   on i, then on j) that hold them there. With d = u_j - u_i + n x (a_i theta_i + a_j theta_j)
+   the displacement of j's side of the bond centre relative to i's (a_i, a_j the arms from the
+   particles to the centre) and t = theta_j - theta_i the relative rotation, the bond carries
+   f = k.axial (d.n) n + k.shear (d - (d.n) n) and m = k.twisting (t.n) n + k.bending
+   (t - (t.n) n); out is (-f, -a_i n x f - m, f, -a_j n x f + m). The same with the damping
+   modes (parallel_bond_damping) gives the damping matrix's action on velocities. A rigid
+   motion gives 0, and K_b is symmetric (tests/unit). */
+void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i,
+                                 double arm_j, const double in[12], double out[12]);
 
 /* Sub-steps per time step for the net's own integration (fix bond/parallel substep auto): the
    fewest n >= 1 with dt / n <= fraction * dt_critical. */

@@ -2,10 +2,11 @@
 # regression decks run through lmp_auto by pytest (Debian's python3-pytest).
 find_package(GTest REQUIRED)
 add_executable(flexnet_unit_tests unit/test_rolling_torque.cpp unit/test_parallel_bond.cpp
-               unit/test_rhombic_net.cpp unit/test_net_kernels.cpp
+               unit/test_rhombic_net.cpp unit/test_net_kernels.cpp unit/test_lanczos.cpp
                "${CMAKE_SOURCE_DIR}/src_plugin/rhombic_net.cpp"
                "${CMAKE_SOURCE_DIR}/src_plugin/parallel_bond.cpp"
                "${CMAKE_SOURCE_DIR}/src_plugin/net_kernels.cpp"
+               "${CMAKE_SOURCE_DIR}/src_plugin/lanczos.cpp"
                "${CMAKE_SOURCE_DIR}/src_plugin/rolling_torque.cpp")
 target_compile_options(flexnet_unit_tests PRIVATE -fno-math-errno -ffp-contract=off)  # as lmp_auto
 target_link_libraries(flexnet_unit_tests PRIVATE flexnet_physics GTest::gtest_main)

@@ -11,7 +11,7 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            flow with and without the paper's full-scale net (3485 particles, 3835 bonds) on 1
            and 2 ranks, and the bonds' cost per bond and step from the net alone at rest,
            bonded and not; once with the softened wire of the old decks in one step, once
-           with steel wires sub-stepped (substep auto: 10 sub-steps at dt = 5e-6 s).
+           with steel wires sub-stepped (10 sub-steps at dt = 5e-6 s).
   rolling  the package's rolling model (cdt/own, Eq. 3) against stock LIGGGHTS's cdt on the
            same flow and binary: step times, and, when valgrind is installed (Debian package
            valgrind), the instructions executed per step (callgrind), a count that the
@@ -111,7 +111,9 @@ def run_once(exe, deck, variables, nprocs, workdir):
 NET_VARIANTS = {
     # label: deck variables of the net, sub-steps per step
     "softened wire, one step": ({"Ewire": 2e9, "Gwire": 0.8e9, "nsub": 0}, 1),
-    "steel wire, 10 sub-steps": ({"Ewire": 200e9, "Gwire": 80e9, "nsub": -1}, 10),
+    # a fixed count, so that the figures compare with the calls before the fix's exact critical
+    # step (at dt 5e-6 s auto now gives 8)
+    "steel wire, 10 sub-steps": ({"Ewire": 200e9, "Gwire": 80e9, "nsub": 10}, 10),
 }
 
 

@@ -1,9 +1,11 @@
 // Unit tests of the parallel-bond kernel (src_plugin/parallel_bond.h) against the closed-form
 // expressions of Potyondy & Cundall (2004), Eqs. 12, 13 and 15, without a LIGGGHTS run.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #include "parallel_bond.h"
+#include "vec3.h"
 
 namespace {
 
@@ -277,23 +279,86 @@ TEST(ParallelBond, StressesOfTheStoredState)
   EXPECT_NEAR(tau, 4.0 / sec.area + 0.01 * kR / sec.polar, 1e-9 * tau);
 }
 
-TEST(ParallelBond, CriticalTimeStepOfAChainParticle)
+// The bond's response over one step to a small motion of its two particles (displacements
+// u = v dt, rotations theta = omega dt, or for damping the velocities themselves) against the
+// linearised bond: the forces and moments on the particles are -K_b (u_i, theta_i, u_j,
+// theta_j) to first order. A bond along a general direction between unequal particles.
+void expect_linear_action_matches_the_bond(const ParallelBondParams &p, bool damping)
 {
-  // A particle inside a straight steel chain has two equal bonds: dt_c = sqrt(m / k) for the
-  // stiffest mode (Gershgorin bound sqrt(2 m / sum k) with sum k = 2 k).
-  const double m = 7650.0 * 4.0 / 3.0 * M_PI * std::pow(kR, 3);
-  const double ip = 0.4 * m * kR * kR;
-  const flexnet::ParallelBondModes one = flexnet::parallel_bond_stiffness(steel(), kR, kR, kL0);
-  const flexnet::ParallelBondModes two = {2 * one.axial, 2 * one.shear, 2 * one.bending,
-                                          2 * one.twisting, 2 * one.lever_i, 2 * one.lever_j};
-  const flexnet::ParallelBondModes none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const double dt = flexnet::parallel_bond_critical_dt(m, ip, two, none);
-  const double area = M_PI * kR * kR, inertia = 0.25 * M_PI * std::pow(kR, 4);
-  const double axial = std::sqrt(m / (kE / kL0 * area));
-  const double rotation = std::sqrt(ip / (kE / kL0 * inertia + kG / kL0 * area * 0.25 * kL0 * kL0));
-  EXPECT_DOUBLE_EQ(one.lever_i, kG / kL0 * area * 0.25 * kL0 * kL0);
-  EXPECT_NEAR(dt, std::min(axial, rotation), 1e-12 * dt);
-  EXPECT_LT(dt, 2e-6);  // the estimate for a steel net: well below sqrt(m/k) ~ 2e-6 s
+  const double ri = 0.005, rj = 0.004, dt = damping ? 1e-12 : 1e-6;
+  const double n[3] = {1.0 / 3.0, 2.0 / 3.0, -2.0 / 3.0};
+  const double vel[12] = {1e-3, -2e-3, 0.5e-3, 0.3, -0.1, 0.2, -1e-3, 0.7e-3, 2e-3, -0.2, 0.4, 0.1};
+  const double *vi = vel, *wi = vel + 3, *vj = vel + 6, *wj = vel + 9;
+  double dx[3], dv[3], in[12], out[12];
+  for (int k = 0; k < 3; ++k) {
+    dx[k] = kL0 * n[k] + (vj[k] - vi[k]) * dt;
+    dv[k] = vj[k] - vi[k];
+  }
+  for (int k = 0; k < 12; ++k) in[k] = damping ? vel[k] : vel[k] * dt;
+  ParallelBondState s = fresh();
+  const ParallelBondResult r = flexnet::parallel_bond_step(p, s, dx, dv, wi, wj, ri, rj, dt);
+  const flexnet::ParallelBondModes modes = damping ? flexnet::parallel_bond_damping(p, ri, rj, kL0)
+                                                   : flexnet::parallel_bond_stiffness(p, ri, rj, kL0);
+  const double arm_i = kL0 * ri / (ri + rj);
+  flexnet::parallel_bond_linear_action(modes, n, arm_i, kL0 - arm_i, in, out);
+  double scale = 0.0;
+  for (int k = 0; k < 12; ++k) scale = std::max(scale, std::fabs(out[k]));
+  ASSERT_GT(scale, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(r.fi[k], -out[k], 1e-5 * scale) << k;
+    EXPECT_NEAR(r.ti[k], -out[3 + k], 1e-5 * scale) << k;
+    EXPECT_NEAR(-r.fi[k], -out[6 + k], 1e-5 * scale) << k;
+    EXPECT_NEAR(r.tj[k], -out[9 + k], 1e-5 * scale) << k;
+  }
+}
+
+TEST(ParallelBond, LinearActionIsTheBondsResponseToASmallMotion)
+{
+  expect_linear_action_matches_the_bond(steel(), false);
+}
+
+TEST(ParallelBond, LinearDampingActionIsTheBondsDampingForce)
+{
+  ParallelBondParams p = steel();
+  p.kn = p.ks = 0.0;
+  p.damp_n = 3.0;
+  p.damp_t = 2.0;
+  p.damp_r = 1e-4;
+  expect_linear_action_matches_the_bond(p, true);
+}
+
+TEST(ParallelBond, LinearActionIsSymmetricAndVanishesForRigidMotions)
+{
+  const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(steel(), kR, kR, kL0);
+  const double n[3] = {0.0, 0.6, 0.8}, a = 0.5 * kL0;
+  // a rigid rotation omega about the origin (particles at 0 and L0 n) and a translation
+  const double omega[3] = {0.3, -0.2, 0.5}, shift[3] = {1.0, 2.0, -1.0};
+  double xj[3], in[12], out[12];
+  for (int c = 0; c < 3; ++c) xj[c] = kL0 * n[c];
+  double turn[3];
+  flexnet::cross3(omega, xj, turn);
+  for (int c = 0; c < 3; ++c) {
+    in[c] = shift[c];
+    in[3 + c] = omega[c];
+    in[6 + c] = shift[c] + turn[c];
+    in[9 + c] = omega[c];
+  }
+  flexnet::parallel_bond_linear_action(k, n, a, a, in, out);
+  for (int c = 0; c < 12; ++c) EXPECT_NEAR(out[c], 0.0, 1e-12 * k.axial) << c;
+  // b . (K c) = c . (K b) for two arbitrary motions
+  double b[12], d[12], kb[12], kd[12];
+  for (int c = 0; c < 12; ++c) {
+    b[c] = std::sin(1.0 + c);
+    d[c] = std::cos(2.0 * c);
+  }
+  flexnet::parallel_bond_linear_action(k, n, a, a, b, kb);
+  flexnet::parallel_bond_linear_action(k, n, a, a, d, kd);
+  double bkd = 0.0, dkb = 0.0;
+  for (int c = 0; c < 12; ++c) {
+    bkd += b[c] * kd[c];
+    dkb += d[c] * kb[c];
+  }
+  EXPECT_NEAR(bkd, dkb, 1e-12 * std::fabs(bkd));
 }
 
 TEST(ParallelBond, DampingShortensTheCriticalTimeStep)

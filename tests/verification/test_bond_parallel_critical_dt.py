@@ -2,21 +2,24 @@
 it for.
 
 A free rhombic net (decks/in.net_gravity with `anchor none`: 151 particles of 10 mm, 158 bonds,
-75 mm mesh, E = 2 GPa, G = 0.8 GPa, undamped). Its bonds, linearised about the net as made
-(P&C 2004, Eqs. 12-13: axial k_n A, shear k_s A at the bond centre with the lever arms L/2,
-twisting k_s J, bending k_n I), give the stiffness matrix K of the 6 degrees of freedom per
-particle; with the masses m and the moments of inertia 2/5 m r^2, velocity Verlet is stable
-for dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1/2 K M^-1/2.
+75 mm mesh, E = 2 GPa, G = 0.8 GPa). Its bonds, linearised about the net as made (P&C 2004,
+Eqs. 12-13: axial k_n A, shear k_s A at the bond centre with the lever arms L/2, twisting
+k_s J, bending k_n I), give the stiffness matrix K of the 6 degrees of freedom per particle;
+with the masses m and the moments of inertia 2/5 m r^2, velocity Verlet is stable for
+dt < 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1/2 K M^-1/2. The fix finds that
+eigenvalue by Lanczos iteration over its own linearisation (src_plugin/lanczos.h).
 
-- The fix's step is a safe bound, and not a loose one: 0.6 dt_exact <= dt_c <= dt_exact
-  (measured: dt_c = 8.156e-6 s, dt_exact = 1.0743e-5 s, 0.759).
-- dt_exact is the net's real limit, which checks the linearisation against the fix's own
-  arithmetic: started from random displacements of up to 0.1 micrometre, the net stays bounded
-  at 0.97 dt_exact for 400 steps and blows up within 400 steps at 1.03 dt_exact (measured:
-  kinetic energy 0.05 J at step 40, then lost atoms).
-- With the bonds damped (zeta 0.05, as the barrier decks) the fix's step (6.33e-6 s) is still
-  safe: the net set vibrating stays bounded for 4000 steps at that step (measured: the damped
-  net's own limit lies between 0.82 and 0.83 dt_exact, so the step is 0.71 of it)."""
+- Undamped, the fix's step is the exact one (numpy's dense eigenvalues here, independent of
+  the fix's code): measured 1.07426e-5 s both, agreement to 1e-6 asked.
+- The exact step is the net's real limit, which checks the linearisation against the fix's
+  own arithmetic: started from random displacements of up to 0.1 micrometre, the net stays
+  bounded at 0.97 dt_exact for 400 steps and blows up within 400 steps at 1.03 dt_exact
+  (measured: kinetic energy 0.05 J at step 40, then lost atoms).
+- Damped (zeta 0.05, as the barrier decks), the fix reports 2 / omega_max (sqrt(1 + zeta^2) -
+  zeta) with zeta = lambda_max(M^-1/2 C M^-1/2) / (2 omega_max) (measured 0.1998, so 8.80855e-6
+  s = 0.81996 dt_exact; the largest step at which the amplification matrix of the damped
+  linear net has spectral radius 1, found with numpy, is 0.8200 dt_exact). The net set
+  vibrating stays bounded at 0.97 times the fix's step and blows up at 1.03 times it."""
 import numpy as np
 
 from conftest import run_deck
@@ -72,9 +75,9 @@ def net_and_its_critical_steps(tmp_path):
     return run.blocks[-1][-1]["dtc"], exact_critical_step(atoms, bonds, E, G, RADIUS, DENSITY)
 
 
-def test_reported_critical_step_is_a_safe_and_close_bound(tmp_path):
+def test_reported_critical_step_is_the_exact_one(tmp_path):
     dt_c, dt_exact = net_and_its_critical_steps(tmp_path)
-    assert 0.6 * dt_exact <= dt_c <= dt_exact, (dt_c, dt_exact)
+    assert abs(dt_c / dt_exact - 1.0) <= 1e-6, (dt_c, dt_exact)
 
 
 def test_exact_critical_step_is_where_the_net_becomes_unstable(tmp_path):
@@ -87,15 +90,22 @@ def test_exact_critical_step_is_where_the_net_becomes_unstable(tmp_path):
     assert max(row["KinEng"] for row in below.blocks[-1]) < 2e-3
     above = run_deck("in.net_gravity", tmp_path / "above", dict(jiggled, dt=1.03 * dt_exact),
                      expect_ok=False)
-    rows = above.blocks[-1] if above.blocks else []
-    blew_up = above.returncode != 0 or not np.isfinite(rows[-1]["KinEng"]) or rows[-1]["KinEng"] > 1.0
-    assert blew_up, rows[-3:]
+    assert blows_up(above), above.blocks[-1][-3:] if above.blocks else above.output[-2000:]
 
 
-def test_damped_net_is_stable_at_the_reported_step(tmp_path):
-    (tmp_path / "setup").mkdir()
+def blows_up(run):
+    rows = run.blocks[-1] if run.blocks else []
+    return run.returncode != 0 or not np.isfinite(rows[-1]["KinEng"]) or rows[-1]["KinEng"] > 1.0
+
+
+def test_damped_net_becomes_unstable_at_the_reported_step(tmp_path):
+    for part in ("setup", "below", "above"):
+        (tmp_path / part).mkdir()
     damped = dict(FREE_NET, zeta=0.05)
     dt_c = run_deck("in.net_gravity", tmp_path / "setup", dict(damped, nsteps=1, every=1)).blocks[-1][-1]["dtc"]
-    run = run_deck("in.net_gravity", tmp_path, dict(damped, jiggle=1e-7, nsteps=4000, every=100, dt=dt_c))
-    # free fall under gravity for 4000 steps of 6.33e-6 s gives 0.0186 J
-    assert max(row["KinEng"] for row in run.blocks[-1]) < 0.03
+    jiggled = dict(damped, jiggle=1e-7, nsteps=400, every=20)
+    below = run_deck("in.net_gravity", tmp_path / "below", dict(jiggled, dt=0.97 * dt_c))
+    # free fall under gravity for 400 steps gives 3e-4 J; the jiggle's vibration adds less
+    assert max(row["KinEng"] for row in below.blocks[-1]) < 2e-3
+    above = run_deck("in.net_gravity", tmp_path / "above", dict(jiggled, dt=1.03 * dt_c), expect_ok=False)
+    assert blows_up(above), above.blocks[-1][-3:] if above.blocks else above.output[-2000:]

@@ -72,7 +72,7 @@ def test_hanging_net_comes_to_rest_and_carries_its_weight(tmp_path):
     assert rows[-1]["KinEng"] < 1e-13          # J; the net's potential energy is ~1e-4 J
     assert rows[-1]["dmax"] == pytest.approx(rows[-2]["dmax"], rel=1e-4)
     assert rows[-1]["intact"] == 158 and rows[-1]["broken"] == 0
-    assert "fix bond/parallel: critical time step 3.31778e-06 s (time step 3e-06 s)" in run.output
+    assert "fix bond/parallel: critical time step 5.16638e-06 s (time step 3e-06 s)" in run.output
 
 
 @pytest.fixture(scope="module")

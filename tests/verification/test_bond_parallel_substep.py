@@ -7,16 +7,16 @@ from the step before.
 - An axial wave in a steel chain (root held, 20 free particles, started in its first mode) has
   the period of the discrete chain integrated by velocity Verlet at the sub-step h:
   omega = 2 sqrt(k/m) sin(pi / (2 (2N + 1))) (fixed-free chain of N masses, k = E A / L0) and
-  cos(omega_h h) = 1 - (omega h)^2 / 2; tolerance 1e-4, at a time step 8 times the bonds'
+  cos(omega_h h) = 1 - (omega h)^2 / 2; tolerance 1e-4, at a time step 7.7 times the bonds'
   critical one (1 and 2 ranks: bonds across ranks need their ghosts in every sub-step).
-- A net hanging from its top edge, sub-stepped at 10 times the critical step with gravity and
+- A net hanging from its top edge, sub-stepped at 5.8 times the critical step with gravity and
   viscous damping held over the sub-steps, comes to rest carrying its weight (1e-5).
-- A 1.4 kg ball dropped at 2 m/s onto a steel-wire net (critical step 6.3e-7 s): sub-stepped
-  at dt = 5e-6 s (10 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
+- A 1.4 kg ball dropped at 2 m/s onto a steel-wire net (critical step 8.8e-7 s): sub-stepped
+  at dt = 5e-6 s (8 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
   The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
-  (measured on this machine: 0.013 %, 0.002 % and 0.05 %). The same with the barrier decks'
+  (measured on this machine: 0.012 %, 0.002 % and 0.05 %). The same with the barrier decks'
   contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their default step, 1e-5 s
-  in 20 sub-steps: the deepest point and the ball's lowest within 0.5 %, the rebound within 1 %.
+  in 15 sub-steps: the deepest point and the ball's lowest within 0.5 %, the rebound within 1 %.
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
   1e-8 of the net's sag: round-off)."""
 import math
@@ -89,7 +89,7 @@ def test_axial_chain_vibrates_at_the_discrete_period(tmp_path, nprocs):
     line = next(l for l in run.output.splitlines() if "fix bond/parallel: critical time step" in l)
     dt_critical = float(line.split("critical time step ")[1].split()[0])
     nsub = int(line.split(" in ")[1].split()[0])
-    assert dt > 8 * dt_critical and dt / nsub <= 0.8 * dt_critical
+    assert dt > 7 * dt_critical and dt / nsub <= 0.8 * dt_critical
     rows = run.blocks[-1]
     t = np.array([r["Step"] for r in rows]) * dt
     u = np.array([r["tipx"] for r in rows]) - (n - 1) * CHAIN_L0
@@ -108,7 +108,7 @@ def test_axial_chain_vibrates_at_the_discrete_period(tmp_path, nprocs):
 def test_hanging_net_substepped_comes_to_rest_and_carries_its_weight(tmp_path):
     run = run_deck("in.net_gravity", tmp_path, dict(HANGING, gamma=0.3, zeta=0.2, dt=3e-5, nsub=-1,
                                                     nsteps=10000, every=1000))
-    assert "(time step 3e-05 s in 12 sub-steps of 2.5e-06 s)" in run.output
+    assert "(time step 3e-05 s in 8 sub-steps of 3.75e-06 s)" in run.output
     rows = run.blocks[-1]
     weight = rows[-1]["mass"] * 9.81
     assert rows[-1]["fza"] == pytest.approx(-weight, rel=1e-5)
@@ -165,12 +165,12 @@ def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel):
 
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
 def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single_step_ball):
-    sub = substepped_ball(tmp_path, grid, 5e-6, "(time step 5e-06 s in 10 sub-steps of 5e-07 s)")
+    sub = substepped_ball(tmp_path, grid, 5e-6, "(time step 5e-06 s in 8 sub-steps of 6.25e-07 s)")
     assert_ball_matches(sub, single_step_ball, -5e-4, 1.0, 5e-3)
 
 
 # The barrier decks' contacts (Table 4's moduli times their E_scale of 0.01: net 2 GPa, grains
-# 0.7 GPa) and their default step, 1e-5 s (20 sub-steps), for a grain of 1.4 kg at 4 m/s: a
+# 0.7 GPa) and their default step, 1e-5 s (15 sub-steps), for a grain of 1.4 kg at 4 m/s: a
 # stiffer and faster impact, resolved by the grains' step only.
 BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
 
@@ -183,9 +183,10 @@ def single_step_barrier_ball(tmp_path_factory):
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
 def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
                                                                       single_step_barrier_ball):
-    # measured on this machine (1 rank): deepest point -0.001 %, ball's lowest point +0.016 %,
-    # rebound speed -0.51 % (the ball's own step is 20 times longer), largest bond tension -0.06 %
-    sub = substepped_ball(tmp_path, grid, 1e-5, "(time step 1e-05 s in 20 sub-steps of 5e-07 s)",
+    # measured on this machine (1 rank): deepest point +0.18 %, ball's lowest point +0.016 %,
+    # rebound speed -0.50 % (the ball's own step is 20 times longer), largest bond tension -0.39 %
+    # (in 20 sub-steps, before the exact critical step: -0.001, +0.016, -0.51 and -0.06 %)
+    sub = substepped_ball(tmp_path, grid, 1e-5, "(time step 1e-05 s in 15 sub-steps of 6.66667e-07 s)",
                           **BARRIER)
     assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1e-2)
 
@@ -199,7 +200,7 @@ def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
     run_deck("in.net_gravity", first, dict(common, nsteps=2000, restart=1, pz=2), nprocs=2)
     (second / "restart.net").write_bytes((first / "restart.net").read_bytes())
     run = run_deck("in.net_gravity_restart", second, dict(common, nsteps=2000, px=3), nprocs=3)
-    assert "in 4 sub-steps of 5e-06 s" in run.output
+    assert "in 3 sub-steps of 6.66667e-06 s" in run.output
     a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
     np.testing.assert_array_equal(a[:, 0], b[:, 0])
     sag = np.abs(a[:, 3]).max()
