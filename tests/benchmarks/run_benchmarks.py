@@ -22,7 +22,11 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            speed-up, the wall time to solution with the default settings (its steps at the
            deck's dt times the measured 2-rank step time), with the previous default dt
            (5e-6 s) and with the paper's (Table 4: dt = 1.71e-7 s, every step a bond step),
-           each extrapolated the same way from a piece run at that step.
+           each extrapolated the same way from a piece run at that step. The piece is the
+           flow before it reaches the net; the impact and the deposit cost more per step, so
+           this extrapolation is a lower bound. With --full-log, the log of a whole run of
+           the full-scale deck at its defaults on 2 ranks, its measured loop time is
+           reported too, settling and flow apart (the time to solution itself).
 """
 import argparse
 import csv
@@ -228,7 +232,8 @@ def bench_rolling(exe, quick, repeat=5):
 
 
 ROOT = HERE.parents[1]
-FULL_SCALE_TIME = 1.6 + 8.0     # settling and flow of cases/full_scale/in.barrier (s)
+FULL_SCALE_SETTLE = 1.6          # settling of cases/full_scale/in.barrier (s)
+FULL_SCALE_TIME = FULL_SCALE_SETTLE + 8.0  # and its flow (s)
 PAPER_DT = 1.71e-7              # Table 4
 PREVIOUS_DT = 5e-6              # the barrier decks' step until 2026-12-13
 sys.path.insert(0, str(ROOT / "cases" / "parametric"))
@@ -265,7 +270,27 @@ def time_to_solution(seconds_per_step, dt, total_time):
     return math.ceil(total_time / dt) * seconds_per_step / 3600.0
 
 
-def bench_cases(exe, quick, restart=None):
+def whole_run_figures(log_text, settle_steps, total_steps):
+    """The measured time to solution from the log of a whole full-scale run: its loop times
+    summed (h), and the settling's and the flow's apart, the runs split at settle_steps.
+    Raises ValueError unless the log's runs add up to total_steps on 2 ranks."""
+    runs = parse_loop_times(log_text)
+    steps = sum(r[2] for r in runs)
+    if not runs or steps != total_steps or any(r[1] != 2 for r in runs):
+        raise ValueError(f"not a whole 2-rank run of {total_steps} steps: runs {runs}")
+    settle, done = 0.0, 0
+    for seconds, _, n, _ in runs:
+        if done < settle_steps:
+            settle += seconds
+        done += n
+    total = sum(r[0] for r in runs)
+    label = "full scale, whole run at the defaults (log given), 2 ranks"
+    return [{"figure": f"{label}: wall time to solution (loop time)", "value": total / 3600.0, "unit": "h"},
+            {"figure": f"{label}: settling in the tank", "value": settle / 60.0, "unit": "min"},
+            {"figure": f"{label}: flow after the door", "value": (total - settle) / 60.0, "unit": "min"}]
+
+
+def bench_cases(exe, quick, restart=None, full_log=None):
     rows = []
     demo = {} if quick else {n: run_case(exe, "cases/demo/in.barrier", {"snap_every": 0}, n) for n in (1, 2)}
     for nprocs, (runs, wall) in sorted(demo.items()):
@@ -285,7 +310,8 @@ def bench_cases(exe, quick, restart=None):
     for nprocs, value in sorted(per_step.items()):
         print(f"  full scale, {nprocs} rank(s): {value * 1e3:.3f} ms/step", flush=True)
     dt = float(deck_variables(ROOT / "cases/full_scale/in.barrier")["dt"])
-    rows.append({"figure": f"full scale: wall time to solution, defaults (dt {dt:g} s), 2 ranks",
+    rows.append({"figure": f"full scale: wall time to solution, defaults (dt {dt:g} s), 2 ranks, "
+                           "extrapolated from the piece (a lower bound)",
                  "value": time_to_solution(per_step[2], dt, FULL_SCALE_TIME), "unit": "h"})
     if dt != PREVIOUS_DT:
         # t_settle 0: at another step the restart file's step count would fall inside the
@@ -302,6 +328,10 @@ def bench_cases(exe, quick, restart=None):
     paper_step = paper[-1][0] / paper[-1][2]
     rows.append({"figure": "full scale: wall time to solution, the paper's dt 1.71e-7 s in one step, 2 ranks",
                  "value": time_to_solution(paper_step, PAPER_DT, FULL_SCALE_TIME), "unit": "h"})
+    if full_log is not None:
+        rows += whole_run_figures(Path(full_log).read_text(errors="replace"),
+                                  math.ceil(FULL_SCALE_SETTLE / dt), math.ceil(FULL_SCALE_SETTLE / dt)
+                                  + math.ceil((FULL_SCALE_TIME - FULL_SCALE_SETTLE) / dt))
     return rows
 
 
@@ -324,6 +354,9 @@ def main(argv=None):
                         choices=["net", "rolling", "cases"], help="which benchmarks to run (default: all)")
     parser.add_argument("--restart", type=Path,
                         help="cases: a restart file of cases/full_scale/in.barrier in its flow")
+    parser.add_argument("--full-log", type=Path,
+                        help="cases: log.liggghts of a whole run of cases/full_scale/in.barrier at its "
+                             "defaults on 2 ranks (its loop time is the measured time to solution)")
     parser.add_argument("--exe", default=os.environ.get("LMP_AUTO") or shutil.which("lmp_auto"),
                         help="the lmp_auto to time (default: $LMP_AUTO, else lmp_auto on PATH)")
     parser.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
@@ -337,7 +370,7 @@ def main(argv=None):
     for name in args.benchmarks:
         print(f"benchmark {name}:", flush=True)
         if name == "cases":
-            rows = bench_cases(args.exe, args.quick, args.restart)
+            rows = bench_cases(args.exe, args.quick, args.restart, args.full_log)
         else:
             rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick, args.repeat)
         print(write_outputs(name, rows, args.outdir))

@@ -3,7 +3,8 @@ deriving the net's share and the cost per bond (the benchmarks themselves are no
 import pytest
 
 from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, median,
-                            net_cost_figures, parse_loop_times, particle_steps, time_to_solution)
+                            net_cost_figures, parse_loop_times, particle_steps, time_to_solution,
+                            whole_run_figures)
 
 LOG = """Setting up run ...
 Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
@@ -58,3 +59,23 @@ def test_callgrind_total_and_instructions_per_step():
         callgrind_total("events: Ir\n")
     # 1e9 instructions of start-up, 2e7 per step: 50 and 150 steps
     assert instructions_per_step(1e9 + 50 * 2e7, 1e9 + 150 * 2e7, 50, 150) == pytest.approx(2e7)
+
+
+WHOLE = """Loop time of 300 on 2 procs for 160000 steps with 30666 atoms, finish time ...
+door removed at t = 1.6 s
+Loop time of 1500 on 2 procs for 800000 steps with 34151 atoms, finish time ...
+"""
+
+
+def test_whole_run_figures_sum_the_runs_and_split_settling_from_flow():
+    rows = {r["figure"].split(": ")[1]: r["value"] for r in whole_run_figures(WHOLE, 160000, 960000)}
+    assert rows["wall time to solution (loop time)"] == pytest.approx(1800 / 3600)
+    assert rows["settling in the tank"] == pytest.approx(5.0)
+    assert rows["flow after the door"] == pytest.approx(25.0)
+
+
+def test_whole_run_figures_refuse_a_partial_or_other_rank_run():
+    with pytest.raises(ValueError):
+        whole_run_figures(WHOLE.splitlines()[0], 160000, 960000)
+    with pytest.raises(ValueError):
+        whole_run_figures(WHOLE.replace("on 2 procs", "on 1 procs"), 160000, 960000)
