@@ -542,8 +542,7 @@ void FixBondParallel::initial_integrate(int)
       flexnet::substep_kick_drift(static_cast<int>(nvalues), h, &kick_v[0], &kick_w[0], &held_f[0],
                                   &held_t[0], &member_f[0], &member_t[0], x, v, omega);
     }
-    comm_calls[0] = comm_calls[1] = 0;
-    comm->forward_comm_variable_fix(this);
+    forward_comm_net(NULL);
     compute_bonds(h, rows && sub == nsub - 1, t_end - (nsub - 1 - sub) * h, true);
   }
   copy_net_out(false);
@@ -659,6 +658,16 @@ void FixBondParallel::unpack_comm(int n, int first, double *buf)
     for (int k = 0; k < 3; ++k) net_v[p + k] = buf[m++];
     for (int k = 0; k < 3; ++k) net_omega[p + k] = buf[m++];
   }
+}
+
+/* The forward communication of the net's ghosts that the bonds here use (comm_picks): their
+   sub-steps' positions, velocities and spins, or, given a vector, its 6 values per place. */
+void FixBondParallel::forward_comm_net(std::vector<double> *vector)
+{
+  comm_vector = vector;
+  comm_calls[0] = comm_calls[1] = 0;
+  comm->forward_comm_variable_fix(this);
+  comm_vector = NULL;
 }
 
 /* Which atoms each swap of the sub-steps' forward communication carries: a ghost that a bond
@@ -1136,7 +1145,7 @@ void FixBondParallel::compute_critical_dt()
     b.c = flexnet::parallel_bond_damping(p, rl, rh, st.length0);
     for (int k = 0; k < 3; ++k) b.n[k] = x[ref.hi][k] - x[ref.lo][k];
     flexnet::normalise3(b.n);
-    b.arm_lo = st.length0 * rl / (rl + rh);
+    b.arm_lo = flexnet::bond_arm_i(st.length0, rl, rh);
     b.arm_hi = st.length0 - b.arm_lo;
   }
 
@@ -1146,10 +1155,7 @@ void FixBondParallel::compute_critical_dt()
   bool damping_matrix = false;
   const std::function<void(const double *, double *)> apply = [&](const double *q, double *y) {
     std::copy(q, q + kDof * members, full.begin());
-    comm_vector = &full;
-    comm_calls[0] = comm_calls[1] = 0;
-    comm->forward_comm_variable_fix(this);
-    comm_vector = NULL;
+    forward_comm_net(&full);
     std::fill(y, y + kDof * members, 0.0);
     for (size_t e = 0; e < bonds_here.size(); ++e) {
       const Linear &b = linear[e];

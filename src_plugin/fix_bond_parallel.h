@@ -169,6 +169,7 @@ private:
   }
   void add_bond_forces();
   void refresh_comm_picks();
+  void forward_comm_net(std::vector<double> *vector);
   const std::vector<int> &comm_picks(int side, const int *list, int n, int first = 0);
   void check_integrators();
   double step_end_time() const;

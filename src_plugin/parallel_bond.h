@@ -160,11 +160,15 @@ struct ParallelBondModes {
   double axial, shear, bending, twisting, lever_i, lever_j;
 };
 
+// The arm from particle i's centre to the bond centre, which divides the centre line of
+// length length0 in proportion to the radii (j's arm is length0 minus it).
+inline double bond_arm_i(double length0, double ri, double rj) { return length0 * ri / (ri + rj); }
+
 inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj,
                                                  double length0)
 {
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  const double arm_i = length0 * ri / (ri + rj), arm_j = length0 - arm_i;
+  const double arm_i = bond_arm_i(length0, ri, rj), arm_j = length0 - arm_i;
   ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, p.kn * sec.inertia,
                          p.ks * sec.polar, p.ks * sec.area * arm_i * arm_i,
                          p.ks * sec.area * arm_j * arm_j};
@@ -174,7 +178,7 @@ inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, do
 inline ParallelBondModes parallel_bond_damping(const ParallelBondParams &p, double ri, double rj,
                                                double length0)
 {
-  const double arm_i = length0 * ri / (ri + rj), arm_j = length0 - arm_i;
+  const double arm_i = bond_arm_i(length0, ri, rj), arm_j = length0 - arm_i;
   ParallelBondModes c = {p.damp_n, p.damp_t, p.damp_r, p.damp_r, p.damp_t * arm_i * arm_i,
                          p.damp_t * arm_j * arm_j};
   return c;

@@ -299,7 +299,7 @@ void expect_linear_action_matches_the_bond(const ParallelBondParams &p, bool dam
   const ParallelBondResult r = flexnet::parallel_bond_step(p, s, dx, dv, wi, wj, ri, rj, dt);
   const flexnet::ParallelBondModes modes = damping ? flexnet::parallel_bond_damping(p, ri, rj, kL0)
                                                    : flexnet::parallel_bond_stiffness(p, ri, rj, kL0);
-  const double arm_i = kL0 * ri / (ri + rj);
+  const double arm_i = flexnet::bond_arm_i(kL0, ri, rj);
   flexnet::parallel_bond_linear_action(modes, n, arm_i, kL0 - arm_i, in, out);
   double scale = 0.0;
   for (int k = 0; k < 12; ++k) scale = std::max(scale, std::fabs(out[k]));
