@@ -233,7 +233,8 @@ def bench_rolling(exe, quick, repeat=5):
 
 ROOT = HERE.parents[1]
 FULL_SCALE_SETTLE = 1.6          # settling of cases/full_scale/in.barrier (s)
-FULL_SCALE_TIME = FULL_SCALE_SETTLE + 8.0  # and its flow (s)
+FULL_SCALE_FLOW = 8.0            # and its flow after the door (s)
+FULL_SCALE_TIME = FULL_SCALE_SETTLE + FULL_SCALE_FLOW
 PAPER_DT = 1.71e-7              # Table 4
 PREVIOUS_DT = 5e-6              # the barrier decks' step until 2026-12-13
 sys.path.insert(0, str(ROOT / "cases" / "parametric"))
@@ -329,9 +330,10 @@ def bench_cases(exe, quick, restart=None, full_log=None):
     rows.append({"figure": "full scale: wall time to solution, the paper's dt 1.71e-7 s in one step, 2 ranks",
                  "value": time_to_solution(paper_step, PAPER_DT, FULL_SCALE_TIME), "unit": "h"})
     if full_log is not None:
-        rows += whole_run_figures(Path(full_log).read_text(errors="replace"),
-                                  math.ceil(FULL_SCALE_SETTLE / dt), math.ceil(FULL_SCALE_SETTLE / dt)
-                                  + math.ceil((FULL_SCALE_TIME - FULL_SCALE_SETTLE) / dt))
+        # the deck's step counts (in.barrier_run: n_settle, n_end)
+        settle_steps = math.ceil(FULL_SCALE_SETTLE / dt)
+        rows += whole_run_figures(Path(full_log).read_text(errors="replace"), settle_steps,
+                                  settle_steps + math.ceil(FULL_SCALE_FLOW / dt))
     return rows
 
 
