@@ -41,7 +41,8 @@ const int kBreakRecord = 9;   // step, time, tag lo, tag hi, x, y, z, sigma_max,
 const int kForwardSize = 9;   // x, v, omega of a ghost atom of the group
 const int kDof = 6;           // per particle in the critical step's eigenproblem: u, theta
 // Lanczos for the critical step: converged when the largest Ritz value changes by at most
-// this over 10 iterations (the nets of tests/verification take 50 to 150 iterations)
+// this over 10 iterations (the 151-particle test net takes 70-80 iterations, the full-scale
+// net 310-320)
 const int kLanczosMaxIterations = 1000;
 const double kLanczosTolerance = 1e-10;
 // substep auto: the inner step stays below this fraction of the bonds' critical step
