@@ -15,8 +15,12 @@ from the step before.
   at dt = 5e-6 s (8 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
   The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
   (measured on this machine: 0.012 %, 0.002 % and 0.05 %). The same with the barrier decks'
-  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their default step, 1e-5 s
-  in 15 sub-steps: the deepest point and the ball's lowest within 0.5 %, the rebound within 1 %.
+  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their default step, 2e-5 s
+  in 29 sub-steps, and the step before, 1e-5 s in 15: the deepest point and the ball's lowest
+  within 0.5 %, the rebound within 1.5 % (the ball's own step, 20 and 40 times the single
+  step's, costs it 0.50 and 1.04 % of its rebound speed). The decks' shortest grain-net
+  impact, their smallest grain (36.8 mm) at 5 m/s, at 2e-5 s: the same within 0.5 %, its
+  rebound within 3 % and the largest bond tension within 4 %.
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
   1e-8 of the net's sag: round-off)."""
 import math
@@ -115,8 +119,9 @@ def test_hanging_net_substepped_comes_to_rest_and_carries_its_weight(tmp_path):
     assert rows[-1]["KinEng"] < 1e-13          # J; the net's potential energy is ~1e-4 J
 
 
-# 60 ms: the ball falls onto the net, deflects it, rebounds and flies free
-BALL_TIME, SAMPLE = 0.06, 2.5e-4
+# 60 ms: the ball falls onto the net, deflects it, rebounds and flies free; sampled every
+# 0.1 ms, a whole number of every step compared
+BALL_TIME, SAMPLE = 0.06, 1e-4
 
 
 def ball_history(run, dt):
@@ -125,10 +130,10 @@ def ball_history(run, dt):
     return t, {key: np.array([r[key] for r in rows]) for key in ("nzmin", "bz", "bvz", "fnmax")}
 
 
-def single_step_ball_history(path, **variables):
+def single_step_ball_history(path, time=BALL_TIME, sample=SAMPLE, **variables):
     """The ball's history in one step of 5e-7 s (the steel bonds' stable step)."""
     dt = 5e-7
-    run = ball_run(path, nsub=0, dt=dt, nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt),
+    run = ball_run(path, nsub=0, dt=dt, nsteps=round(time / dt), every=round(sample / dt),
                    **variables)
     return ball_history(run, dt)
 
@@ -138,19 +143,19 @@ def single_step_ball(tmp_path_factory):
     return single_step_ball_history(tmp_path_factory.mktemp("ball_single_step"))
 
 
-def substepped_ball(path, grid, dt, steps_line, **variables):
+def substepped_ball(path, grid, dt, steps_line, time=BALL_TIME, sample=SAMPLE, **variables):
     """The ball's history sub-stepped at dt (auto sub-steps), checking the count it reports."""
     run = ball_run(path, grid[0] * grid[1] * grid[2], grid, nsub=-1, dt=dt,
-                   nsteps=round(BALL_TIME / dt), every=round(SAMPLE / dt), **variables)
+                   nsteps=round(time / dt), every=round(sample / dt), **variables)
     assert steps_line in run.output
     return ball_history(run, dt)
 
 
-def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel):
+def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_rel=1e-2):
     """The sub-stepped ball (sub_run) against the single step (ref_run): the net's deepest
     point, the ball's lowest point within 0.5 %, its rebound speed within rebound_rel, the
-    largest bond tension within 1 %, and the deepest point along the way within 2 % of its
-    largest excursion; the reference bulged below depth (m) and threw the ball back faster
+    largest bond tension within tension_rel, and the deepest point along the way within 2 % of
+    its largest excursion; the reference bulged below depth (m) and threw the ball back faster
     than rebound (m/s)."""
     (t, sub), (t_ref, ref) = sub_run, ref_run
     np.testing.assert_allclose(t, t_ref, rtol=1e-12)
@@ -159,7 +164,7 @@ def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel):
     assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
     assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
     assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=rebound_rel)
-    assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=1e-2)
+    assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=tension_rel)
     assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
 
 
@@ -170,9 +175,11 @@ def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single
 
 
 # The barrier decks' contacts (Table 4's moduli times their E_scale of 0.01: net 2 GPa, grains
-# 0.7 GPa) and their default step, 1e-5 s (15 sub-steps), for a grain of 1.4 kg at 4 m/s: a
-# stiffer and faster impact, resolved by the grains' step only.
+# 0.7 GPa) and their default step, 2e-5 s (29 sub-steps), and the one before, 1e-5 s (15), for
+# a grain of 1.4 kg at 4 m/s: a stiffer and faster impact, resolved by the grains' step only.
 BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
+BARRIER_STEPS = {1e-5: "(time step 1e-05 s in 15 sub-steps of 6.66667e-07 s)",
+                 2e-5: "(time step 2e-05 s in 29 sub-steps of 6.89655e-07 s)"}
 
 
 @pytest.fixture(scope="module")
@@ -180,15 +187,40 @@ def single_step_barrier_ball(tmp_path_factory):
     return single_step_ball_history(tmp_path_factory.mktemp("ball_single_step_barrier"), **BARRIER)
 
 
+@pytest.mark.parametrize("dt", sorted(BARRIER_STEPS))
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
-def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
+def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid, dt,
                                                                       single_step_barrier_ball):
-    # measured on this machine (1 rank): deepest point +0.18 %, ball's lowest point +0.016 %,
-    # rebound speed -0.50 % (the ball's own step is 20 times longer), largest bond tension -0.39 %
-    # (in 20 sub-steps, before the exact critical step: -0.001, +0.016, -0.51 and -0.06 %)
-    sub = substepped_ball(tmp_path, grid, 1e-5, "(time step 1e-05 s in 15 sub-steps of 6.66667e-07 s)",
-                          **BARRIER)
-    assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1e-2)
+    # measured on this machine (1 rank), at 1e-5 and 2e-5 s: deepest point -0.036 and +0.011 %,
+    # ball's lowest point +0.016 and +0.033 %, rebound speed -0.50 and -1.04 % (first order in
+    # the ball's own step), largest bond tension -0.14 and -0.37 %, the deepest point along the
+    # way within 0.65 and 1.43 % of its largest excursion
+    sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], **BARRIER)
+    assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1.5e-2)
+
+
+# The barrier decks' shortest grain-net impact: their smallest grain (the first size group
+# amplified, 36.8 mm, 69 g) at 5 m/s, 20 ms sampled every 20 us (the contact lasts about a
+# millisecond), at the decks' default step.
+SMALL_GRAIN = dict(BARRIER, ball_d=0.0368, ball_v=5, ball_z=0.05)
+SMALL_TIME, SMALL_SAMPLE = 0.02, 2e-5
+
+
+@pytest.fixture(scope="module")
+def single_step_small_grain(tmp_path_factory):
+    return single_step_ball_history(tmp_path_factory.mktemp("small_grain_single_step"),
+                                    SMALL_TIME, SMALL_SAMPLE, **SMALL_GRAIN)
+
+
+@pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
+def test_smallest_grain_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
+                                                                          single_step_small_grain):
+    # measured on this machine (1 rank): deepest point -0.016 %, grain's lowest point 16 um
+    # higher, rebound speed -2.1 %, largest bond tension +3.0 % (at 1e-5 s: +0.13 %, 7 um,
+    # -0.96 %, +1.0 %)
+    sub = substepped_ball(tmp_path, grid, 2e-5, BARRIER_STEPS[2e-5], SMALL_TIME, SMALL_SAMPLE,
+                          **SMALL_GRAIN)
+    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 3e-2, tension_rel=4e-2)
 
 
 def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
