@@ -21,7 +21,7 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            (--restart), a piece of its run on 1 and 2 ranks: particle-steps per second, the
            speed-up, the wall time to solution with the default settings (its steps at the
            deck's dt times the measured 2-rank step time), with the previous default dt
-           (5e-6 s) and with the paper's (Table 4: dt = 1.71e-7 s, every step a bond step),
+           (1e-5 s) and with the paper's (Table 4: dt = 1.71e-7 s, every step a bond step),
            each extrapolated the same way from a piece run at that step. The piece is the
            flow before it reaches the net; the impact and the deposit cost more per step, so
            this extrapolation is a lower bound. With --full-log, the log of a whole run of
@@ -236,7 +236,7 @@ FULL_SCALE_SETTLE = 1.6          # settling of cases/full_scale/in.barrier (s)
 FULL_SCALE_FLOW = 8.0            # and its flow after the door (s)
 FULL_SCALE_TIME = FULL_SCALE_SETTLE + FULL_SCALE_FLOW
 PAPER_DT = 1.71e-7              # Table 4
-PREVIOUS_DT = 5e-6              # the barrier decks' step until 2026-12-13
+PREVIOUS_DT = 1e-5              # the barrier decks' step until 2026-12-18 (5e-6 s until 2026-12-13)
 sys.path.insert(0, str(ROOT / "cases" / "parametric"))
 from run_sweep import deck_variables  # noqa: E402
 

@@ -1,6 +1,6 @@
 """cases/parametric/run_sweep.py with lmp_auto on a tiny two-case sweep, cases 1-3 (75 mm
 flexible net, mu_s 0.364) and 150_rnb (150 mm rigid net, mu_s 0.6), each on a 0.3 m channel
-and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pieces of 35000
+and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pieces of 17500
 steps: the first invocation leaves both cases interrupted, the second continues them from
 their restart files to the end, a third skips them; the time series are seamless and the
 summary rows have the contact, P (split by where the grains passed the net) and the runs'
@@ -22,7 +22,7 @@ from dumps import read_last  # noqa: E402
 import run_sweep as rs  # noqa: E402
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
-        ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "35000"),
+        ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "17500"),
         ("crossings_every", "200")]
 
 
