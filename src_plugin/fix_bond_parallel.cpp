@@ -754,7 +754,7 @@ flexnet::ParallelBondParams FixBondParallel::params_for(const ParallelBondState 
     const double m_eff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
     const double r_min = std::min(radius[i], radius[j]);
     const double i_eff = 0.4 * m_eff * r_min * r_min;
-    const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(p, radius[i], radius[j], s.length0);
+    const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(p, radius[i], radius[j]);
     p.damp_n = 2.0 * zeta_n * std::sqrt(m_eff * k.axial);
     p.damp_t = 2.0 * zeta_t * std::sqrt(m_eff * k.shear);
     p.damp_r = 2.0 * zeta_r * std::sqrt(i_eff * k.bending);
@@ -1142,8 +1142,8 @@ void FixBondParallel::compute_critical_dt()
     const flexnet::ParallelBondParams p = params_for(st, ref.lo, ref.hi);
     const double rl = radius[ref.lo], rh = radius[ref.hi];
     Linear &b = linear[e];
-    b.k = flexnet::parallel_bond_stiffness(p, rl, rh, st.length0);
-    b.c = flexnet::parallel_bond_damping(p, rl, rh, st.length0);
+    b.k = flexnet::parallel_bond_stiffness(p, rl, rh);
+    b.c = flexnet::parallel_bond_damping(p);
     for (int k = 0; k < 3; ++k) b.n[k] = x[ref.hi][k] - x[ref.lo][k];
     flexnet::normalise3(b.n);
     b.arm_lo = flexnet::bond_arm_i(st.length0, rl, rh);

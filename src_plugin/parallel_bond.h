@@ -152,35 +152,28 @@ inline bool parallel_bond_breaks(const ParallelBondParams &p, const ParallelBond
   return parallel_bond_breaks(p.sigma_c, p.tau_c, r.sigma_max, r.tau_max);
 }
 
-/* What one bond adds to each of its particles, mode by mode: translation along the bond and
-   across it, rotation by bending and by twisting, and rotation through the shear force's lever
-   arm a_i (or a_j) to the bond centre. For stiffness: k_n A, k_s A, k_n I, k_s J, k_s A a^2;
-   for damping: c_n, c_t, c_r, c_r, c_t a^2. */
+/* A bond's coefficients mode by mode: translation along the bond and across it, rotation by
+   bending and by twisting. For stiffness: k_n A, k_s A, k_n I, k_s J; for damping: c_n, c_t,
+   c_r, c_r. (The shear force's lever arms to the bond centre enter the linearised bond,
+   parallel_bond_linear_action, through bond_arm_i.) */
 struct ParallelBondModes {
-  double axial, shear, bending, twisting, lever_i, lever_j;
+  double axial, shear, bending, twisting;
 };
 
 // The arm from particle i's centre to the bond centre, which divides the centre line of
 // length length0 in proportion to the radii (j's arm is length0 minus it).
 inline double bond_arm_i(double length0, double ri, double rj) { return length0 * ri / (ri + rj); }
 
-inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj,
-                                                 double length0)
+inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj)
 {
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  const double arm_i = bond_arm_i(length0, ri, rj), arm_j = length0 - arm_i;
-  ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, p.kn * sec.inertia,
-                         p.ks * sec.polar, p.ks * sec.area * arm_i * arm_i,
-                         p.ks * sec.area * arm_j * arm_j};
+  ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, p.kn * sec.inertia, p.ks * sec.polar};
   return k;
 }
 
-inline ParallelBondModes parallel_bond_damping(const ParallelBondParams &p, double ri, double rj,
-                                               double length0)
+inline ParallelBondModes parallel_bond_damping(const ParallelBondParams &p)
 {
-  const double arm_i = bond_arm_i(length0, ri, rj), arm_j = length0 - arm_i;
-  ParallelBondModes c = {p.damp_n, p.damp_t, p.damp_r, p.damp_r, p.damp_t * arm_i * arm_i,
-                         p.damp_t * arm_j * arm_j};
+  ParallelBondModes c = {p.damp_n, p.damp_t, p.damp_r, p.damp_r};
   return c;
 }
 

@@ -297,8 +297,8 @@ void expect_linear_action_matches_the_bond(const ParallelBondParams &p, bool dam
   for (int k = 0; k < 12; ++k) in[k] = damping ? vel[k] : vel[k] * dt;
   ParallelBondState s = fresh();
   const ParallelBondResult r = flexnet::parallel_bond_step(p, s, dx, dv, wi, wj, ri, rj, dt);
-  const flexnet::ParallelBondModes modes = damping ? flexnet::parallel_bond_damping(p, ri, rj, kL0)
-                                                   : flexnet::parallel_bond_stiffness(p, ri, rj, kL0);
+  const flexnet::ParallelBondModes modes = damping ? flexnet::parallel_bond_damping(p)
+                                                   : flexnet::parallel_bond_stiffness(p, ri, rj);
   const double arm_i = flexnet::bond_arm_i(kL0, ri, rj);
   flexnet::parallel_bond_linear_action(modes, n, arm_i, kL0 - arm_i, in, out);
   double scale = 0.0;
@@ -329,7 +329,7 @@ TEST(ParallelBond, LinearDampingActionIsTheBondsDampingForce)
 
 TEST(ParallelBond, LinearActionIsSymmetricAndVanishesForRigidMotions)
 {
-  const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(steel(), kR, kR, kL0);
+  const flexnet::ParallelBondModes k = flexnet::parallel_bond_stiffness(steel(), kR, kR);
   const double n[3] = {0.0, 0.6, 0.8}, a = 0.5 * kL0;
   // a rigid rotation omega about the origin (particles at 0 and L0 n) and a translation
   const double omega[3] = {0.3, -0.2, 0.5}, shift[3] = {1.0, 2.0, -1.0};
