@@ -232,9 +232,6 @@ def bench_rolling(exe, quick, repeat=5):
 
 
 ROOT = HERE.parents[1]
-FULL_SCALE_SETTLE = 1.6          # settling of cases/full_scale/in.barrier (s)
-FULL_SCALE_FLOW = 8.0            # and its flow after the door (s)
-FULL_SCALE_TIME = FULL_SCALE_SETTLE + FULL_SCALE_FLOW
 PAPER_DT = 1.71e-7              # Table 4
 PREVIOUS_DT = 1e-5              # the barrier decks' step until 2026-12-18 (5e-6 s until 2026-12-13)
 sys.path.insert(0, str(ROOT / "cases" / "parametric"))
@@ -310,10 +307,13 @@ def bench_cases(exe, quick, restart=None, full_log=None):
     per_step = {n: runs[-1][0] / runs[-1][2] for n, (runs, _) in full.items()}
     for nprocs, value in sorted(per_step.items()):
         print(f"  full scale, {nprocs} rank(s): {value * 1e3:.3f} ms/step", flush=True)
-    dt = float(deck_variables(ROOT / "cases/full_scale/in.barrier")["dt"])
+    # the deck's defaults: its step, settling and flow (s)
+    deck = deck_variables(ROOT / "cases/full_scale/in.barrier")
+    dt, settle, flow = (float(deck[key]) for key in ("dt", "t_settle", "t_flow"))
+    total_time = settle + flow
     rows.append({"figure": f"full scale: wall time to solution, defaults (dt {dt:g} s), 2 ranks, "
                            "extrapolated from the piece (a lower bound)",
-                 "value": time_to_solution(per_step[2], dt, FULL_SCALE_TIME), "unit": "h"})
+                 "value": time_to_solution(per_step[2], dt, total_time), "unit": "h"})
     if dt != PREVIOUS_DT:
         # t_settle 0: at another step the restart file's step count would fall inside the
         # settling and the deck would close the door again on the flowing grains
@@ -322,18 +322,18 @@ def bench_cases(exe, quick, restart=None, full_log=None):
         rows.append({"figure": f"full scale: wall time to solution, the previous default dt "
                                f"{PREVIOUS_DT:g} s, 2 ranks",
                      "value": time_to_solution(before[-1][0] / before[-1][2], PREVIOUS_DT,
-                                               FULL_SCALE_TIME), "unit": "h"})
+                                               total_time), "unit": "h"})
     # the same state at the paper's step, the door long gone as above
     paper = run_case(exe, "cases/full_scale/in.barrier",
                      dict(resumed, dt=PAPER_DT, n_sub=1, t_settle=0), 2)[0]
     paper_step = paper[-1][0] / paper[-1][2]
     rows.append({"figure": "full scale: wall time to solution, the paper's dt 1.71e-7 s in one step, 2 ranks",
-                 "value": time_to_solution(paper_step, PAPER_DT, FULL_SCALE_TIME), "unit": "h"})
+                 "value": time_to_solution(paper_step, PAPER_DT, total_time), "unit": "h"})
     if full_log is not None:
         # the deck's step counts (in.barrier_run: n_settle, n_end)
-        settle_steps = math.ceil(FULL_SCALE_SETTLE / dt)
+        settle_steps = math.ceil(settle / dt)
         rows += whole_run_figures(Path(full_log).read_text(errors="replace"), settle_steps,
-                                  settle_steps + math.ceil(FULL_SCALE_FLOW / dt))
+                                  settle_steps + math.ceil(flow / dt))
     return rows
 
 
