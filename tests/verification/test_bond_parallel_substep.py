@@ -15,12 +15,13 @@ from the step before.
   at dt = 5e-6 s (8 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
   The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
   (measured on this machine: 0.012 %, 0.002 % and 0.05 %). The same with the barrier decks'
-  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their default step, 2e-5 s
-  in 29 sub-steps, and the step before, 1e-5 s in 15: the deepest point and the ball's lowest
-  within 0.5 %, the rebound within 1.5 % (the ball's own step, 20 and 40 times the single
-  step's, costs it 0.50 and 1.04 % of its rebound speed). The decks' shortest grain-net
-  impact, their smallest grain (36.8 mm) at 5 m/s, at 2e-5 s: the same within 0.5 %, its
-  rebound within 3 % and the largest bond tension within 4 %.
+  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their steps, 2e-5 s in 29
+  sub-steps (full scale, parametric) and 1e-5 s in 15 (demo): the deepest point and the
+  ball's lowest within 0.5 %, the rebound within 1.5 % (0.50 and 1.04 % short: the contact
+  forces, held over the sub-steps at their value at the step's start, reach the net half a
+  step late, an error of first order in the step). The decks' shortest grain-net impact,
+  their smallest grain (36.8 mm) at 5 m/s, at 2e-5 s: the same within 0.5 %, its rebound
+  within 3 % and the largest bond tension within 4 %.
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
   1e-8 of the net's sag: round-off)."""
 import math
@@ -175,8 +176,8 @@ def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single
 
 
 # The barrier decks' contacts (Table 4's moduli times their E_scale of 0.01: net 2 GPa, grains
-# 0.7 GPa) and their default step, 2e-5 s (29 sub-steps), and the one before, 1e-5 s (15), for
-# a grain of 1.4 kg at 4 m/s: a stiffer and faster impact, resolved by the grains' step only.
+# 0.7 GPa) and their steps, 2e-5 s (29 sub-steps; full scale, parametric) and 1e-5 s (15; demo),
+# for a grain of 1.4 kg at 4 m/s: a stiffer and faster impact, resolved by the grains' step only.
 BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
 BARRIER_STEPS = {1e-5: "(time step 1e-05 s in 15 sub-steps of 6.66667e-07 s)",
                  2e-5: "(time step 2e-05 s in 29 sub-steps of 6.89655e-07 s)"}
@@ -193,15 +194,15 @@ def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, 
                                                                       single_step_barrier_ball):
     # measured on this machine (1 rank), at 1e-5 and 2e-5 s: deepest point -0.036 and +0.011 %,
     # ball's lowest point +0.016 and +0.033 %, rebound speed -0.50 and -1.04 % (first order in
-    # the ball's own step), largest bond tension -0.14 and -0.37 %, the deepest point along the
-    # way within 0.65 and 1.43 % of its largest excursion
+    # the step: the held contact forces), largest bond tension -0.14 and -0.37 %, the deepest
+    # point along the way within 0.65 and 1.43 % of its largest excursion
     sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], **BARRIER)
     assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1.5e-2)
 
 
 # The barrier decks' shortest grain-net impact: their smallest grain (the first size group
 # amplified, 36.8 mm, 69 g) at 5 m/s, 20 ms sampled every 20 us (the contact lasts about a
-# millisecond), at the decks' default step.
+# millisecond), at the full-scale and parametric decks' step.
 SMALL_GRAIN = dict(BARRIER, ball_d=0.0368, ball_v=5, ball_z=0.05)
 SMALL_TIME, SMALL_SAMPLE = 0.02, 2e-5
 
