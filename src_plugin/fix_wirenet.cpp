@@ -16,7 +16,7 @@
 #include "error.h"
 #include "group.h"
 #include "modify.h"
-#include "rhombic_net.h"
+#include "fix_wirenet_kernel.h"
 #include "style_io.h"
 #include "vec3.h"
 

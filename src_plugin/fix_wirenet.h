@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: fix wirenet, creates the particles of a rhombic wire
-   mesh (rhombic_net.h) in a plane of the box. Doc: doc/fix_wirenet.md
+   mesh (fix_wirenet_kernel.h) in a plane of the box. Doc: doc/fix_wirenet.md
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_FIX_WIRENET_H

@@ -18,7 +18,7 @@
 #include "error.h"
 #include "force.h"
 #include "update.h"
-#include "rolling_torque.h"
+#include "rolling_model_cdt_own_kernel.h"
 #include "style_io.h"
 #include <string>
 #include <vector>

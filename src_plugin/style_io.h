@@ -1,7 +1,8 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: what the package's styles share for talking to the
-   user: reading a numeric argument, printing a line from rank 0, and an
-   error found on one rank only.
+   user: a numeric argument read or a LIGGGHTS error (style_args.h does the
+   reading), a line printed from rank 0, a warning, and an error found on
+   one rank only.
 
    LIGGGHTS 3.8's Error::one prints to the screen without flushing it and
    then calls MPI_Abort, so when the screen is a pipe or a file (mpirun,
@@ -17,55 +18,41 @@
 #include <cstdlib>
 #include <string>
 #include "error.h"
+#include "style_args.h"
 #include "lammps.h"
 #include "mpi.h"
 
 namespace flexnet {
 
-// A number as %g prints it: how the package's messages show values.
-inline std::string fmt(double value)
+/* One value at arg[iarg] read by an ArgReader's member `read` (then iarg moves past it), or a
+   LIGGGHTS error with the reader's message. */
+template <class Value, class Read>
+inline Value read_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg, Read read)
 {
-  char text[32];
-  snprintf(text, sizeof(text), "%g", value);
-  return text;
+  ArgReader reader(style, std::vector<std::string>(arg + iarg, arg + (iarg < narg ? narg : iarg)));
+  try {
+    const Value value = read(reader);
+    ++iarg;
+    return value;
+  } catch (const ArgError &e) {
+    error->all(FLERR, e.what());
+  }
+  return Value();
 }
 
-enum NumberBound { ANY_NUMBER, POSITIVE, NON_NEGATIVE };
-
-/* The number at arg[iarg] (then iarg moves past it), or a LIGGGHTS error naming the style, the
-   keyword `what` and the bad value: missing, not a number, or outside `bound`. */
-inline double number_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg,
-                         int &iarg, const char *what, NumberBound bound = ANY_NUMBER)
+// A number, or an error naming the style, the keyword `what` and the bad value (ArgReader::number).
+inline double number_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg,
+                         const char *what, NumberBound bound = ANY_NUMBER)
 {
-  const std::string prefix = std::string("fix ") + style + ": ";
-  if (iarg >= narg) error->all(FLERR, (prefix + "missing value for '" + what + "'").c_str());
-  char *end = NULL;
-  const double value = std::strtod(arg[iarg], &end);
-  if (end == arg[iarg] || *end != '\0')
-    error->all(FLERR, (prefix + "'" + what + "' expects a number, got '" + arg[iarg] + "'").c_str());
-  if ((bound == POSITIVE && !(value > 0.0)) || (bound == NON_NEGATIVE && !(value >= 0.0)))
-    error->all(FLERR, (prefix + "'" + what + "' must be " + (bound == POSITIVE ? "> 0" : ">= 0") +
-                       ", got " + arg[iarg]).c_str());
-  ++iarg;
-  return value;
+  return read_arg<double>(error, style, narg, arg, iarg,
+                          [&](ArgReader &reader) { return reader.number(what, bound); });
 }
 
-/* The whole number at arg[iarg] (then iarg moves past it), at least `lowest`, or a LIGGGHTS
-   error naming the style, the keyword and the value (a fraction, a word, too small or larger
-   than an int). */
+// A whole number of at least `lowest`, or an error (ArgReader::integer).
 inline int integer_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg,
                        const char *what, int lowest)
 {
-  const std::string prefix = std::string("fix ") + style + ": ";
-  if (iarg >= narg) error->all(FLERR, (prefix + "missing value for '" + what + "'").c_str());
-  char *end = NULL;
-  const double value = std::strtod(arg[iarg], &end);
-  if (end == arg[iarg] || *end != '\0' || !(value >= lowest && value <= 2147483647.0) ||
-      value != std::floor(value))
-    error->all(FLERR, (prefix + "'" + what + "' expects a whole number >= " + std::to_string(lowest) +
-                       ", got '" + arg[iarg] + "'").c_str());
-  ++iarg;
-  return static_cast<int>(value);
+  return read_arg<int>(error, style, narg, arg, iarg, [&](ArgReader &reader) { return reader.integer(what, lowest); });
 }
 
 // Prints a line (ending in a newline) on the screen and in the log, from rank 0 only.
@@ -87,6 +74,8 @@ inline void warn(LAMMPS_NS::LAMMPS *lmp, const std::string &msg)
   if (me == 0) lmp->error->warning(FLERR, msg.c_str());
 }
 
+inline void print_line(LAMMPS_NS::LAMMPS *lmp, const std::string &line) { print_line(lmp, line.c_str()); }
+
 inline void error_one(LAMMPS_NS::LAMMPS *lmp, const char *msg)
 {
   int me = 0;
@@ -99,6 +88,8 @@ inline void error_one(LAMMPS_NS::LAMMPS *lmp, const char *msg)
     }
   MPI_Abort(lmp->world, 1);
 }
+
+inline void error_one(LAMMPS_NS::LAMMPS *lmp, const std::string &msg) { error_one(lmp, msg.c_str()); }
 
 }  // namespace flexnet
 

@@ -1,13 +1,15 @@
 # Tests: GoogleTest unit tests of the pure physics functions, and the verification and
 # regression decks run through lmp_auto by pytest (Debian's python3-pytest).
 find_package(GTest REQUIRED)
-add_executable(flexnet_unit_tests unit/test_rolling_torque.cpp unit/test_parallel_bond.cpp
-               unit/test_rhombic_net.cpp unit/test_net_kernels.cpp unit/test_lanczos.cpp
-               "${CMAKE_SOURCE_DIR}/src_plugin/rhombic_net.cpp"
-               "${CMAKE_SOURCE_DIR}/src_plugin/parallel_bond.cpp"
-               "${CMAKE_SOURCE_DIR}/src_plugin/net_kernels.cpp"
-               "${CMAKE_SOURCE_DIR}/src_plugin/lanczos.cpp"
-               "${CMAKE_SOURCE_DIR}/src_plugin/rolling_torque.cpp")
+# The pure sources (no LIGGGHTS): kernels (*_kernel.cpp), the argument parser and the bond store
+# of fix bond/parallel, the Lanczos iteration. Each has its test, tests/unit/test_<source>.cpp.
+set(FLEXNET_PURE_SOURCES fix_wirenet_kernel bond_parallel_kernel bond_parallel_substep_kernel
+    rolling_model_cdt_own_kernel fix_bond_parallel_args fix_bond_parallel_store lanczos)
+set(FLEXNET_UNIT_SOURCES "")
+foreach(name ${FLEXNET_PURE_SOURCES})
+  list(APPEND FLEXNET_UNIT_SOURCES unit/test_${name}.cpp "${CMAKE_SOURCE_DIR}/src_plugin/${name}.cpp")
+endforeach()
+add_executable(flexnet_unit_tests ${FLEXNET_UNIT_SOURCES})
 target_compile_options(flexnet_unit_tests PRIVATE -fno-math-errno -ffp-contract=off -Wall -Wextra)  # as lmp_auto
 if(FLEXNET_WERROR)
   target_compile_options(flexnet_unit_tests PRIVATE -Werror)

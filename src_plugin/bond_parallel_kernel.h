@@ -23,11 +23,13 @@
    (normal and tangential parts) and on the relative angular velocity.
 ------------------------------------------------------------------------- */
 
-#ifndef FLEXNET_PARALLEL_BOND_H
-#define FLEXNET_PARALLEL_BOND_H
+#ifndef FLEXNET_BOND_PARALLEL_KERNEL_H
+#define FLEXNET_BOND_PARALLEL_KERNEL_H
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include "vec3.h"
 
 namespace flexnet {
@@ -51,6 +53,20 @@ struct ParallelBondState {
   double mb[3];      // bending moment on i (N m), normal to n
   double n[3];       // the bond's axis in the last step (zero before the first)
 };
+
+/* The state as the plain doubles that restart files and atom migration carry, in the fields'
+   order above (the struct is that list: nothing else may be added to it). */
+const int kBondStateValues = 11;
+static_assert(sizeof(ParallelBondState) == kBondStateValues * sizeof(double),
+              "ParallelBondState must hold kBondStateValues doubles and nothing else");
+inline void bond_state_to_values(const ParallelBondState &s, double *values)
+{
+  std::memcpy(values, &s, sizeof(s));
+}
+inline void bond_state_from_values(const double *values, ParallelBondState &s)
+{
+  std::memcpy(&s, values, sizeof(s));
+}
 
 struct ParallelBondSection {
   double radius, area, inertia, polar;  // R, A, I, J
@@ -100,10 +116,19 @@ enum {
   // centre line on i's side r_i / (r_i + r_j), the damping (N s/m, N s/m, N m s) and the
   // section R (m), A (m^2), I, J (m^4)
   LENGTH0 = 0, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
-  // the state (ParallelBondState, bond_batch_set_state / bond_batch_get_state)
+  // the state: ParallelBondState's values (bond_state_to_values) from FS on, L0 apart
   FS = 13, MT = 16, MB = 17, AXIS = 20,
   COUNT = 23
 };
+// the batch's column of the state's value v (0 <= v < kBondStateValues), and back (in bytes)
+inline int state_column(int v) { return v == 0 ? LENGTH0 : FS + v - 1; }
+constexpr size_t state_value_offset(int column) { return (column - FS + 1) * sizeof(double); }
+static_assert(COUNT == FS + kBondStateValues - 1, "the state's values end the bond columns");
+static_assert(offsetof(ParallelBondState, fs) == state_value_offset(FS) &&
+                  offsetof(ParallelBondState, mt) == state_value_offset(MT) &&
+                  offsetof(ParallelBondState, mb) == state_value_offset(MB) &&
+                  offsetof(ParallelBondState, n) == state_value_offset(AXIS),
+              "the state's columns follow ParallelBondState's fields");
 }
 namespace work_column {
 enum {

@@ -1,8 +1,8 @@
 /* ----------------------------------------------------------------------
-   liggghts-flexnet: rhombic wire-mesh topology (see rhombic_net.h).
+   liggghts-flexnet: rhombic wire-mesh topology (see fix_wirenet_kernel.h).
 ------------------------------------------------------------------------- */
 
-#include "rhombic_net.h"
+#include "fix_wirenet_kernel.h"
 
 #include <cmath>
 #include <map>

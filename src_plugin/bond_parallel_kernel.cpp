@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: the parallel bond of Potyondy & Cundall (2004) over a
-   batch of bonds (see parallel_bond.h for the model and its equations).
+   batch of bonds (see bond_parallel_kernel.h for the model and its equations).
 
    The bonds of a net are independent within a step, so the loop over them
    has no dependence from one bond to the next; written over columns, the
@@ -9,7 +9,7 @@
    (vector_variants.h).
 ------------------------------------------------------------------------- */
 
-#include "parallel_bond.h"
+#include "bond_parallel_kernel.h"
 
 #include <cmath>
 #include "vec3.h"
@@ -40,26 +40,16 @@ void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBo
 
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s)
 {
-  using namespace bond_column;
-  bonds[LENGTH0 * stride + e] = s.length0;
-  bonds[MT * stride + e] = s.mt;
-  for (int k = 0; k < 3; ++k) {
-    bonds[(FS + k) * stride + e] = s.fs[k];
-    bonds[(MB + k) * stride + e] = s.mb[k];
-    bonds[(AXIS + k) * stride + e] = s.n[k];
-  }
+  double values[kBondStateValues];
+  bond_state_to_values(s, values);
+  for (int v = 0; v < kBondStateValues; ++v) bonds[bond_column::state_column(v) * stride + e] = values[v];
 }
 
 void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondState &s)
 {
-  using namespace bond_column;
-  s.length0 = bonds[LENGTH0 * stride + e];
-  s.mt = bonds[MT * stride + e];
-  for (int k = 0; k < 3; ++k) {
-    s.fs[k] = bonds[(FS + k) * stride + e];
-    s.mb[k] = bonds[(MB + k) * stride + e];
-    s.n[k] = bonds[(AXIS + k) * stride + e];
-  }
+  double values[kBondStateValues];
+  for (int v = 0; v < kBondStateValues; ++v) values[v] = bonds[bond_column::state_column(v) * stride + e];
+  bond_state_from_values(values, s);
 }
 
 namespace {

@@ -3,18 +3,13 @@
    function with no LIGGGHTS dependency, so that it can be unit tested.
 ------------------------------------------------------------------------- */
 
-#ifndef FLEXNET_ROLLING_TORQUE_H
-#define FLEXNET_ROLLING_TORQUE_H
+#ifndef FLEXNET_ROLLING_MODEL_CDT_OWN_KERNEL_H
+#define FLEXNET_ROLLING_MODEL_CDT_OWN_KERNEL_H
 
 #include <cmath>
+#include "sphere.h"
 
 namespace flexnet {
-
-// Moment of inertia of a solid sphere, 2/5 m r^2, the value fix nve/sphere integrates with.
-inline double sphere_inertia(double mass, double radius)
-{
-  return 0.4 * mass * radius * radius;
-}
 
 /* Rolling torque on ONE particle at ONE contact, Eq. (3) of the paper
    (Girolami et al. 2012; EDEM's "standard" constant directional torque):

@@ -1,10 +1,10 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: the rolling torque's per-particle part over many
-   particles (see rolling_torque.h), in a variant per instruction set with
+   particles (see rolling_model_cdt_own_kernel.h), in a variant per instruction set with
    the same bits (vector_variants.h).
 ------------------------------------------------------------------------- */
 
-#include "rolling_torque.h"
+#include "rolling_model_cdt_own_kernel.h"
 
 #include "vector_variants.h"
 

@@ -13,8 +13,8 @@
    D_rm = d_m/d90 of Eq. (5) uses it.
 ------------------------------------------------------------------------- */
 
-#ifndef FLEXNET_RHOMBIC_NET_H
-#define FLEXNET_RHOMBIC_NET_H
+#ifndef FLEXNET_FIX_WIRENET_KERNEL_H
+#define FLEXNET_FIX_WIRENET_KERNEL_H
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// Unit tests of the net's sub-step loop (src_plugin/net_kernels.h): velocity Verlet under a
+// Unit tests of the net's sub-step loop (src_plugin/bond_parallel_substep_kernel.h): velocity Verlet under a
 // constant force against the closed-form uniform acceleration, and the vector loop against the
 // same arithmetic one atom at a time, bit for bit.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <random>
 #include <vector>
-#include "net_kernels.h"
+#include "bond_parallel_substep_kernel.h"
 
 namespace {
 

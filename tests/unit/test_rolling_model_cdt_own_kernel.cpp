@@ -1,8 +1,8 @@
-// Unit tests of the pure rolling-torque function of Eq. (3) (src_plugin/rolling_torque.h),
+// Unit tests of the pure rolling-torque function of Eq. (3) (src_plugin/rolling_model_cdt_own_kernel.h),
 // without a LIGGGHTS run.
 #include <gtest/gtest.h>
 #include <cmath>
-#include "rolling_torque.h"
+#include "rolling_model_cdt_own_kernel.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
-// Unit tests of the rhombic wire-mesh topology (src_plugin/rhombic_net.h).
+// Unit tests of the rhombic wire-mesh topology (src_plugin/fix_wirenet_kernel.h).
 #include <gtest/gtest.h>
 #include <cmath>
 #include <vector>
-#include "rhombic_net.h"
+#include "fix_wirenet_kernel.h"
 
 namespace {
 

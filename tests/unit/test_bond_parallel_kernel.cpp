@@ -1,10 +1,10 @@
-// Unit tests of the parallel-bond kernel (src_plugin/parallel_bond.h) against the closed-form
+// Unit tests of the parallel-bond kernel (src_plugin/bond_parallel_kernel.h) against the closed-form
 // expressions of Potyondy & Cundall (2004), Eqs. 12, 13 and 15, without a LIGGGHTS run.
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-#include "parallel_bond.h"
+#include "bond_parallel_kernel.h"
 #include "vec3.h"
 
 namespace {

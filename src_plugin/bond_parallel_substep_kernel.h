@@ -7,8 +7,8 @@
    same order as one atom at a time, so the results are the same bits.
 ------------------------------------------------------------------------- */
 
-#ifndef FLEXNET_NET_KERNELS_H
-#define FLEXNET_NET_KERNELS_H
+#ifndef FLEXNET_BOND_PARALLEL_SUBSTEP_KERNEL_H
+#define FLEXNET_BOND_PARALLEL_SUBSTEP_KERNEL_H
 
 namespace flexnet {
 

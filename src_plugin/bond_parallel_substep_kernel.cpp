@@ -1,9 +1,9 @@
 /* ----------------------------------------------------------------------
-   liggghts-flexnet: loops over the net's atoms (see net_kernels.h), in a
+   liggghts-flexnet: loops over the net's atoms (see bond_parallel_substep_kernel.h), in a
    variant per instruction set with the same bits (vector_variants.h).
 ------------------------------------------------------------------------- */
 
-#include "net_kernels.h"
+#include "bond_parallel_substep_kernel.h"
 
 #include "vector_variants.h"
 

@@ -1,0 +1,132 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: fix bond/parallel's arguments (see fix_bond_parallel_args.h).
+------------------------------------------------------------------------- */
+
+#include "fix_bond_parallel_args.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include "sphere.h"
+#include "style_args.h"
+
+namespace flexnet {
+
+namespace {
+
+// Softer than any wire material (steel 2e11 Pa, the softened test nets 2e9): a warning.
+const double kMinWireModulus = 1e6;
+// More sub-steps than this in 'substep n' is a typing error, not a run.
+const long kMaxSubsteps = 100000;
+
+// The fix's keywords: a word after 'from' or 'file' that is one of them means the value was left out.
+bool is_keyword(const std::string &word)
+{
+  static const char *const keywords[] = {"kn", "ks", "youngs", "shear", "radius", "damping", "strength",
+                                         "max_bonds", "dtcheck", "substep", "from", "file"};
+  for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
+    if (word == keywords[k]) return true;
+  return false;
+}
+
+}  // namespace
+
+BondParallelSettings::BondParallelSettings()
+    : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0),
+      zeta_r(0.0), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0)
+{
+}
+
+BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &args)
+{
+  BondParallelSettings s;
+  ArgReader in("bond/parallel", args);
+  bool have_k = false, have_moduli = false;
+  while (!in.done()) {
+    const std::string key = in.word();
+    if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
+      const double value = in.number(key, POSITIVE);
+      if (key == "kn" || key == "youngs") s.kn_or_e = value;
+      else s.ks_or_g = value;
+      if (key == "kn" || key == "ks") have_k = true;
+      else have_moduli = true;
+    } else if (key == "radius") {
+      s.lambda = in.number("radius", POSITIVE);
+    } else if (key == "damping") {
+      s.zeta_n = in.number("damping", NON_NEGATIVE);
+      s.zeta_t = in.number("damping", NON_NEGATIVE);
+      s.zeta_r = in.number("damping", NON_NEGATIVE);
+    } else if (key == "strength") {
+      s.sigma_c = in.number("strength", NON_NEGATIVE);
+      s.tau_c = in.number("strength", NON_NEGATIVE);
+    } else if (key == "max_bonds") {
+      s.maxbond = in.integer("max_bonds", 1);
+    } else if (key == "dtcheck") {
+      const std::string value = in.word();
+      if (value != "error" && value != "warn") in.fail("'dtcheck' expects error or warn, got '" + value + "'");
+      s.dt_error = value == "error";
+    } else if (key == "substep") {
+      const std::string value = in.word();
+      if (value == "auto") {
+        s.substep_request = -1;
+      } else {
+        char *end = NULL;
+        const long n = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || n < 1 || n > kMaxSubsteps)
+          in.fail("'substep' expects auto or a positive integer, got '" + value + "'");
+        s.substep_request = static_cast<int>(n);
+      }
+      if (in.done()) in.fail("'substep' needs the group of atoms to integrate after its count");
+      s.substep_group = in.word();
+    } else if (key == "from" || key == "file") {
+      if (in.done() || is_keyword(*in.peek())) in.fail("missing value for '" + key + "'");
+      (key == "from" ? s.source_fix : s.source_file) = in.word();
+    } else {
+      in.fail("unknown keyword '" + key + "'");
+    }
+  }
+  if (have_k && have_moduli) in.fail("give either 'kn' and 'ks' or 'youngs' and 'shear', not both");
+  if (s.kn_or_e < 0.0)
+    in.fail(have_moduli ? "'youngs' (Pa) is required with 'shear'"
+                        : "normal stiffness 'kn' (Pa/m) or 'youngs' (Pa) is required");
+  if (s.ks_or_g < 0.0)
+    in.fail(have_moduli ? "'shear' (Pa) is required with 'youngs'" : "shear stiffness 'ks' (Pa/m) is required with 'kn'");
+  if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
+  s.modulus_mode = have_moduli;
+  const std::string me = "fix bond/parallel: ";
+  if (have_moduli && (s.kn_or_e < kMinWireModulus || s.ks_or_g < kMinWireModulus))
+    s.warnings.push_back(me + "'youngs' " + fmt(s.kn_or_e) + " and 'shear' " + fmt(s.ks_or_g) +
+                         " Pa: below 1e6 Pa is softer than any wire (steel 2e11 and 8e10 Pa); moduli are in Pa");
+  if (s.lambda > 1.0)
+    s.warnings.push_back(me + "'radius' " + fmt(s.lambda) +
+                         " makes the bond wider than the smaller particle (P&C 2004 use 1 or less)");
+  if (s.zeta_n > 1.0 || s.zeta_t > 1.0 || s.zeta_r > 1.0)
+    s.warnings.push_back(me + "a 'damping' ratio above 1 overdamps the bonds (ratios are fractions "
+                              "of critical damping)");
+  return s;
+}
+
+ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj,
+                               double ri, double rj)
+{
+  ParallelBondParams p;
+  const double per_length = s.modulus_mode ? 1.0 / length0 : 1.0;
+  p.kn = s.kn_or_e * per_length;
+  p.ks = s.ks_or_g * per_length;
+  p.lambda = s.lambda;
+  p.sigma_c = s.sigma_c;
+  p.tau_c = s.tau_c;
+  p.damp_n = p.damp_t = p.damp_r = 0.0;
+  if (s.damped()) {
+    // damping ratios of the two-body oscillators: c = 2 zeta sqrt(m_eff k)
+    const double m_eff = mi * mj / (mi + mj);
+    const double i_eff = sphere_inertia(m_eff, std::min(ri, rj));
+    const ParallelBondModes k = parallel_bond_stiffness(p, ri, rj);
+    p.damp_n = 2.0 * s.zeta_n * std::sqrt(m_eff * k.axial);
+    p.damp_t = 2.0 * s.zeta_t * std::sqrt(m_eff * k.shear);
+    p.damp_r = 2.0 * s.zeta_r * std::sqrt(i_eff * k.bending);
+  }
+  return p;
+}
+
+}  // namespace flexnet

@@ -1,0 +1,94 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: fix bond/parallel's sub-steps (see
+   fix_bond_parallel_substep.h).
+------------------------------------------------------------------------- */
+
+#include "fix_bond_parallel_substep.h"
+
+#include "atom.h"
+#include "bond_parallel_substep_kernel.h"
+#include "fix_bond_parallel_comm.h"
+#include "fix_bond_parallel_list.h"
+#include "force.h"
+#include "sphere.h"
+#include "update.h"
+
+namespace flexnet {
+
+void NetSubsteps::first_half(int nsub, double t_end, bool rows)
+{
+  list_.copy_net_in();
+  double **f = atom->f, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const double h = update->dt / nsub;
+  const double dtf = 0.5 * h * force->ftm2v;
+  const double dtfrotate = dtf / kSphereInertia;
+  const int nmove = list_.nmoving;
+  const std::vector<int> &members = list_.members;
+  double *const x = list_.net_x.empty() ? NULL : &list_.net_x[0];
+  double *const v = list_.net_v.empty() ? NULL : &list_.net_v[0];
+  double *const omega = list_.net_omega.empty() ? NULL : &list_.net_omega[0];
+
+  // the other forces: this step's total less the bonds' share; and each atom's two kicks of
+  // the sub-steps after the first (dt/m and dt/I of a whole sub-step), once per component
+  const size_t nvalues = 3 * static_cast<size_t>(nmove);
+  held_f_.resize(nvalues);
+  held_t_.resize(nvalues);
+  kick_v_.resize(nvalues);
+  kick_w_.resize(nvalues);
+  for (int m = 0; m < nmove; ++m) {
+    const int i = members[m];
+    const double kv = 2.0 * dtf / rmass[i];
+    const double kw = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
+    for (int k = 0; k < 3; ++k) {
+      held_f_[3 * m + k] = f[i][k] - list_.member_f[3 * m + k];
+      held_t_[3 * m + k] = torque[i][k] - list_.member_t[3 * m + k];
+      kick_v_[3 * m + k] = kv;
+      kick_w_[3 * m + k] = kw;
+    }
+  }
+
+  for (int sub = 0; sub < nsub; ++sub) {
+    if (sub == 0) {
+      // half kick with the last total force, drift (fix nve/sphere's operations)
+      for (int m = 0; m < nmove; ++m) {
+        const int i = members[m];
+        double *xp = x + 3 * m, *vp = v + 3 * m, *wp = omega + 3 * m;
+        const double dtfm = dtf / rmass[i];
+        for (int k = 0; k < 3; ++k) vp[k] += dtfm * f[i][k];
+        for (int k = 0; k < 3; ++k) xp[k] += h * vp[k];
+        const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+        for (int k = 0; k < 3; ++k) wp[k] += dtirotate * torque[i][k];
+      }
+    } else if (nmove > 0) {
+      // the closing half kick of the last sub-step and the opening one of this, then drift
+      substep_kick_drift(static_cast<int>(nvalues), h, &kick_v_[0], &kick_w_[0], &held_f_[0], &held_t_[0],
+                         &list_.member_f[0], &list_.member_t[0], x, v, omega);
+    }
+    comm_.forward();
+    BondPass pass;
+    pass.dt = h;
+    pass.time = t_end - (nsub - 1 - sub) * h;
+    pass.rows = rows && sub == nsub - 1;
+    pass.substeps = true;
+    list_.compute(pass, breaks_);
+  }
+  list_.copy_net_out(false);
+}
+
+void NetSubsteps::second_half(int nsub)
+{
+  double **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const double dtf = 0.5 * (update->dt / nsub) * force->ftm2v;
+  const double dtfrotate = dtf / kSphereInertia;
+  for (int m = 0; m < list_.nmoving; ++m) {
+    const int i = list_.members[m];
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+    for (int k = 0; k < 3; ++k) omega[i][k] += dtirotate * torque[i][k];
+  }
+}
+
+}  // namespace flexnet

@@ -1,0 +1,123 @@
+// Unit tests of fix bond/parallel's argument parser and bond coefficients
+// (src_plugin/fix_bond_parallel_args.h): the settings each keyword gives, the message of each
+// kind of bad input (the style, the keyword and the value named), and the damping of the
+// two-body oscillators against its closed form.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+#include "fix_bond_parallel_args.h"
+#include "style_args.h"
+
+namespace {
+
+std::vector<std::string> words(const std::string &text)
+{
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+flexnet::BondParallelSettings parse(const std::string &text)
+{
+  return flexnet::parse_bond_parallel_args(words(text));
+}
+
+std::string error_of(const std::string &text)
+{
+  try {
+    parse(text);
+  } catch (const flexnet::ArgError &e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BondParallelArgs, EveryKeyword)
+{
+  const flexnet::BondParallelSettings s =
+      parse("from net youngs 2e11 shear 8e10 radius 0.8 damping 0.05 0.1 0.2 strength 3e8 2e8 max_bonds 6 "
+            "dtcheck warn substep auto net_free");
+  EXPECT_TRUE(s.modulus_mode);
+  EXPECT_EQ(s.kn_or_e, 2e11);
+  EXPECT_EQ(s.ks_or_g, 8e10);
+  EXPECT_EQ(s.lambda, 0.8);
+  EXPECT_EQ(s.zeta_n, 0.05);
+  EXPECT_EQ(s.zeta_t, 0.1);
+  EXPECT_EQ(s.zeta_r, 0.2);
+  EXPECT_EQ(s.sigma_c, 3e8);
+  EXPECT_EQ(s.tau_c, 2e8);
+  EXPECT_EQ(s.maxbond, 6);
+  EXPECT_FALSE(s.dt_error);
+  EXPECT_EQ(s.substep_request, -1);
+  EXPECT_EQ(s.substep_group, "net_free");
+  EXPECT_EQ(s.source_fix, "net");
+  EXPECT_TRUE(s.source_file.empty());
+  EXPECT_TRUE(s.damped());
+  EXPECT_TRUE(s.breakable());
+  EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST(BondParallelArgs, Defaults)
+{
+  const flexnet::BondParallelSettings s = parse("file pairs.txt kn 1e12 ks 4e11");
+  EXPECT_FALSE(s.modulus_mode);
+  EXPECT_EQ(s.lambda, 1.0);
+  EXPECT_EQ(s.maxbond, 4);
+  EXPECT_TRUE(s.dt_error);
+  EXPECT_EQ(s.substep_request, 0);
+  EXPECT_FALSE(s.damped());
+  EXPECT_FALSE(s.breakable());
+  EXPECT_EQ(s.source_file, "pairs.txt");
+}
+
+TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
+{
+  const std::string p = "fix bond/parallel: ";
+  EXPECT_EQ(error_of("from net youngs -2 shear 1e9"), p + "'youngs' must be > 0, got -2");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear abc"), p + "'shear' expects a number, got 'abc'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear"), p + "missing value for 'shear'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 max_bonds 2.5"),
+            p + "'max_bonds' expects a whole number >= 1, got '2.5'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 dtcheck maybe"), p + "'dtcheck' expects error or warn, got 'maybe'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 0 g"),
+            p + "'substep' expects auto or a positive integer, got '0'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 4"),
+            p + "'substep' needs the group of atoms to integrate after its count");
+  EXPECT_EQ(error_of("from youngs 2e9 shear 1e9"), p + "missing value for 'from'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 stiffness 3"), p + "unknown keyword 'stiffness'");
+  EXPECT_EQ(error_of("from net kn 1 youngs 2e9 shear 1e9"), p + "give either 'kn' and 'ks' or 'youngs' and 'shear', not both");
+  EXPECT_EQ(error_of("from net shear 1e9"), p + "'youngs' (Pa) is required with 'shear'");
+  EXPECT_EQ(error_of("from net kn 1e12"), p + "shear stiffness 'ks' (Pa/m) is required with 'kn'");
+  EXPECT_EQ(error_of("from net file f youngs 2e9 shear 1e9"), p + "give 'from' or 'file', not both");
+}
+
+TEST(BondParallelArgs, WarningsForLikelyMistakes)
+{
+  EXPECT_EQ(parse("from net youngs 2e5 shear 8e4").warnings.size(), 1u);  // moduli in MPa?
+  EXPECT_EQ(parse("from net youngs 2e9 shear 8e8 radius 1.5").warnings.size(), 1u);
+  EXPECT_EQ(parse("from net youngs 2e9 shear 8e8 damping 1.5 0 0").warnings.size(), 1u);
+}
+
+// Modulus mode: k = E / L0; the damping of each mode is 2 zeta sqrt(m_eff k_mode), with
+// m_eff = m_i m_j / (m_i + m_j) and, for bending, the inertia 2/5 m_eff r_min^2.
+TEST(BondParallelArgs, CoefficientsOfOneBond)
+{
+  const flexnet::BondParallelSettings s = parse("from net youngs 2e11 shear 8e10 damping 0.05 0.1 0.2");
+  const double L0 = 0.015, mi = 4e-3, mj = 6e-3, ri = 0.005, rj = 0.004;
+  const flexnet::ParallelBondParams p = flexnet::bond_params(s, L0, mi, mj, ri, rj);
+  EXPECT_DOUBLE_EQ(p.kn, 2e11 / L0);
+  EXPECT_DOUBLE_EQ(p.ks, 8e10 / L0);
+  const double m_eff = mi * mj / (mi + mj), R = rj, A = M_PI * R * R, I = 0.25 * M_PI * R * R * R * R;
+  EXPECT_NEAR(p.damp_n, 2.0 * 0.05 * std::sqrt(m_eff * p.kn * A), 1e-12 * p.damp_n);
+  EXPECT_NEAR(p.damp_t, 2.0 * 0.1 * std::sqrt(m_eff * p.ks * A), 1e-12 * p.damp_t);
+  EXPECT_NEAR(p.damp_r, 2.0 * 0.2 * std::sqrt(0.4 * m_eff * rj * rj * p.kn * I), 1e-12 * p.damp_r);
+  const flexnet::ParallelBondParams undamped = flexnet::bond_params(parse("from net kn 1e12 ks 4e11"), L0, mi, mj, ri, rj);
+  EXPECT_EQ(undamped.kn, 1e12);
+  EXPECT_EQ(undamped.damp_n, 0.0);
+}
+
+}  // namespace
