@@ -40,6 +40,32 @@ def first_contact_time(frame):
     return float(hits["time_s"].iloc[0]) if len(hits) else float("nan")
 
 
+# the project's criterion of a stable deposit (stabilisation_time)
+STABLE_RATE = 0.1                   # percentage points per second
+STABLE_WINDOW = 0.5                 # s
+
+
+def stabilisation_time(frame, rate=STABLE_RATE, window=STABLE_WINDOW):
+    """Time (s) from first contact until the deposit is stable: the first time t after which
+    P(t' + window) - P(t') < rate * window for every t' >= t with t' + window in the record.
+    NaN if no contact, or if P still grows faster than that over the record's last window
+    (a net that keeps leaking)."""
+    t0 = first_contact_time(frame)
+    if np.isnan(t0):
+        return float("nan")
+    after = frame[frame["time_s"] >= t0]
+    t = after["time_s"].to_numpy()
+    p = after["P_percent"].to_numpy()
+    ahead = np.interp(t + window, t, p)
+    valid = t + window <= t[-1] + 1e-12
+    growing = (ahead - p >= rate * window) & valid
+    if not valid.any() or growing[valid][-1]:
+        return float("nan")
+    last = np.nonzero(growing)[0]
+    index = last[-1] + 1 if len(last) else 0
+    return float(t[index] - t0)
+
+
 def since_contact(frame):
     """The rows from first contact on, with t_impact_s = time since first contact (s)."""
     t0 = first_contact_time(frame)

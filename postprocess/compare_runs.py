@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 
 from barrier_plots import largest_deflection, read_timeseries, since_contact
+from flexnet.stats import t_quantile
 from plotting import command_line
 
 
@@ -69,23 +70,6 @@ def within(row, tolerance_p=None, tolerance_deflection=None):
     return bool(ok)
 
 
-# Student's t, two-sided 95 % (the 0.975 quantile), for 1-30 degrees of freedom
-T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-        2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
-
-
-def t975(dof):
-    """Student's t 0.975 quantile for dof degrees of freedom (>= 1; linear between the table's
-    integers, 1.96 beyond 30)."""
-    if dof >= len(T975):
-        return 1.96
-    low = max(int(math.floor(dof)), 1)
-    frac = dof - low
-    high = min(low + 1, len(T975))
-    return T975[low - 1] + frac * (T975[high - 1] - T975[low - 1])
-
-
 def run_figures(frame):
     """The figures an ensemble compares, of one run: final P (%), largest deflection (m),
     final deposit height (m)."""
@@ -104,7 +88,7 @@ def mean_difference(reference, runs):
     se = math.sqrt(va + vb)
     diff = float(b.mean() - a.mean())
     dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if se > 0 else np.inf
-    half = t975(dof) * se
+    half = t_quantile(dof) * se
     return {"mean_reference": float(a.mean()), "sd_reference": float(a.std(ddof=1)),
             "mean_runs": float(b.mean()), "sd_runs": float(b.std(ddof=1)),
             "difference": diff, "se": se, "dof": dof,

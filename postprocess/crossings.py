@@ -29,7 +29,7 @@ import pandas as pd
 
 from dumps import read_frames
 from plotting import command_line, pyplot, save
-from run_description import fill_from_run
+from flexnet.run_description import fill_from_run
 
 ROUTES = ("under", "through", "over")
 

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from dumps import read_last
-from run_description import fill_from_run
+from flexnet.run_description import fill_from_run
 from plotting import command_line, pyplot, save
 
 SMALL_TYPES = (1, 2)

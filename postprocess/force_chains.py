@@ -41,7 +41,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from run_description import fill_from_run
+from flexnet.run_description import fill_from_run
 from plotting import command_line, pyplot, save
 
 COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz"]

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from plotting import command_line
-from run_description import load
+from flexnet.run_description import load
 
 WINDOW_S = 60.0
 

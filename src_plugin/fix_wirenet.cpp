@@ -197,12 +197,10 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     bonds.push_back(maxtag + 1 + net.bond_j[b]);
   }
 
-  char line[320];
-  snprintf(line, sizeof(line),
-           "fix wirenet: created %d particles (%d knots, %d anchored in group %s_anchored), "
-           "%d wire segments between neighbours, atom IDs %d-%d\n",
-           static_cast<int>(net.u.size()), static_cast<int>(std::count(net.knot.begin(), net.knot.end(), 1)),
-           anchored_total, id, static_cast<int>(net.bond_i.size()), maxtag + 1,
-           maxtag + static_cast<int>(net.u.size()));
-  flexnet::print_line(lmp, line);
+  flexnet::print_line(lmp, flexnet::format("fix wirenet: created %d particles (%d knots, %d anchored in group "
+                                           "%s_anchored), %d wire segments between neighbours, atom IDs %d-%d\n",
+                                           static_cast<int>(net.u.size()),
+                                           static_cast<int>(std::count(net.knot.begin(), net.knot.end(), 1)),
+                                           anchored_total, id, static_cast<int>(net.bond_i.size()), maxtag + 1,
+                                           maxtag + static_cast<int>(net.u.size())));
 }

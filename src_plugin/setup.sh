@@ -44,7 +44,7 @@ run_logged() {
 }
 
 packages=(liggghts libliggghts-dev liggghts-doc libopenmpi-dev openmpi-bin cmake g++ make
-          libgtest-dev python3-pandas python3-matplotlib python3-pytest)
+          libgtest-dev python3-pandas python3-matplotlib python3-pytest python3-scipy)
 # the parametric sweep's Slurm path is tested against a single-node Slurm
 cluster=(slurm-wlm munge)
 missing() {
@@ -89,4 +89,21 @@ case ":$PATH:" in
 esac
 python="$(sed -n 's/^FLEXNET_PYTHON:FILEPATH=//p' "$build/CMakeCache.txt")"
 [ -n "$python" ] || { say "no Python found (see $log)"; exit 1; }
+# The drivers import the project's Python package (postprocess/flexnet) and modules by name:
+# a .pth file in that Python's site-packages (the user's with a prefix other than /usr/local)
+# names this checkout's postprocess/, as an editable install does.
+if [ "$prefix" = /usr/local ]; then
+  site="$("$python" -c 'import site; print(site.getsitepackages()[0])')"
+else
+  site="$("$python" -c 'import site; print(site.getusersitepackages())')"
+fi
+pth="$site/liggghts_flexnet.pth"
+if mkdir -p "$site" 2>/dev/null && [ -w "$site" ]; then
+  echo "$root/postprocess" > "$pth"
+else
+  echo "$root/postprocess" | $sudo tee "$pth" > /dev/null
+fi
+(cd / && "$python" -c "import flexnet.runs, barrier_plots") >> "$log" 2>&1 ||
+  { say "the Python package does not import through $pth (see $log)"; exit 1; }
+say "Python modules of $root/postprocess importable ($pth)"
 echo "$python"

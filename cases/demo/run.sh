@@ -12,11 +12,7 @@ cd "$root"
 out="${DEMO_OUT:-cases/demo/output}"
 mkdir -p "$out"
 nprocs="$(nproc)"
-mpi=()
-if [ "$nprocs" -gt 1 ]; then
-  mpi=(mpirun -np "$nprocs")
-  [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
-fi
+read -r -a mpi <<< "$("$python" -m flexnet.runs mpirun-prefix "$nprocs")"
 echo "demo: running cases/demo/in.barrier on $nprocs rank(s); screen output in $out/screen.txt"
 "${mpi[@]}" "$lmp" -in cases/demo/in.barrier -var out "$out" "$@" > "$out/screen.txt" 2>&1 &
 run=$!

@@ -11,8 +11,7 @@ lmp="${FLEXNET_PREFIX:-/usr/local}/bin/lmp_auto"
 cd "$root"
 base=cases/demo/output/stiffness
 mkdir -p "$base"
-mpi=(mpirun -np "$(nproc)")
-[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+read -r -a mpi <<< "$("$python" -m flexnet.runs mpirun-prefix "$(nproc)")"
 series=()
 for scale in 0.003 0.01 0.03; do
   out="$base/E_scale_$scale"

@@ -35,12 +35,13 @@ from pathlib import Path
 
 import pandas as pd
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-import run_sweep  # noqa: E402
+import run_sweep
+from flexnet import paper
 
-# Table 1 of the paper: angle of repose (deg) -> (mu_s, mu_r)
-TABLE1 = [(19.0, 0.233, 0.068), (24.0, 0.364, 0.068), (30.0, 0.6, 0.068), (35.0, 0.8, 0.1)]
+HERE = Path(__file__).resolve().parent
+
+# Table 1 of the paper: angle of repose (deg), mu_s, mu_r
+TABLE1 = paper.TABLE1
 
 
 def read_grading(path):
@@ -90,7 +91,7 @@ def advice(rows, target):
     return max((r["mesh_mm"] for r in good), default=None)
 
 
-def overrides_for(grading, phi, mesh, label):
+def variables_for(grading, phi, mesh, label):
     mu_s, mu_r = friction_pair(phi)
     values = [("test", f"advisor_{label}_mesh{round(mesh * 1e3)}"), ("mesh", mesh),
               ("rigid", 0), ("mu_s", round(mu_s, 6)), ("mu_r", round(mu_r, 6)), ("phi_deg", phi),
@@ -127,13 +128,13 @@ def main(argv=None):
     rows = []
     for mesh_mm in sorted(args.meshes):
         # the user's --var first: LIGGGHTS keeps the first definition of a variable
-        mine = overrides_for(grading, args.phi, mesh_mm / 1e3, args.label)
+        mine = variables_for(grading, args.phi, mesh_mm / 1e3, args.label)
         user = [(key, value) for key, value in args.var]
-        overrides = user + [(k, v) for k, v in mine if k not in dict(user)]
-        name = dict(overrides)["test"]
-        run_sweep.run_local(name, args.np, args.exe, False, overrides, args.every)
-        ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), overrides)["ampl"])
-        rows.append(run_sweep.case_row(name, overrides, d90(grading, ampl)))
+        variables = user + [(k, v) for k, v in mine if k not in dict(user)]
+        name = dict(variables)["test"]
+        run_sweep.run_local(name, args.np, args.exe, False, variables, args.every)
+        ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), variables)["ampl"])
+        rows.append(run_sweep.case_row(name, variables, d90(grading, ampl)))
     table = pd.DataFrame(rows)
     path = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}" / "advice.csv"
     path.parent.mkdir(parents=True, exist_ok=True)

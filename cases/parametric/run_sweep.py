@@ -29,7 +29,6 @@ the calls that ran it, see wall_seconds), finished (at the end of the flow or at
 """
 import argparse
 import os
-import re
 import shlex
 import subprocess
 import sys
@@ -39,56 +38,21 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-ROOT = Path(__file__).resolve().parents[2]
+import barrier_plots
+import crossings
+import dumps
+import grading
+from flexnet import paper, runs, slurm
+from flexnet.decks import ROOT, deck_variables, t_end
+
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(ROOT / "postprocess"))
-import barrier_plots  # noqa: E402
-import crossings  # noqa: E402
-import dumps  # noqa: E402
-import grading  # noqa: E402
-
-CASES = ["1-1", "1-2", "1-3", "1-4", "2-2", "2-3", "150_flexible", "150_rnb"]
-TESTS = {"1-2": "1-2 2-1"}          # Table 5 numbers of a case, where not its name
-PAPER_D90 = 0.043                   # m: d90 of Table 3's simulation grading, the paper's D_rm
-STABLE_RATE = 0.1                   # percentage points per second
-STABLE_WINDOW = 0.5                 # s
-WALL_FILE = "wall.csv"              # the runner's record of each call's wall time, per run
-VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)")
-INCLUDE = re.compile(r"^\s*include\s+(\S+)")
+CASES = [c.case for c in paper.TABLE5]
+TESTS = {c.case: c.tests for c in paper.TABLE5}   # Table 5 numbers of a case
 
 
-def case_overrides(case, overrides):
+def case_variables(case, variables):
     """The --var settings for one case: ${test} in a value stands for the case's name."""
-    return [(key, str(value).replace("${test}", case)) for key, value in overrides]
-
-
-def deck_variables(deck, overrides=(), root=ROOT):
-    """The index-style variables of a deck and the decks it includes, as LIGGGHTS sets them:
-    command-line overrides first, then the first definition met (later ones are ignored)."""
-    values = dict(overrides)
-
-    def read(path):
-        for line in Path(path).read_text().splitlines():
-            line = line.split("#", 1)[0]
-            match = VARIABLE.match(line)
-            if match:
-                values.setdefault(match.group(1), match.group(2).strip('"'))
-                continue
-            match = INCLUDE.match(line)
-            if match:
-                target = match.group(1).replace("${root}", str(root))
-                if "$" not in target:
-                    read(target)
-
-    values.setdefault("root", str(root))
-    read(deck)
-    return values
-
-
-def t_end(values):
-    """Simulated end time (s) of a barrier run: settling plus flow, in whole steps."""
-    dt = float(values["dt"])
-    return dt * (np.ceil(float(values["t_settle"]) / dt) + np.ceil(float(values["t_flow"]) / dt))
+    return [(key, str(value).replace("${test}", case)) for key, value in variables]
 
 
 def output_dir(case, values):
@@ -111,102 +75,47 @@ def last_time(out):
     return latest(out)[0]
 
 
-# what cases/common/in.barrier_run prints when a run with -var rest_v ends its flow early
-REST_MARK = "flow ended at rest at t = "
-
-
-def ended_at_rest(out):
-    """True if the run's log says that its flow ended early, the grains at rest (rest_v > 0)."""
-    log = Path(out) / "log.liggghts"
-    return log.exists() and REST_MARK in log.read_text(errors="replace")
-
-
 def case_state(out, values):
     """'done' (restart.end written and the time series at the end of the flow, or the flow
     ended at rest), 'interrupted' (a restart file to continue from) or 'new'."""
     out = Path(out)
     step = float(values["dt"]) * float(values["out_every"])
     if (out / "restart.end").exists() and (last_time(out) >= t_end(values) - 1.5 * step
-                                          or ended_at_rest(out)):
+                                          or runs.ended_at_rest(out)):
         return "done"
-    if any((out / name).exists() for name in ("restart.end", "restart.a", "restart.b")):
+    if runs.resume_file(out) is not None:
         return "interrupted"
     return "new"
 
 
-def resume_file(out):
-    """The newest restart file of an interrupted run."""
-    files = [Path(out) / n for n in ("restart.end", "restart.a", "restart.b")]
-    files = [f for f in files if f.exists()]
-    return max(files, key=lambda f: f.stat().st_mtime) if files else None
-
-
-def mpirun(nprocs):
-    if nprocs <= 1:
-        return []
-    cmd = ["mpirun", "-np", str(nprocs)]
-    if os.geteuid() == 0:
-        cmd.append("--allow-run-as-root")
-    return cmd
-
-
 def case_deck(case):
     """The deck of a Table 5 case; any other name runs the study's in.barrier (with the
-    settings given as overrides, as the mesh advisor does)."""
+    settings given as --var variables, as the mesh advisor does)."""
     deck = HERE / f"in.{case}"
     return deck if deck.exists() else HERE / "in.barrier"
 
 
-def case_command(case, nprocs, exe, state, out, overrides):
+def case_command(case, nprocs, exe, state, out, variables):
     """The command line that runs (or continues) one case from the repository root."""
-    cmd = mpirun(nprocs) + [exe, "-in", os.path.relpath(case_deck(case), HERE.parents[1])]
-    for key, value in overrides:
-        cmd += ["-var", key, str(value)]
+    variables = list(variables)
     if state == "interrupted":
-        restart = resume_file(out)
-        cmd += ["-var", "resume", "1", "-var", "restart_file", os.path.relpath(restart, ROOT)]
-    return cmd
+        variables += [("resume", 1), ("restart_file", os.path.relpath(runs.resume_file(out), ROOT))]
+    return runs.deck_command(exe, os.path.relpath(case_deck(case), HERE.parents[1]), variables, nprocs)
 
 
-# the estimate of the time left uses the simulated time per wall second of this last stretch of
-# wall time: a case slows down once the flow loads the net and the deposit grows
-RATE_WINDOW = 900.0
-
-
-def recent_rate(samples, window=RATE_WINDOW):
-    """Simulated seconds per wall second over the last `window` wall seconds of samples, a
-    list of (wall s, simulated s) in time order (NaN while there are fewer than two)."""
-    if len(samples) < 2:
-        return float("nan")
-    wall_now, t_now = samples[-1]
-    wall_then, t_then = next((w, t) for w, t in samples if w >= wall_now - window)
-    if wall_then == wall_now:
-        wall_then, t_then = samples[-2]
-    return (t_now - t_then) / (wall_now - wall_then)
-
-
-def progress_line(case, t_now, t_stop, p_now, elapsed, rate):
-    """'case: t = .. of .. s, P = .. %, .. min so far, about .. min left' (the estimate from
-    the rate, simulated seconds per wall second; none without a positive rate)."""
-    text = f"{case}: t = {t_now:.2f} of {t_stop:.2f} s, P = {p_now:.2f} %, {elapsed / 60:.1f} min so far"
-    if rate > 0:
-        text += f", about {(t_stop - t_now) / rate / 60:.0f} min left"
-    return text
-
-
-def run_local(case, nprocs, exe, redo, overrides, every):
-    overrides = case_overrides(case, overrides)
-    values = deck_variables(case_deck(case), overrides)
+def run_local(case, nprocs, exe, redo, variables, every):
+    variables = case_variables(case, variables)
+    values = deck_variables(case_deck(case), variables)
     out = output_dir(case, values)
     state = "new" if redo else case_state(out, values)
     if state == "done":
         print(f"{case}: done before", flush=True)
         return
     if redo:
-        for name in ("timeseries.csv", "restart.end", "restart.a", "restart.b", WALL_FILE):
+        for name in ("timeseries.csv", "restart.end", "restart.a", "restart.b", runs.WALL_FILE):
             (out / name).unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
-    cmd = case_command(case, nprocs, exe, state, out, overrides)
+    cmd = case_command(case, nprocs, exe, state, out, variables)
     print(f"{case}: {'continuing' if state == 'interrupted' else 'starting'}: {shlex.join(cmd)}",
           flush=True)
     t_start = last_time(out)
@@ -221,53 +130,28 @@ def run_local(case, nprocs, exe, redo, overrides, every):
                 break
             except subprocess.TimeoutExpired:
                 pass
-            record_wall(out, start, time.time() - start)
+            runs.record_wall(out, start, time.time() - start)
             t_now, p_now = latest(out)
             if not np.isnan(t_now):
                 samples.append((time.time() - start, t_now))
-                print(progress_line(case, t_now, t_stop, p_now, samples[-1][0],
-                                    recent_rate(samples)), flush=True)
-    record_wall(out, start, time.time() - start)
+                print(runs.progress_line(case, t_now, t_stop, p_now, samples[-1][0],
+                                    runs.recent_rate(samples)), flush=True)
+    runs.record_wall(out, start, time.time() - start)
     if proc.returncode != 0:
         raise RuntimeError(f"{case}: {shlex.join(cmd)} failed (exit {proc.returncode}); "
                            f"see {out / 'screen.txt'}")
     print(f"{case}: finished in {(time.time() - start) / 60:.1f} min", flush=True)
 
 
-def job_script(case, nprocs, cmd, out):
-    """An sbatch script that runs one case's command from the repository root."""
-    return "\n".join([
-        "#!/bin/sh",
-        f"#SBATCH --job-name=flexnet-{case}",
-        f"#SBATCH --ntasks={nprocs}",
-        f"#SBATCH --output={out / 'slurm.out'}",
-        f"cd {shlex.quote(str(ROOT))}",
-        shlex.join(cmd),
-        ""])
-
-
-def slurm_state(job_id):
-    """A Slurm job's state and reason as squeue gives them ("PENDING (Priority)"), or "" once
-    it has left the queue."""
-    proc = subprocess.run(["squeue", "-h", "-j", job_id, "-o", "%T (%r)"], capture_output=True,
-                          text=True)
-    return proc.stdout.strip() if proc.returncode == 0 else ""
-
-
-def slurm_active(job_id):
-    """Whether a Slurm job is still pending or running."""
-    return slurm_state(job_id) != ""
-
-
-def submit_slurm(case, nprocs, exe, redo, overrides):
+def submit_slurm(case, nprocs, exe, redo, variables):
     """Submits one case as an sbatch job (unless it is done or its job still runs); returns
     the job id or None."""
-    overrides = case_overrides(case, overrides)
-    values = deck_variables(case_deck(case), overrides)
+    variables = case_variables(case, variables)
+    values = deck_variables(case_deck(case), variables)
     out = output_dir(case, values)
     out.mkdir(parents=True, exist_ok=True)
     id_file = out / "slurm_job_id"
-    if id_file.exists() and slurm_active(id_file.read_text().strip()):
+    if id_file.exists() and slurm.active(id_file.read_text().strip()):
         print(f"{case}: Slurm job {id_file.read_text().strip()} still queued or running", flush=True)
         return id_file.read_text().strip()
     state = "new" if redo else case_state(out, values)
@@ -275,13 +159,10 @@ def submit_slurm(case, nprocs, exe, redo, overrides):
         print(f"{case}: done before", flush=True)
         return None
     # inside the allocation, Open MPI's mpirun places its ranks on the job's nodes
-    cmd = case_command(case, nprocs, exe, state, out, overrides)
+    cmd = case_command(case, nprocs, exe, state, out, variables)
     script = out / "job.sh"
-    script.write_text(job_script(case, nprocs, cmd, out))
-    proc = subprocess.run(["sbatch", "--parsable", str(script)], capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"{case}: sbatch failed: {proc.stderr.strip()}")
-    job_id = proc.stdout.strip().split(";")[0]
+    script.write_text(slurm.job_script(f"flexnet-{case}", nprocs, cmd, out / "slurm.out", ROOT))
+    job_id = slurm.submit(script)
     id_file.write_text(job_id + "\n")
     print(f"{case}: submitted as Slurm job {job_id} ({nprocs} ranks)", flush=True)
     return job_id
@@ -292,15 +173,15 @@ def wait_slurm(jobs, every):
     start = time.time()
     samples = {case: [] for case in jobs}
     while True:
-        states = {case: slurm_state(job) for case, (job, _) in jobs.items()}
+        states = {case: slurm.state(job) for case, (job, _) in jobs.items()}
         active = {case for case, state in states.items() if state}
         for case, (job, values) in jobs.items():
             t_now, p_now = latest(output_dir(case, values))
             if not np.isnan(t_now):
                 state = "running" if case in active else "ended"
                 samples[case].append((time.time() - start, t_now))
-                rate = recent_rate(samples[case]) if case in active else float("nan")
-                print(f"[{state}] " + progress_line(case, t_now, t_end(values), p_now,
+                rate = runs.recent_rate(samples[case]) if case in active else float("nan")
+                print(f"[{state}] " + runs.progress_line(case, t_now, t_end(values), p_now,
                                                     samples[case][-1][0], rate), flush=True)
             elif case in active:
                 # not started yet, or held: say why, as squeue does
@@ -308,51 +189,6 @@ def wait_slurm(jobs, every):
         if not active:
             return
         time.sleep(every)
-
-
-def stabilisation_time(frame, rate=STABLE_RATE, window=STABLE_WINDOW):
-    """Time (s) from first contact until the deposit is stable: the first time t after which
-    P(t' + window) - P(t') < rate * window for every t' >= t with t' + window in the record.
-    NaN if no contact, or if P still grows faster than that over the record's last window
-    (a net that keeps leaking)."""
-    t0 = barrier_plots.first_contact_time(frame)
-    if np.isnan(t0):
-        return float("nan")
-    after = frame[frame["time_s"] >= t0]
-    t = after["time_s"].to_numpy()
-    p = after["P_percent"].to_numpy()
-    ahead = np.interp(t + window, t, p)
-    valid = t + window <= t[-1] + 1e-12
-    growing = (ahead - p >= rate * window) & valid
-    if not valid.any() or growing[valid][-1]:
-        return float("nan")
-    last = np.nonzero(growing)[0]
-    index = last[-1] + 1 if len(last) else 0
-    return float(t[index] - t0)
-
-
-def record_wall(out, call, elapsed):
-    """Appends this call's wall time so far to the run's wall.csv (one row per progress line;
-    a call is named by its start time), so that a piece killed mid-run still counts."""
-    with open(Path(out) / WALL_FILE, "a") as f:
-        f.write(f"{call:.0f},{elapsed:.1f}\n")
-
-
-def wall_seconds(out):
-    """Wall time (s) of a run: the sum over the runner's calls of each one's last wall.csv
-    entry; for a run without wall.csv (run by hand or by Slurm) the sum of the 'Loop time of
-    T on N procs' lines of its (possibly appended) LIGGGHTS log, which leaves out setup and
-    any piece killed before its end (LIGGGHTS writes the line when a run command ends)."""
-    wall, log = Path(out) / WALL_FILE, Path(out) / "log.liggghts"
-    if wall.exists():
-        calls = {}
-        for line in wall.read_text().split():
-            call, elapsed = line.split(",")
-            calls[call] = max(calls.get(call, 0.0), float(elapsed))
-        return sum(calls.values())
-    if not log.exists():
-        return 0.0
-    return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", log.read_text(), re.M))
 
 
 def d90_of_run(out, values):
@@ -372,9 +208,9 @@ def summary_row(case, values, frame, d90, wall, at_rest=False):
     return {"case": case, "tests": TESTS.get(case, case), "phi_deg": float(values["phi_deg"]),
             "mu_s": float(values["mu_s"]), "mu_r": float(values["mu_r"]), "mesh_mm": 1e3 * mesh,
             "rigid": int(values["rigid"]), "d90_mm": 1e3 * d90, "D_rm": mesh / d90,
-            "D_rm_paper": mesh / PAPER_D90, "t_contact_s": basic["t_contact_s"],
+            "D_rm_paper": mesh / paper.D90_M, "t_contact_s": basic["t_contact_s"],
             "P_final_percent": basic["P_final_percent"],
-            "t_stable_s": stabilisation_time(frame),
+            "t_stable_s": barrier_plots.stabilisation_time(frame),
             "deflection_max_m": basic["deflection_max_m"],
             "deposit_final_m": basic["deposit_final_m"],
             "t_end_s": float(frame["time_s"].iloc[-1]), "wall_s": wall,
@@ -393,17 +229,17 @@ def route_percentages(path, values, total_kg):
             for route in crossings.ROUTES}
 
 
-def case_row(case, overrides, d90=None):
+def case_row(case, variables, d90=None):
     """The summary row of one run from its output folder, None if it has no time series yet;
     d90 (m) defaults to that of the grains it generated. A run with -var crossings_every N
     also gets P split by route (route_percentages)."""
-    values = deck_variables(case_deck(case), case_overrides(case, overrides))
+    values = deck_variables(case_deck(case), case_variables(case, variables))
     out = output_dir(case, values)
     if not (out / "timeseries.csv").exists():
         return None
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
     row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
-                      wall_seconds(out), ended_at_rest(out))
+                      runs.wall_seconds(out), runs.ended_at_rest(out))
     if (out / "crossings.dump").exists():
         total = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
         row.update(route_percentages(out / "crossings.dump", values, total))
@@ -418,14 +254,14 @@ def earlier_rows(path):
     return {row["case"]: row for row in table.to_dict("records")}
 
 
-def summary(overrides, path):
+def summary(variables, path):
     """Every Table 5 case with a run (not only the ones this call ran: a sweep done in several
     calls keeps all its rows), as summary.csv at path. A case whose output folder has gone
     (moved, cleaned, a new machine) keeps its row from the summary already at path."""
     kept = earlier_rows(path)
     rows = []
     for case in CASES:
-        row = case_row(case, overrides)
+        row = case_row(case, variables)
         if row is None and case in kept:
             print(f"{case}: no output folder; its row is kept from {path}")
             row = kept[case]
@@ -479,7 +315,7 @@ def main(argv=None):
                 job = submit_slurm(case, args.np, args.exe, args.redo, args.var)
                 if job:
                     jobs[case] = (job, deck_variables(case_deck(case),
-                                                      case_overrides(case, args.var)))
+                                                      case_variables(case, args.var)))
             if args.no_wait:
                 return 0
             wait_slurm(jobs, args.every)

@@ -40,31 +40,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from flexnet.decks import deck_variables
+from flexnet.runs import loop_times, mpirun_prefix, var_args
+
 HERE = Path(__file__).resolve().parent
 DECKS = HERE / "decks"
-LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
-
-
-def parse_loop_times(log_text):
-    """Every run's (seconds, procs, steps, atoms) from a LIGGGHTS log, in order."""
-    runs = []
-    for line in log_text.splitlines():
-        match = LOOP.match(line)
-        if match:
-            runs.append((float(match.group(1)), int(match.group(2)), int(match.group(3)),
-                         int(match.group(4))))
-    return runs
-
-
-def mpirun_prefix(nprocs):
-    if nprocs == 1:
-        return []
-    cmd = ["mpirun", "-np", str(nprocs)]
-    if os.geteuid() == 0:
-        cmd.append("--allow-run-as-root")
-    return cmd
-
-
 def run_pairs(exe, deck, a, b, nprocs, repeat):
     """Runs the variable sets a and b in turn, a b a b ..., `repeat` times each; returns the
     median seconds per step of each and the median of the pairwise ratios b/a, which holds
@@ -85,11 +65,6 @@ def median(values):
     return ordered[mid] if len(ordered) % 2 else 0.5 * (ordered[mid - 1] + ordered[mid])
 
 
-def var_args(variables):
-    """lmp_auto's -var NAME VALUE arguments for a dict of deck variables."""
-    return [word for key, value in variables.items() for word in ("-var", key, str(value))]
-
-
 def run_lmp(exe, args, variables, nprocs, cwd, log):
     """Runs lmp_auto with args and -var settings in cwd; returns the loop times read from the
     log file [(seconds, procs, steps, atoms), ...] and the wall time (s)."""
@@ -98,7 +73,7 @@ def run_lmp(exe, args, variables, nprocs, cwd, log):
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace")
     wall = time.monotonic() - start
     log = Path(log)
-    runs = parse_loop_times(log.read_text(errors="replace")) if log.exists() else []
+    runs = loop_times(log.read_text(errors="replace")) if log.exists() else []
     if proc.returncode != 0 or not runs:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
     return runs, wall
@@ -234,8 +209,6 @@ def bench_rolling(exe, quick, repeat=5):
 ROOT = HERE.parents[1]
 PAPER_DT = 1.71e-7              # Table 4
 PREVIOUS_DT = 1e-5              # the barrier decks' step until 2026-12-18 (5e-6 s until 2026-12-13)
-sys.path.insert(0, str(ROOT / "cases" / "parametric"))
-from run_sweep import deck_variables  # noqa: E402
 
 
 def particle_steps(runs):
@@ -272,7 +245,7 @@ def whole_run_figures(log_text, settle_steps, total_steps):
     """The measured time to solution from the log of a whole full-scale run: its loop times
     summed (h), and the settling's and the flow's apart, the runs split at settle_steps.
     Raises ValueError unless the log's runs add up to total_steps on 2 ranks."""
-    runs = parse_loop_times(log_text)
+    runs = loop_times(log_text)
     steps = sum(r[2] for r in runs)
     if not runs or steps != total_steps or any(r[1] != 2 for r in runs):
         raise ValueError(f"not a whole 2-rank run of {total_steps} steps: runs {runs}")

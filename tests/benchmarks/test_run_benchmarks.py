@@ -3,19 +3,8 @@ deriving the net's share and the cost per bond (the benchmarks themselves are no
 import pytest
 
 from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, median,
-                            net_cost_figures, parse_loop_times, particle_steps, time_to_solution,
+                            net_cost_figures, particle_steps, time_to_solution,
                             whole_run_figures)
-
-LOG = """Setting up run ...
-Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
-Pair  time (%) = 0.1 (40)
-Loop time of 1.5e+00 on 2 procs for 500 steps with 39185 atoms, finish time Sun Dec 13 2026
-"""
-
-
-def test_parse_loop_times_reads_every_run():
-    assert parse_loop_times(LOG) == [(0.25, 1, 200, 35700), (1.5, 2, 500, 39185)]
-    assert parse_loop_times("no timer here\n") == []
 
 
 def test_net_cost_figures():

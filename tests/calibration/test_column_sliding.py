@@ -5,19 +5,18 @@ sliding at a tilt in a sensible band: above 15 deg (the column stands on a nearl
 and at most 6 deg above atan(mu_sc) = 26.0 deg, the angle at which a rigid block with the
 paper's mu_sc = 0.488 slides (a column can start earlier, its base grains rolling, and the
 4 deg/s tilt overshoots by the time the column takes to reach 0.02 m/s). The paper's 21 deg
-is compared in calibration/summary.md, not here."""
+is compared in calibration/reference/summary.md, not here."""
 import math
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 
+import sliding_angle
+from dumps import read_last
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import sliding_angle  # noqa: E402
-from dumps import read_last  # noqa: E402
 
 RATE = 4.0
 

@@ -1,16 +1,22 @@
 """calibration/run_calibration.py's summary: rows of a new run replace the rows of the same
 quantity and deck (settings included) and keep the others, and the Markdown table lists them
 all (no simulation is run here)."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import calibration_runs
+import run_calibration as rc
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "calibration"))
-import run_calibration as rc  # noqa: E402
+
+
+def at(monkeypatch, root):
+    """The calibration's repository root (decks, output and reference folders) moved to root."""
+    monkeypatch.setattr(rc, "ROOT", root)
+    monkeypatch.setattr(calibration_runs, "ROOT", root)
 
 
 def row(deck, ours):
@@ -19,18 +25,17 @@ def row(deck, ours):
 
 
 def test_summary_merges_by_quantity_and_deck(tmp_path, monkeypatch):
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
-    (tmp_path / "calibration").mkdir()
+    at(monkeypatch, tmp_path)
     rc.write_summary([row("pile", 13.0), row("pile ampl=1.0", 29.0)], 1)
     rc.write_summary([row("pile ampl=1.0", 27.5)], 1)
-    table = pd.read_csv(tmp_path / "calibration" / "summary.csv")
+    table = pd.read_csv(tmp_path / "calibration" / "output" / "summary.csv")
     assert list(zip(table["deck"], table["ours"])) == [("pile", 13.0), ("pile ampl=1.0", 27.5)]
     # a replaced row keeps its place; a new one goes at the end
     rc.write_summary([row("pile", 14.0), row("pile E_scale=0.1", 30.0)], 1)
-    table = pd.read_csv(tmp_path / "calibration" / "summary.csv")
+    table = pd.read_csv(tmp_path / "calibration" / "output" / "summary.csv")
     assert list(zip(table["deck"], table["ours"])) == [("pile", 14.0), ("pile ampl=1.0", 27.5),
                                                        ("pile E_scale=0.1", 30.0)]
-    text = (tmp_path / "calibration" / "summary.md").read_text()
+    text = (tmp_path / "calibration" / "output" / "summary.md").read_text()
     assert "| 27.5 |" in text and "| 14.0 |" in text and "29.0" not in text and "13.0" not in text
 
 
@@ -85,28 +90,27 @@ def test_closest_amplified_case_to_the_original_system():
 def test_inverse_sliding_calibration_finds_mu_sc(tmp_path, monkeypatch):
     # a fake column sliding test: the column slides at 5 + 32 mu_sc deg, and not at all (NaN)
     # for mu_sc above 0.7 (it would pass theta_max)
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
-    (tmp_path / "calibration/column_sliding").mkdir(parents=True)
+    at(monkeypatch, tmp_path)
     seen = []
 
-    def fake_run(exe, mu_r, mu_sc, seed, nprocs, redo, settings):
+    def fake_run(opts, mu_r, mu_sc, seed):
         seen.append((mu_r, mu_sc, seed))
         angle = float("nan") if mu_sc > 0.7 else 5.0 + 32.0 * mu_sc
         return {"sliding_deg": angle, "first_slip_deg": angle, "slid_m": 0.2, "mu_r": mu_r,
                 "mu_sc": mu_sc, "seed": seed, "settings": ""}
 
     monkeypatch.setattr(rc, "sliding_run", fake_run)
-    result = rc.invert("lmp_auto", "sliding", 21.0, 0.068, 0.2, 1.0, 0.1, 20, 2, 1, False, [])
+    result = rc.invert(rc.RunOptions(seeds=2), rc.Search("sliding", 21.0, 0.068, 0.2, 1.0, 0.1, 20))
     assert result["converged"] and abs(result["x"] - 0.5) <= 0.1 / 32.0
     # the upper end never slid: counted as too steep, so the bisection went down from it
     assert result["history"][1][1] == float("inf")
     assert {s for _, _, s in seen} == set(rc.SEEDS[:2]) and all(m == 0.068 for m, _, _ in seen)
-    runs = pd.read_csv(tmp_path / "calibration/column_sliding/inverse.csv")
+    runs = pd.read_csv(tmp_path / "calibration/column_sliding/output/inverse.csv")
     assert len(runs) == len(seen) and (runs["target_deg"] == 21.0).all()
 
 
 def test_stiffer_settings_scale_the_moduli_and_the_step_as_the_contact_time():
-    stiff = dict(rc.stiffer_settings([["ampl", "1.0"], ["dt", "4e-6"]], 10.0))
+    stiff = dict(rc.stiffer_variables([["ampl", "1.0"], ["dt", "4e-6"]], 10.0))
     # the deck's E_scale (0.01) times 10; the step times 10**-0.4 (Hertz: t_c ~ E**-0.4)
     deck = rc.deck_variables(rc.ROOT / rc.SAND_PILE_DECK)
     assert float(stiff["E_scale"]) == pytest.approx(10 * float(deck["E_scale"]))
@@ -120,39 +124,39 @@ def test_stiffer_settings_scale_the_moduli_and_the_step_as_the_contact_time():
 def test_stiffness_part_compares_the_mean_angles(tmp_path, monkeypatch, capsys, shift, verdict):
     # a fake sand pile: 28 deg at the deck's stiffness and 28 + shift at the stiffer one, with a
     # seed-dependent scatter of +-1 deg that cancels in the means
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
-    (tmp_path / "calibration/sand_pile").mkdir(parents=True)
+    at(monkeypatch, tmp_path)
+    (tmp_path / "calibration/sand_pile/output").mkdir(parents=True)
     scatter = dict(zip(rc.SEEDS, [-1.0, 1.0, 0.0]))
 
-    def fake_pile(exe, mu_r, mu_s, seed, nprocs, redo, settings):
-        stiff = "E_scale" in dict(settings)
+    def fake_pile(opts, mu_r, mu_s, seed, variables):
+        stiff = "E_scale" in dict(variables)
         return {"repose_deg": 28.0 + (shift if stiff else 0.0) + scatter[seed], "mu_r": mu_r,
-                "mu_s": mu_s, "seed": seed, "settings": rc.settings_label(settings)}
+                "mu_s": mu_s, "seed": seed, "settings": rc.variables_label(variables)}
 
     monkeypatch.setattr(rc, "pile_angles", fake_pile)
     monkeypatch.setattr(rc, "deck_variables", lambda deck, settings=(): dict(
         {"E_scale": "0.01", "dt": "5e-6"}, **dict(settings)))
     for _ in range(2):   # the second call replaces the first one's piles in angles.csv
-        rows = rc.stiffness("lmp_auto", 0.068, 0.6, 10.0, 2.0, 3, 1, False, [("ampl", "1.0")])
+        rows = rc.stiffness(rc.RunOptions(variables=[("ampl", "1.0")]), 0.068, 0.6, 10.0, 2.0)
     soft, stiff, difference = rows
     assert soft["ours"] == pytest.approx(28.0) and soft["paper"] == 30.0 and soft["runs"] == 3
     assert stiff["ours"] == pytest.approx(28.0 + shift) and "E_scale=0.1" in stiff["deck"]
     assert difference["ours"] == pytest.approx(shift) and "tolerance 2" in difference["quantity"]
     assert f"{shift:+.2f} deg, {verdict} the tolerance of 2.0 deg" in capsys.readouterr().out
     # all six piles are kept with the others, once each
-    piles = pd.read_csv(tmp_path / "calibration/sand_pile/angles.csv")
+    piles = pd.read_csv(tmp_path / "calibration/sand_pile/output/angles.csv")
     assert len(piles) == 6 and set(piles["settings"]) == {"ampl=1.0",
                                                           "ampl=1.0 E_scale=0.1 dt=1.99e-06"}
 
 
 def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, capsys):
     # a fake scale-down run: final P of each Table 2 case plus a seed-dependent -1/+1/0 points
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    at(monkeypatch, tmp_path)
     final = {"C1-1": 17.0, "C1-2": 14.0, "C2-1": 18.0, "C2-2": 12.0, "C2-3": 13.5, "C2-4": 16.0}
     offset = dict(zip(rc.GRAIN_SEEDS, [-1.0, 1.0, 0.0]))
     seen = []
 
-    def fake_run(exe, deck, out, marker, what, variables, nprocs, redo):
+    def fake_run(opts, deck, out, marker, what, variables):
         seen.append((out.name, variables["seed_grains"], variables["ampl"]))
         test = out.name.split("_seed")[0]
         t = np.round(np.arange(0.0, 3.0, 0.01), 10)
@@ -163,11 +167,11 @@ def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, caps
             out / "timeseries.csv", index=False)
 
     monkeypatch.setattr(rc, "run_unless_done", fake_run)
-    rows = {r["quantity"].split()[3]: r for r in rc.amplification("lmp_auto", 3, 1, False, [])}
+    rows = {r["quantity"].split()[3]: r for r in rc.amplification(rc.RunOptions(seeds=3))}
     assert len(seen) == 18 and ("C2-3_seed1000037", 1000037, 1.8) in seen
     assert rows["C2-3"]["ours"] == pytest.approx(13.5) and rows["C2-3"]["spread"] == pytest.approx(1.0)
     assert rows["C1-1"]["runs"] == 3 and rows["C1-1"]["seeds"] == "1000003 1000033 1000037"
-    assert (tmp_path / "calibration/amplification/passing_ratio.png").stat().st_size > 10000
+    assert (tmp_path / "calibration/amplification/output/passing_ratio.png").stat().st_size > 10000
     out = capsys.readouterr().out
     # C2-3 (13.5) is the 120 kg case closest to the original 120 kg system (C1-2, 14.0)
     assert "C2-3 mean final P differs from the original system's by -0.50 points" in out
@@ -176,10 +180,10 @@ def test_amplification_part_averages_the_grain_seeds(tmp_path, monkeypatch, caps
 
 def test_amplification_runs_with_other_settings_get_their_own_folders(tmp_path, monkeypatch):
     # a run with --var dt 5e-6 must not be taken for the default run of the same case and seed
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
+    at(monkeypatch, tmp_path)
     seen = []
 
-    def fake_run(exe, deck, out, marker, what, variables, nprocs, redo):
+    def fake_run(opts, deck, out, marker, what, variables):
         seen.append((out.name, variables["dt"]))
         t = np.round(np.arange(0.0, 2.0, 0.01), 10)
         out.mkdir(parents=True)
@@ -188,23 +192,24 @@ def test_amplification_runs_with_other_settings_get_their_own_folders(tmp_path, 
                       "door_open": 1}).to_csv(out / "timeseries.csv", index=False)
 
     monkeypatch.setattr(rc, "run_unless_done", fake_run)
-    rows = rc.amplification("lmp_auto", 1, 1, False, [("dt", "5e-6")])
+    rows = rc.amplification(rc.RunOptions(seeds=1, variables=[("dt", "5e-6")]))
     assert ("C2-3_seed1000003_dt5e-6", "5e-6") in seen and len(seen) == 6
     assert all(r["deck"] == "cases/demo/in.barrier dt=5e-6" for r in rows)
 
 
 def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatch):
-    # the pile of seed 1 ran on an earlier machine: its angles are in angles.csv, its folder
-    # is gone, so it is not run again; seed 2 has no record and runs
-    monkeypatch.setattr(rc, "ROOT", tmp_path)
-    (tmp_path / "calibration/sand_pile").mkdir(parents=True)
+    # the pile of seed 1 ran on an earlier machine: its angles are in the committed
+    # reference/angles.csv, its folder is gone, so it is not run again; seed 2 has no record
+    # and runs
+    at(monkeypatch, tmp_path)
+    (tmp_path / "calibration/sand_pile/reference").mkdir(parents=True)
     settings = [("ampl", "1.0")]
     pd.DataFrame([{"phi1_deg": 27.0, "phi2_deg": 28.0, "phi3_deg": 29.0, "repose_deg": 28.0,
                    "H_m": 0.2, "B_m": 0.36, "mu_r": 0.068, "mu_s": 0.6, "seed": rc.SEEDS[0],
                    "settings": "ampl=1.0"},
                   {"phi1_deg": 20.0, "phi2_deg": 20.0, "phi3_deg": 20.0, "repose_deg": 20.0,
                    "H_m": 0.1, "B_m": 0.3, "mu_r": 0.068, "mu_s": 0.6, "seed": rc.SEEDS[0],
-                   "settings": ""}]).to_csv(tmp_path / "calibration/sand_pile/angles.csv",
+                   "settings": ""}]).to_csv(tmp_path / "calibration/sand_pile/reference/angles.csv",
                                             index=False)
     ran = []
     monkeypatch.setattr(rc, "run_unless_done", lambda *args: ran.append(args[2].name))
@@ -212,11 +217,12 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
     monkeypatch.setattr(rc, "base_top", lambda variables: 0.0)
     monkeypatch.setattr(rc.repose_angle, "repose_angles",
                         lambda atoms, bin_width, base_z: {"repose_deg": 31.0})
-    first = rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[0], 1, False, settings)
+    opts = rc.RunOptions(variables=settings)
+    first = rc.pile_angles(opts, 0.068, 0.6, rc.SEEDS[0])
     assert first["repose_deg"] == 28.0 and ran == []     # the row of these settings
-    second = rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[1], 1, False, settings)
+    second = rc.pile_angles(opts, 0.068, 0.6, rc.SEEDS[1])
     assert second["repose_deg"] == 31.0 and ran == [f"mur0.068_mus0.6_seed{rc.SEEDS[1]}_ampl1.0"]
-    rc.pile_angles("lmp_auto", 0.068, 0.6, rc.SEEDS[0], 1, True, settings)   # --redo runs it
+    rc.pile_angles(rc.RunOptions(variables=settings, redo=True), 0.068, 0.6, rc.SEEDS[0])   # --redo
     assert ran[-1] == f"mur0.068_mus0.6_seed{rc.SEEDS[0]}_ampl1.0"
 
 
@@ -229,3 +235,19 @@ def test_save_runs_by_keys_replaces_a_run_of_the_deck_defaults(tmp_path):
         rc.save_runs(path, [dict(run, repose_deg=angle)], keys=["mu_r", "mu_s", "seed", "settings"])
     saved = pd.read_csv(path)
     assert len(saved) == 1 and saved["repose_deg"].iloc[0] == 26.0
+
+
+def test_reference_copies_the_results_not_the_runs(tmp_path, monkeypatch):
+    # `reference` is the deliberate step from the git-ignored output folders to the committed
+    # reference folders: results files only, the run folders stay behind
+    at(monkeypatch, tmp_path)
+    out = tmp_path / "calibration/sand_pile/output"
+    (out / "mur0.068_mus0.6_seed1").mkdir(parents=True)
+    (out / "mur0.068_mus0.6_seed1" / "pile.dump").write_text("dump")
+    (out / "angles.csv").write_text("repose_deg\n25.0\n")
+    (tmp_path / "calibration/output").mkdir(parents=True)
+    (tmp_path / "calibration/output/summary.md").write_text("# summary\n")
+    copied = rc.update_references()
+    assert sorted(p.relative_to(tmp_path).as_posix() for p in copied) == [
+        "calibration/reference/summary.md", "calibration/sand_pile/reference/angles.csv"]
+    assert not (tmp_path / "calibration/sand_pile/reference/mur0.068_mus0.6_seed1").exists()

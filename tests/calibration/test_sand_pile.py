@@ -6,18 +6,17 @@ deck allows), ends at rest or at t_max, and postprocess/repose_angle.py measures
 leaves (its silhouette and phi3's height and base radius). With the base of fixed spheres
 (base_spheres 1) the grains on it stay above it: none sinks into the layer or pushes it away;
 with base_own 1 the base takes the grains' own friction. The angles themselves are compared
-with Table 1 in calibration/summary.md, not here: this is the pipeline's test."""
+with Table 1 in calibration/reference/summary.md, not here: this is the pipeline's test."""
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+import repose_angle
+from dumps import read_last
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import repose_angle  # noqa: E402
-from dumps import read_last  # noqa: E402
 
 
 BASE_D = 0.02043   # the deck's default base sphere diameter (m)

@@ -14,17 +14,17 @@ with -var, on 1 and 2 ranks:
 import math
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import dumps
+from flexnet import runs
+import grading
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import dumps  # noqa: E402
-import grading  # noqa: E402
 
 DIAMETERS = 1.8 * np.array([0.02043, 0.02476, 0.03116, 0.03975])
 FRACTIONS = np.array([0.1, 0.2, 0.3, 0.4])
@@ -32,12 +32,8 @@ FRACTIONS = np.array([0.1, 0.2, 0.3, 0.4])
 
 def run_case(deck, out, variables, nprocs=1):
     exe = os.environ.get("LMP_AUTO", "lmp_auto")
-    cmd = [exe, "-in", deck, "-var", "out", str(out)]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + \
-              (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
+    cmd = runs.mpirun_prefix(nprocs, oversubscribe=True) + [exe, "-in", deck, "-var", "out", str(out)]
+    cmd += runs.var_args(variables)
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
                           timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]

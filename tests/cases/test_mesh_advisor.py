@@ -11,9 +11,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+import mesh_advisor as ma
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "cases/parametric"))
-import mesh_advisor as ma  # noqa: E402
 
 
 def write(path, sizes, fractions):

@@ -2,14 +2,13 @@
 as the README does; its three spheres decelerate at 5/7 mu_r g within 0.5 %."""
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 
+import plot_rolling_demo as demo
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import plot_rolling_demo as demo  # noqa: E402
 
 
 def test_demo_deck(tmp_path):

@@ -11,9 +11,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import barrier_plots
+import run_sweep as rs
+from flexnet import runs, slurm
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "cases/parametric"))
-import run_sweep as rs  # noqa: E402
 
 # Table 5 and Table 1: case -> (phi, mu_s, mu_r, mesh, rigid)
 TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.068, 0.075, 0),
@@ -57,7 +59,7 @@ def test_stabilisation_of_a_deposit_that_clogs():
     # less the window over which the last growth still shows (P(t + 0.5) - P(t) < 0.05 from
     # t = 3.5 - 0.025 s on)
     frame = record(lambda t: 2.0 * min(max(t - 2.0, 0.0), 1.5))
-    assert rs.stabilisation_time(frame) == pytest.approx(1.5 - 0.025, abs=0.011)
+    assert barrier_plots.stabilisation_time(frame) == pytest.approx(1.5 - 0.025, abs=0.011)
 
 
 def test_stabilisation_of_an_exponential_approach():
@@ -65,15 +67,15 @@ def test_stabilisation_of_an_exponential_approach():
     # growth 5 exp(-s/0.4)(1 - exp(-1.25)) falls below 0.05 at s = 0.4 ln(100 (1 - e^-1.25))
     frame = record(lambda t: 5.0 * (1.0 - math.exp(-max(t - 2.0, 0.0) / 0.4)))
     expected = 0.4 * math.log(100.0 * (1.0 - math.exp(-1.25)))
-    assert rs.stabilisation_time(frame) == pytest.approx(expected, abs=0.011)
+    assert barrier_plots.stabilisation_time(frame) == pytest.approx(expected, abs=0.011)
 
 
 def test_a_net_that_keeps_leaking_never_stabilises():
     frame = record(lambda t: 0.3 * max(t - 2.0, 0.0))      # 0.3 points/s to the end
-    assert math.isnan(rs.stabilisation_time(frame))
-    assert rs.stabilisation_time(frame, rate=0.5) == pytest.approx(0.0)
+    assert math.isnan(barrier_plots.stabilisation_time(frame))
+    assert barrier_plots.stabilisation_time(frame, rate=0.5) == pytest.approx(0.0)
     no_contact = record(lambda t: 0.0, t_contact=99.0)
-    assert math.isnan(rs.stabilisation_time(no_contact))
+    assert math.isnan(barrier_plots.stabilisation_time(no_contact))
 
 
 def write_series(out, times):
@@ -90,11 +92,11 @@ def test_resume_decisions(tmp_path):
     write_series(out, np.arange(0.0, 3.0, 0.01))
     (out / "restart.a").write_text("a")
     assert rs.case_state(out, values) == "interrupted"
-    assert rs.resume_file(out) == out / "restart.a"
+    assert runs.resume_file(out) == out / "restart.a"
     (out / "restart.end").write_text("end of a piece")        # run_steps pieces write it too
     os.utime(out / "restart.a", (1000, 1000))
     assert rs.case_state(out, values) == "interrupted"
-    assert rs.resume_file(out) == out / "restart.end"
+    assert runs.resume_file(out) == out / "restart.end"
     write_series(out, np.arange(0.0, 6.0 + 0.005, 0.01))       # ended early (rest_v) ...
     (out / "log.liggghts").write_text("flow ended at rest at t = 6 s: grains rms speed ...\n")
     assert rs.case_state(out, values) == "done"                   # ... at rest: done
@@ -124,14 +126,14 @@ def test_wall_time_is_not_rounded_up_to_the_progress_interval(tmp_path, monkeypa
     monkeypatch.setattr(rs, "case_command", lambda *args: [sys.executable, "-c",
                                                             "import time; time.sleep(0.2)"])
     rs.run_local("1-3", 1, "lmp_auto", False, [("out", str(tmp_path / "${test}"))], 60.0)
-    assert 0.2 <= rs.wall_seconds(tmp_path / "1-3") < 10.0
+    assert 0.2 <= runs.wall_seconds(tmp_path / "1-3") < 10.0
 
 
 def test_progress_estimate():
     # 1 s of simulated time in 10 min: 4.6 s left take 46 min
-    line = rs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 1.0 / 600.0)
+    line = runs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 1.0 / 600.0)
     assert line == "1-3: t = 5.00 of 9.60 s, P = 1.23 %, 10.0 min so far, about 46 min left"
-    assert "left" not in rs.progress_line("1-3", 4.0, 9.6, 0.0, 0.0, float("nan"))
+    assert "left" not in runs.progress_line("1-3", 4.0, 9.6, 0.0, 0.0, float("nan"))
 
 
 def test_time_left_follows_the_recent_rate():
@@ -139,16 +141,17 @@ def test_time_left_follows_the_recent_rate():
     # the rate of the last 15 min is 0.75 s / 900 s, not the average 4 s / 1800 s
     samples = [(0.0, 0.0), (300.0, 1.5), (600.0, 3.0), (900.0, 3.25), (1200.0, 3.5),
                (1500.0, 3.75), (1800.0, 4.0)]
-    assert rs.recent_rate(samples) == pytest.approx(0.75 / 900.0)
-    assert rs.recent_rate(samples, window=1e9) == pytest.approx(4.0 / 1800.0)
-    assert rs.recent_rate(samples[:2], window=10.0) == pytest.approx(1.5 / 300.0)
-    assert math.isnan(rs.recent_rate(samples[:1]))
-    line = rs.progress_line("1-2", 4.0, 9.6, 5.5, 1800.0, rs.recent_rate(samples))
+    assert runs.recent_rate(samples) == pytest.approx(0.75 / 900.0)
+    assert runs.recent_rate(samples, window=1e9) == pytest.approx(4.0 / 1800.0)
+    assert runs.recent_rate(samples[:2], window=10.0) == pytest.approx(1.5 / 300.0)
+    assert math.isnan(runs.recent_rate(samples[:1]))
+    line = runs.progress_line("1-2", 4.0, 9.6, 5.5, 1800.0, runs.recent_rate(samples))
     assert line.endswith("30.0 min so far, about 112 min left")
 
 
 def test_job_script(tmp_path):
-    text = rs.job_script("2-3", 8, ["mpirun", "-np", "8", "lmp_auto", "-in", "x y"], tmp_path)
+    text = slurm.job_script("flexnet-2-3", 8, ["mpirun", "-np", "8", "lmp_auto", "-in", "x y"],
+                            tmp_path / "slurm.out", tmp_path)
     lines = text.splitlines()
     assert lines[0] == "#!/bin/sh" and "#SBATCH --ntasks=8" in lines
     assert "#SBATCH --job-name=flexnet-2-3" in lines
@@ -159,8 +162,8 @@ def test_wall_time_of_an_appended_log(tmp_path):
     log = tmp_path / "log.liggghts"
     log.write_text("Loop time of 605.5 on 2 procs for 1000 steps with 10 atoms\n...\n"
                    "Loop time of 3600 on 2 procs for 9000 steps with 10 atoms\n")
-    assert rs.wall_seconds(tmp_path) == pytest.approx(605.5 + 3600)
-    assert rs.wall_seconds(tmp_path / "none") == 0.0
+    assert runs.wall_seconds(tmp_path) == pytest.approx(605.5 + 3600)
+    assert runs.wall_seconds(tmp_path / "none") == 0.0
 
 
 def test_wall_time_counts_a_killed_call(tmp_path):
@@ -169,8 +172,8 @@ def test_wall_time_counts_a_killed_call(tmp_path):
     (tmp_path / "log.liggghts").write_text("Loop time of 100 on 1 procs for 10 steps with 1 atoms\n")
     for call, elapsed in [(1000, 100.0), (1000, 200.0), (1000, 300.0), (5000, 60.0),
                           (5000, 120.0)]:
-        rs.record_wall(tmp_path, call, elapsed)
-    assert rs.wall_seconds(tmp_path) == pytest.approx(420.0)
+        runs.record_wall(tmp_path, call, elapsed)
+    assert runs.wall_seconds(tmp_path) == pytest.approx(420.0)
 
 
 def test_summary_row_uses_the_generated_d90():

@@ -14,12 +14,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import barrier_plots
+from dumps import read_last
+import run_sweep as rs
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "cases/parametric"))
-sys.path.insert(0, str(ROOT / "postprocess"))
-import barrier_plots  # noqa: E402
-from dumps import read_last  # noqa: E402
-import run_sweep as rs  # noqa: E402
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
         ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "17500"),

@@ -1,16 +1,15 @@
 """postprocess/barrier_plots.py on a small synthetic time series with known answers: the
 first contact is the first row after the door opens with a grain at the net, times are counted
 from it, and the summary reads the final P and the largest deflection."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import barrier_plots as bp
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import barrier_plots as bp  # noqa: E402
 
 
 def synthetic():

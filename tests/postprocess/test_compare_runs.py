@@ -1,16 +1,16 @@
 """postprocess/compare_runs.py on synthetic time series with known differences: a run whose P
 is the reference's plus 0.2 points after contact, whose deflection is 1 % larger and whose
 deposit is 5 % lower, and which reaches the net 0.1 s later (compared since first contact)."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import compare_runs as cr
+from flexnet.stats import t_quantile
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import compare_runs as cr  # noqa: E402
 
 
 def series(delay=0.0, dp=0.0, defl_scale=1.0, deposit=0.4):
@@ -59,13 +59,6 @@ def test_command_line(tmp_path, capsys):
     assert "dP_max_pp" in capsys.readouterr().out
 
 
-def test_t_quantiles_of_the_table_and_between():
-    assert cr.t975(1) == pytest.approx(12.706)
-    assert cr.t975(4) == pytest.approx(2.776)
-    assert cr.t975(4.5) == pytest.approx(0.5 * (2.776 + 2.571))
-    assert cr.t975(200) == pytest.approx(1.96)
-
-
 def test_mean_difference_by_hand():
     # samples 1, 2, 3 (mean 2, variance 1) and 4, 6 (mean 5, variance 2): difference 3,
     # se = sqrt(1/3 + 2/2), Welch dof = (4/3)^2 / ((1/3)^2/2 + 1^2/1) = 1.6842
@@ -74,7 +67,7 @@ def test_mean_difference_by_hand():
     dof = (4.0 / 3.0) ** 2 / ((1.0 / 3.0) ** 2 / 2 + 1.0)
     assert row["difference"] == pytest.approx(3.0) and row["se"] == pytest.approx(se)
     assert row["dof"] == pytest.approx(dof)
-    assert row["ci_high"] - row["difference"] == pytest.approx(cr.t975(dof) * se)
+    assert row["ci_high"] - row["difference"] == pytest.approx(t_quantile(dof) * se)
     with pytest.raises(ValueError):
         cr.mean_difference([1.0], [2.0, 3.0])
 

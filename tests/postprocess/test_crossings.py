@@ -11,10 +11,10 @@ from pathlib import Path
 
 import pytest
 
+import crossings
+import dumps
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import crossings  # noqa: E402
-import dumps  # noqa: E402
 
 X_PASS = 6.7
 RADIUS = 0.03

@@ -1,15 +1,14 @@
 """postprocess/deposit_profile.py on a synthetic wedge: grains stacked so that the surface falls
 linearly from 0.4 m at the net to 0 at 1 m upstream, small grains in the lower half and large
 ones in the upper half (perfect reverse segregation), one moving grain that is not deposit."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+import deposit_profile as dp
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import deposit_profile as dp  # noqa: E402
 
 X_NET, R = 5.0, 0.01
 

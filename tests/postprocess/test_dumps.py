@@ -1,14 +1,13 @@
 """postprocess/dumps.py on a small hand-written dump: three snapshots, the second written twice
 as a resumed run does; the last snapshot, all of them with their steps, and a file without
 atoms."""
-import sys
 from pathlib import Path
 
 import pytest
 
+import dumps
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import dumps  # noqa: E402
 
 
 def snapshot(step, rows):

@@ -12,9 +12,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import force_chains as fc
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import force_chains as fc  # noqa: E402
 
 X_NET = 6.5
 NET = (1000, 1099)

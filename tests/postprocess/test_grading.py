@@ -1,16 +1,15 @@
 """postprocess/grading.py on synthetic spheres: the design mixture of
 cases/common/in.barrier_grading (mass fractions 10/20/30/40 % in the four sieve fractions)
 gives Table 3's D10, D30, D60, D90 exactly and D50 = 32.53 mm; amplification is undone."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import dumps
+import grading
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import dumps  # noqa: E402
-import grading  # noqa: E402
 
 DIAMETERS = np.array([0.02043, 0.02476, 0.03116, 0.03975])   # before amplification (m)
 FRACTIONS = np.array([0.1, 0.2, 0.3, 0.4])

@@ -11,9 +11,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import parametric_plots as pp
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import parametric_plots as pp  # noqa: E402
 
 # case: (phi, mesh mm, rigid, final P, stabilisation time)
 CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.0, 2.5),

@@ -1,14 +1,12 @@
 """postprocess/plot_rolling_demo.py on synthetic data with a known answer: a record that slides,
 then decelerates at exactly 5/7 mu_r g, gives that deceleration back and writes a PNG."""
-import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "postprocess"))
-import plot_rolling_demo as demo  # noqa: E402
+import plot_rolling_demo as demo
+
 
 
 def synthetic(mu_r, t):

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
+import progress
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import progress  # noqa: E402
 
 
 def test_last_whole_row(tmp_path):

@@ -1,16 +1,15 @@
 """postprocess/repose_angle.py on synthetic piles with known angles: a cone of small spheres
 at 30 and at 20 degrees gives phi1 = phi2 = phi3 = the cone's angle within 1 degree; a grain
 that rolled far away does not change the base radius."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import repose_angle as ra
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import repose_angle as ra  # noqa: E402
 
 R = 0.004
 

@@ -1,15 +1,13 @@
-"""postprocess/run_description.py: the run.json a barrier deck writes (read from a folder, a
+"""postprocess/flexnet/run_description.py: the run.json a barrier deck writes (read from a folder, a
 file in it or the file itself), fields derived from it, and the rule for a script's options:
 the command line wins, else the run's value, else an error naming the option."""
 import argparse
 import json
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "postprocess"))
-import run_description as rd  # noqa: E402
+from flexnet import run_description as rd
+
 
 RUN = {"dt_s": 2e-5, "x_net_m": 6.5, "gap_m": 0.05, "net_h_m": 1.45}
 

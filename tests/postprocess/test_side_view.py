@@ -2,14 +2,13 @@
 the view framed on the grains and the net, and a PNG in which the grains' colours and the
 net's grey are drawn."""
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
+import side_view
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import side_view  # noqa: E402
 
 RUN = {"input": "cases/demo/in.barrier", "dt_s": 1e-5, "slope_deg": 35.0, "x_net_m": 2.5,
        "x_catch_m": 3.5, "gap_m": 0.05, "net_h_m": 0.5,

@@ -10,9 +10,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import sliding_angle
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import sliding_angle  # noqa: E402
 
 RATE = 1.0   # deg/s
 

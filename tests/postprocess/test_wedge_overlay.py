@@ -1,16 +1,15 @@
 """postprocess/wedge_overlay.py on synthetic wedges with known answers: a surface falling
 linearly from 0.5 m at the net to 0 at 2 m upstream ends (below 0.1 m) 1.6 m upstream; one
 that stays above the threshold is as long as its profile."""
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+import wedge_overlay as wo
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "postprocess"))
-import wedge_overlay as wo  # noqa: E402
 
 
 def profile(height_at, length=3.0, bin_width=0.05):

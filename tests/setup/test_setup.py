@@ -34,7 +34,8 @@ def run_setup(tmp_path, extra_env):
     bin_dir = tmp_path / "stand_ins"
     calls = stand_ins(bin_dir)
     env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}",
-               FLEXNET_BUILD_DIR=str(tmp_path / "build"), FLEXNET_PREFIX=str(tmp_path / "prefix"))
+               FLEXNET_BUILD_DIR=str(tmp_path / "build"), FLEXNET_PREFIX=str(tmp_path / "prefix"),
+               PYTHONUSERBASE=str(tmp_path / "userbase"))
     env.update(extra_env)
     proc = subprocess.run(["bash", str(SETUP)], capture_output=True, text=True, env=env, timeout=1500)
     return proc, calls
@@ -50,7 +51,8 @@ def test_fresh_machine_prints_only_the_python(tmp_path):
     assert check.returncode == 0, f"{python}: {check.stderr}"
     # the packages were asked for, and everything on standard error is the set-up's own words
     asked = calls.read_text()
-    for package in ("liggghts", "libliggghts-dev", "python3-pandas", "python3-matplotlib", "openmpi-bin"):
+    for package in ("liggghts", "libliggghts-dev", "python3-pandas", "python3-matplotlib", "python3-scipy",
+                    "openmpi-bin"):
         assert package in asked, asked
     err = proc.stderr.splitlines()
     assert err and all(line.startswith("setup: ") for line in err), proc.stderr
@@ -64,6 +66,14 @@ def test_fresh_machine_prints_only_the_python(tmp_path):
     assert "warning:" not in log, [line for line in log.splitlines() if "warning:" in line][:5]
     exe = tmp_path / "prefix" / "bin" / "lmp_auto"
     assert exe.exists()
+    # with a prefix of its own the Python modules go to the user's site-packages: a driver
+    # run from anywhere imports the package, and nothing else on the machine changed
+    pth = list((tmp_path / "userbase").glob("lib/python3*/site-packages/liggghts_flexnet.pth"))
+    assert len(pth) == 1 and pth[0].read_text().strip() == str(SETUP.parents[1] / "postprocess")
+    env = dict(os.environ, PYTHONUSERBASE=str(tmp_path / "userbase"))
+    check = subprocess.run([python, "-c", "import flexnet.paper; print(len(flexnet.paper.TABLE5))"],
+                           capture_output=True, text=True, cwd="/", env=env)
+    assert check.stdout.strip() == "8", check.stderr
 
 
 def test_failure_says_where_the_log_is(tmp_path):

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from flexnet import runs
+
 HERE = Path(__file__).resolve().parent
 DECKS = HERE / "decks"
 
@@ -20,12 +22,7 @@ def lmp_auto_path():
 
 
 def mpirun_prefix(nprocs):
-    if nprocs == 1:
-        return []
-    cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"]
-    if os.geteuid() == 0:
-        cmd.append("--allow-run-as-root")
-    return cmd
+    return runs.mpirun_prefix(nprocs, oversubscribe=True)
 
 
 class Run:

@@ -19,16 +19,15 @@ gives e = 0.4 to one digit, +-0.05). Measured (1 rank): at 2e-5 s 11-12 steps, m
 0.3779 to 0.4100; at 1e-5 s 24 steps, 0.3949, 0.3922 to 0.4066; at 5e-6 s 48-49 steps,
 0.3969, 0.3941 to 0.3992 (LIGGGHTS's Hertz damping gives about 0.398 in the limit)."""
 import math
-import sys
 from pathlib import Path
 
 import pytest
 
 from conftest import run_deck
 
+from flexnet.decks import deck_variables
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "cases" / "parametric"))
-from run_sweep import deck_variables  # noqa: E402
 
 E, NU, R, RHO, V0, DT = 1e8, 0.25, 0.01, 2500.0, 1.0, 1e-6
 

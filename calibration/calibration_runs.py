@@ -1,0 +1,141 @@
+"""What calibration/run_calibration.py's parts share: how runs are made (RunOptions), where
+they and their results go (output/, git-ignored) and the committed references (reference/,
+update_references), the runs' CSV records that let a new machine skip what is done, and the
+summary."""
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from flexnet import runs
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass
+class RunOptions:
+    """How every run of a call is made: the lmp_auto, MPI ranks per run, whether runs that are
+    done run again, the deck variables (--var pairs) every run gets, seeds per case."""
+    exe: str = "lmp_auto"
+    nprocs: int = 1
+    redo: bool = False
+    variables: list = field(default_factory=list)
+    seeds: int = 3
+
+
+def output(part=""):
+    """calibration/[<part>/]output: where a part's runs and results go (git-ignored)."""
+    return ROOT / "calibration" / part / "output" if part else ROOT / "calibration" / "output"
+
+
+def reference(part=""):
+    """calibration/[<part>/]reference: the committed results (run_calibration.py reference)."""
+    return ROOT / "calibration" / part / "reference" if part else ROOT / "calibration" / "reference"
+
+
+PARTS = ("sand_pile", "column_sliding", "amplification")
+
+
+def update_references():
+    """Copies each part's results (the CSV, Markdown and PNG files at the top of its output
+    folder, not the runs) and the summary into the reference folders; returns what was copied."""
+    copied = []
+    for part in ("",) + PARTS:
+        if not output(part).is_dir():
+            continue
+        for path in sorted(output(part).iterdir()):
+            if path.is_file() and path.suffix in (".csv", ".md", ".png"):
+                reference(part).mkdir(parents=True, exist_ok=True)
+                shutil.copy2(path, reference(part) / path.name)
+                copied.append(reference(part) / path.name)
+    return copied
+
+
+def variables_label(variables):
+    """The --var variables as the summary and the runs' "settings" column name them:
+    "name=value name=value"."""
+    return " ".join(f"{key}={value}" for key, value in variables)
+
+
+def run_unless_done(opts, deck, out, marker, what, variables):
+    """Runs a deck into `out` with these variables unless out/marker exists (or opts.redo),
+    saying which."""
+    if opts.redo or not (out / marker).exists():
+        print(f"{what} ...", flush=True)
+        wall = runs.run_deck(opts.exe, deck, out, variables, opts.nprocs)
+        print(f"  done in {wall:.0f} s", flush=True)
+    else:
+        print(f"{what}: done before", flush=True)
+
+
+def variables_tag(variables):
+    """'_<var><value>...' of the variables, for file and folder names."""
+    return "".join(f"_{key}{value}" for key, value in variables)
+
+
+def run_folder(part, name, variables):
+    """calibration/<part>/output/<name>[_<var><value>...]: one run's folder."""
+    return output(part) / f"{name}{variables_tag(variables)}"
+
+
+def save_runs(path, records, replace_label=None, keys=None):
+    """Appends these runs' records to a runs CSV; with replace_label, earlier runs of the same
+    settings label are replaced by them; with keys (column names), earlier runs that equal
+    a new one in all of them."""
+    previous = pd.read_csv(path, dtype={"settings": str}) if path.exists() else pd.DataFrame()
+    if replace_label is not None and not previous.empty and "settings" in previous:
+        previous = previous[previous["settings"].fillna("") != replace_label]
+    if keys and not previous.empty:
+        old = previous[keys].fillna("").astype(str).agg("|".join, axis=1)
+        new = pd.DataFrame(records)[keys].fillna("").astype(str).agg("|".join, axis=1)
+        previous = previous[~old.isin(set(new))]
+    pd.concat([previous, pd.DataFrame(records)], ignore_index=True).to_csv(path, index=False)
+
+
+def recorded_run(name, part, match):
+    """The last row of a part's runs CSV (name, in its output or else its reference folder)
+    whose columns equal match (a dict), as a dict; None if there is none. The result of a run
+    whose output folder has gone (a new machine, a committed reference run), so that the suite
+    does not run it again."""
+    found = [folder / name for folder in (output(part), reference(part)) if (folder / name).exists()]
+    if not found:
+        return None
+    table = pd.concat([pd.read_csv(path, dtype={"settings": str}) for path in found], ignore_index=True)
+    table["settings"] = table["settings"].fillna("")
+    hit = pd.Series(True, index=table.index)
+    for key, value in match.items():
+        hit &= table[key] == value if isinstance(value, str) else np.isclose(table[key], value)
+    return table[hit].iloc[-1].to_dict() if hit.any() else None
+
+
+def write_summary(rows, nprocs):
+    """Writes summary.csv and summary.md: these rows, plus earlier rows of other decks or
+    settings (a row is identified by its quantity and deck); a new row takes the place of the
+    earlier one it replaces, rows new to the summary go at its end."""
+    table = pd.DataFrame(rows)
+    output().mkdir(parents=True, exist_ok=True)
+    path = output() / "summary.csv"
+    if path.exists():
+        earlier = pd.read_csv(path)
+        new = {key: k for k, key in enumerate(zip(table["quantity"], table["deck"]))}
+        slots = [new.get(key) for key in zip(earlier["quantity"], earlier["deck"])]
+        merged = [table.iloc[[k]] if k is not None else earlier.iloc[[i]]
+                  for i, k in enumerate(slots)]
+        placed = {k for k in slots if k is not None}
+        merged += [table.iloc[[k]] for k in range(len(table)) if k not in placed]
+        table = pd.concat(merged, ignore_index=True)
+    table.to_csv(path, index=False)
+    lines = ["# Calibration summary", "",
+             f"Written by `calibration/run_calibration.py` on {time.strftime('%Y-%m-%d')}, "
+             f"{nprocs} MPI rank(s) per run. Spread: sample standard deviation over the seeds.",
+             "", "| quantity | paper | ours | spread | runs | deck | seeds |",
+             "|---|---|---|---|---|---|---|"]
+    for _, r in table.iterrows():
+        paper = "-" if pd.isna(r["paper"]) else f"{r['paper']:g}"
+        lines.append(f"| {r['quantity']} | {paper} | {r['ours']:.1f} | {r['spread']:.1f} "
+                     f"| {r['runs']} | `{r['deck']}` | {r['seeds']} |")
+    (output() / "summary.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))

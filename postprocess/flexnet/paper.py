@@ -1,0 +1,45 @@
+"""The paper's tables and measured values, as every driver and test reads them (the paper:
+"Numerical study of the retention behavior of a flexible barrier impacted by granular flows"
+in ../shared/paper; our copy prints Table 1's body without its numbers, which come from the
+earlier sessions' reading and are kept here once)."""
+from collections import namedtuple
+
+# Table 1: the piles of the paper's DEM (EDEM) calibration, angle of repose and its pair
+FrictionPair = namedtuple("FrictionPair", "phi_deg mu_s mu_r")
+TABLE1 = (FrictionPair(19.0, 0.233, 0.068), FrictionPair(24.0, 0.364, 0.068),
+          FrictionPair(30.0, 0.6, 0.068), FrictionPair(35.0, 0.8, 0.1))
+
+# Table 2: the amplification tests on the scale-down domain (mesh size m, grain mass kg,
+# particle amplification factor)
+AmplificationTest = namedtuple("AmplificationTest", "test mesh_m mass_kg ampl")
+TABLE2 = (AmplificationTest("C1-1", 0.05, 100, 1.0), AmplificationTest("C1-2", 0.05, 120, 1.0),
+          AmplificationTest("C2-1", 0.075, 120, 1.5), AmplificationTest("C2-2", 0.075, 120, 1.7),
+          AmplificationTest("C2-3", 0.075, 120, 1.8), AmplificationTest("C2-4", 0.075, 100, 1.8))
+AMPLIFICATION_CHOICE = "C2-3"  # the amplified system that retains like the original one
+
+# Table 3: the grading (mm) of the large-scale experiment and of the simulation
+TABLE3 = {"experiment": {"D10": 28.2, "D30": 33.0, "D50": 36.8, "D60": 39.0, "D90": 48.0, "Cu": 1.38, "Cc": 0.99},
+          "simulation": {"D10": 22.0, "D30": 28.0, "D50": 32.8, "D60": 34.8, "D90": 43.0, "Cu": 1.58, "Cc": 1.02}}
+D90_M = TABLE3["simulation"]["D90"] / 1e3  # the d90 in the paper's relative mesh size D_rm (Eq. 5)
+
+# Table 4: the full-scale test
+TABLE4 = {"density_kg_m3": 2650, "E_grain_GPa": 70, "E_geometry_GPa": 200, "poisson": 0.25,
+          "restitution": 0.8, "mass_kg": 6025, "grains": 35568, "mu_s": 0.6, "mu_r": 0.068,
+          "mu_sc": 0.488, "net_particle_d_m": 0.01, "net_particles": 3310, "bonds": 3698,
+          "net_density_kg_m3": 7650, "net_restitution": 0.4, "spacing_m": 0.015, "mesh_m": 0.075,
+          "net_width_m": 1.5, "net_height_m": 1.45, "dt_s": 1.71e-7, "channel_width_m": 1.5,
+          "slope_deg": 35, "slope_length_m": 7}
+
+# Table 5: the parametric study (our case name, the paper's test numbers, angle of repose deg,
+# mesh mm, rigid netting barrier); 2-1 has 1-2's settings and is the same run
+ParametricCase = namedtuple("ParametricCase", "case tests phi_deg mesh_mm rigid")
+TABLE5 = (ParametricCase("1-1", "1-1", 35.0, 75, 0), ParametricCase("1-2", "1-2 2-1", 30.0, 75, 0),
+          ParametricCase("1-3", "1-3", 24.0, 75, 0), ParametricCase("1-4", "1-4", 19.0, 75, 0),
+          ParametricCase("2-2", "2-2", 30.0, 105, 0), ParametricCase("2-3", "2-3", 30.0, 135, 0),
+          ParametricCase("150_flexible", "150_flexible", 30.0, 150, 0),
+          ParametricCase("150_rnb", "150_rnb", 30.0, 150, 1))
+
+# the measured values the calibration reproduces (Section 3)
+ANGLE_OF_REPOSE_DEG = 30.0          # the real material's pile
+INTERFACE_FRICTION_DEG = 21.0       # the column sliding test on the steel plate
+SLIDING_MU_SC = 0.488               # the paper's (EDEM) mu_s,c for it

@@ -1,0 +1,141 @@
+"""Running lmp_auto: the mpirun prefix, the -var arguments, a deck run into its output folder,
+what its LIGGGHTS log says (loop times, an early end at rest), and the bookkeeping of long runs
+done in pieces (their restart files, their wall time, progress lines).
+
+The shell scripts take the mpirun prefix from here too:
+  python3 -m flexnet.runs mpirun-prefix 2      # prints: mpirun -np 2 [--allow-run-as-root]
+"""
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from flexnet.decks import ROOT
+
+LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
+# what cases/common/in.barrier_run prints when a run with -var rest_v ends its flow early
+REST_MARK = "flow ended at rest at t = "
+RESTART_FILES = ("restart.end", "restart.a", "restart.b")
+WALL_FILE = "wall.csv"  # the runner's record of each call's wall time, per run
+
+
+def mpirun_prefix(nprocs, oversubscribe=False):
+    """The words before lmp_auto for nprocs MPI ranks (none for one); as root Open MPI needs
+    --allow-run-as-root, and oversubscribe lets tests run more ranks than cores."""
+    if nprocs <= 1:
+        return []
+    cmd = ["mpirun", "-np", str(nprocs)]
+    if oversubscribe:
+        cmd.append("--oversubscribe")
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd
+
+
+def var_args(variables):
+    """lmp_auto's -var NAME VALUE arguments for deck variables (a dict or pairs)."""
+    items = variables.items() if hasattr(variables, "items") else variables
+    return [word for key, value in items for word in ("-var", key, str(value))]
+
+
+def deck_command(exe, deck, variables=(), nprocs=1):
+    """The command line that runs a deck with these variables on nprocs ranks."""
+    return mpirun_prefix(nprocs) + [str(exe), "-in", str(deck)] + var_args(variables)
+
+
+def run_deck(exe, deck, out, variables=(), nprocs=1):
+    """Runs a deck from the repository root into the folder out (its -var out, relative to the
+    root), the screen output in out/screen.txt; returns the wall time (s), or raises naming
+    the command and the screen file."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    items = list(variables.items() if hasattr(variables, "items") else variables)
+    cmd = deck_command(exe, deck, [("out", os.path.relpath(out, ROOT))] + items, nprocs)
+    start = time.time()
+    with open(out / "screen.txt", "w") as screen:
+        proc = subprocess.run(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed; see {out / 'screen.txt'}")
+    return time.time() - start
+
+
+def loop_times(log_text):
+    """Every run command's (seconds, procs, steps, atoms) of a LIGGGHTS log, in order."""
+    return [(float(s), int(p), int(n), int(a)) for s, p, n, a in LOOP.findall(log_text)]
+
+
+def ended_at_rest(out):
+    """True if the run's log says that its flow ended early, the grains at rest (rest_v > 0)."""
+    log = Path(out) / "log.liggghts"
+    return log.exists() and REST_MARK in log.read_text(errors="replace")
+
+
+def resume_file(out):
+    """The newest restart file of a run (None if it has none)."""
+    files = [Path(out) / name for name in RESTART_FILES if (Path(out) / name).exists()]
+    return max(files, key=lambda f: f.stat().st_mtime) if files else None
+
+
+def record_wall(out, call, elapsed):
+    """Appends this call's wall time so far to the run's wall.csv (one row per progress line;
+    a call is named by its start time), so that a piece killed mid-run still counts."""
+    with open(Path(out) / WALL_FILE, "a") as f:
+        f.write(f"{call:.0f},{elapsed:.1f}\n")
+
+
+def wall_seconds(out):
+    """Wall time (s) of a run: the sum over the runner's calls of each one's last wall.csv
+    entry; for a run without wall.csv (run by hand or by Slurm) the sum of the loop times of
+    its (possibly appended) LIGGGHTS log, which leaves out setup and any piece killed before
+    its end (LIGGGHTS writes the line when a run command ends)."""
+    wall, log = Path(out) / WALL_FILE, Path(out) / "log.liggghts"
+    if wall.exists():
+        calls = {}
+        for line in wall.read_text().split():
+            call, elapsed = line.split(",")
+            calls[call] = max(calls.get(call, 0.0), float(elapsed))
+        return sum(calls.values())
+    if not log.exists():
+        return 0.0
+    return sum(seconds for seconds, _, _, _ in loop_times(log.read_text(errors="replace")))
+
+
+# the estimate of the time left uses the simulated time per wall second of this last stretch of
+# wall time: a case slows down once the flow loads the net and the deposit grows
+RATE_WINDOW = 900.0
+
+
+def recent_rate(samples, window=RATE_WINDOW):
+    """Simulated seconds per wall second over the last `window` wall seconds of samples, a
+    list of (wall s, simulated s) in time order (NaN while there are fewer than two)."""
+    if len(samples) < 2:
+        return float("nan")
+    wall_now, t_now = samples[-1]
+    wall_then, t_then = next((w, t) for w, t in samples if w >= wall_now - window)
+    if wall_then == wall_now:
+        wall_then, t_then = samples[-2]
+    return (t_now - t_then) / (wall_now - wall_then)
+
+
+def progress_line(name, t_now, t_stop, p_now, elapsed, rate):
+    """'name: t = .. of .. s, P = .. %, .. min so far, about .. min left' (the estimate from
+    the rate, simulated seconds per wall second; none without a positive rate)."""
+    text = f"{name}: t = {t_now:.2f} of {t_stop:.2f} s, P = {p_now:.2f} %, {elapsed / 60:.1f} min so far"
+    if rate > 0:
+        text += f", about {(t_stop - t_now) / rate / 60:.0f} min left"
+    return text
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) == 2 and argv[0] == "mpirun-prefix" and argv[1].isdigit():
+        print(" ".join(mpirun_prefix(int(argv[1]))))
+        return 0
+    print("usage: python3 -m flexnet.runs mpirun-prefix NPROCS", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,75 @@
+"""postprocess/flexnet, the package the drivers share: the mpirun prefix and -var arguments,
+LIGGGHTS's loop timer read from a log, a deck's variables as LIGGGHTS sets them, Student's t
+intervals against textbook values and a sample worked by hand, the paper's tables against the
+case decks that reproduce them; and that no file of the repository edits sys.path to import."""
+import math
+import os
+import re
+
+import pytest
+
+from flexnet import paper, runs, stats
+from flexnet.decks import ROOT, deck_variables
+
+LOG = """Setting up run ...
+Loop time of 0.25 on 1 procs for 200 steps with 35700 atoms, finish time Sun Dec 13 2026
+Pair  time (%) = 0.1 (40)
+Loop time of 1.5e+00 on 2 procs for 500 steps with 39185 atoms, finish time Sun Dec 13 2026
+"""
+
+
+def test_loop_times_reads_every_run():
+    assert runs.loop_times(LOG) == [(0.25, 1, 200, 35700), (1.5, 2, 500, 39185)]
+    assert runs.loop_times("no timer here\n") == []
+
+
+def test_mpirun_prefix_and_var_arguments():
+    assert runs.mpirun_prefix(1) == []
+    two = runs.mpirun_prefix(2, oversubscribe=True)
+    assert two[:4] == ["mpirun", "-np", "2", "--oversubscribe"]
+    assert ("--allow-run-as-root" in two) == (os.geteuid() == 0)
+    assert runs.var_args({"mu_s": 0.6, "out": "a b"}) == ["-var", "mu_s", "0.6", "-var", "out", "a b"]
+    assert runs.deck_command("lmp_auto", "in.x", [("seed", 7)]) == ["lmp_auto", "-in", "in.x", "-var", "seed", "7"]
+
+
+def test_deck_variables_take_the_command_line_first(tmp_path):
+    (tmp_path / "in.inner").write_text("variable a index 9\nvariable c index 3   # a comment\n")
+    (tmp_path / "in.outer").write_text(f"variable a index 1\ninclude {tmp_path}/in.inner\nvariable b index 2\n")
+    values = deck_variables(tmp_path / "in.outer", [("b", "5")])
+    assert (values["a"], values["b"], values["c"]) == ("1", "5", "3")
+
+
+def test_t_quantiles_are_the_textbook_values():
+    # two-sided 95 %: 12.706 (1 dof), 2.776 (4), 2.262 (9), 1.960 (infinite)
+    for dof, t in ((1, 12.706), (4, 2.776), (9, 2.262), (math.inf, 1.960)):
+        assert stats.t_quantile(dof) == pytest.approx(t, abs=5e-4)
+    with pytest.raises(ValueError):
+        stats.t_quantile(0)
+
+
+def test_mean_interval_by_hand():
+    # 1, 2, 3: mean 2, s = 1, half-width t(2) / sqrt(3) = 4.303 / 1.732 = 2.484
+    mean, low, high = stats.mean_interval([1.0, 2.0, 3.0])
+    assert mean == 2.0 and high - mean == pytest.approx(4.3027 / math.sqrt(3.0), rel=1e-4)
+    assert mean - low == pytest.approx(high - mean)
+    assert math.isnan(stats.mean_interval([5.0])[1])
+
+
+@pytest.mark.parametrize("case", paper.TABLE5, ids=lambda c: c.case)
+def test_table5_is_what_the_case_decks_run(case):
+    values = deck_variables(ROOT / "cases/parametric" / f"in.{case.case}")
+    assert float(values["phi_deg"]) == case.phi_deg
+    assert float(values["mesh"]) == pytest.approx(case.mesh_mm / 1e3)
+    assert int(values["rigid"]) == case.rigid
+    pair = {p.phi_deg: p for p in paper.TABLE1}[case.phi_deg]
+    assert (float(values["mu_s"]), float(values["mu_r"])) == (pair.mu_s, pair.mu_r)
+
+
+def test_no_file_edits_sys_path():
+    # the package and modules are imported by name (src_plugin/setup.sh installs a .pth file,
+    # tests/pytest.ini names the folders): a script that edits sys.path hides a broken install
+    edit = re.compile(r"sys\.path\.(insert|append)\(")
+    offenders = [str(path.relative_to(ROOT)) for folder in ("postprocess", "cases", "calibration", "tests", "src_plugin")
+                 for path in (ROOT / folder).rglob("*.py") if edit.search(path.read_text(errors="replace"))
+                 and path.name != "test_flexnet.py"]
+    assert offenders == []
