@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
-import plot_rolling_demo as demo
+import plot_rolling as demo
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -1,11 +1,11 @@
-"""postprocess/plot_rolling_demo.py on synthetic data with a known answer: a record that slides,
+"""postprocess/plot_rolling.py on synthetic data with a known answer: a record that slides,
 then decelerates at exactly 5/7 mu_r g, gives that deceleration back and writes a PNG."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-import plot_rolling_demo as demo
+import plot_rolling as demo
 
 
 

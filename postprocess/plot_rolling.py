@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plot the rolling demo (cases/demo/in.demo): speed of each sphere against time, with the
+"""Plot the rolling case (cases/rolling/in.rolling): speed of each sphere against time, with the
 deceleration of Eq. (3) for a rolling sphere, 5/7 mu_r g, drawn through the measured rolling
 phase; prints measured and predicted decelerations."""
 import argparse
@@ -58,7 +58,7 @@ def plot(frame, summary, t_from, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("csv", help="rolling.csv written by cases/demo/in.demo")
+    parser.add_argument("csv", help="rolling.csv written by cases/rolling/in.rolling")
     parser.add_argument("--mu-r", type=float, nargs="+", required=True,
                         help="rolling friction coefficient of sphere 1, 2, ... (the deck's mur1..)")
     parser.add_argument("--t-from", type=float, default=0.2,
