@@ -17,8 +17,7 @@
 
 namespace flexnet {
 
-void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p,
-                              double ri, double rj)
+void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p, double ri, double rj)
 {
   using namespace bond_column;
   const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
@@ -58,8 +57,8 @@ namespace {
    then one register plus a constant, and the loop's many columns fit the registers) or given
    at run time (Stride 0). */
 template <int Stride>
-inline __attribute__((always_inline)) void batch_loop(int n, int stride, double *bonds,
-                                                      double *work, double dt, bool with_stresses)
+inline __attribute__((always_inline)) void batch_loop(int n, int stride, double *bonds, double *work, double dt,
+                                                      bool with_stresses)
 {
   using namespace bond_column;
   using namespace work_column;
@@ -147,24 +146,23 @@ inline __attribute__((always_inline)) void batch_loop(int n, int stride, double 
     w[(TJ + 2) * s + e] = arm_j * nf2 - m2;
   }
   if (!with_stresses) return;
-  // the stresses at the bond's periphery, P&C 2004 Eq. 15, as parallel_bond_stresses
+    // the stresses at the bond's periphery, P&C 2004 Eq. 15, as parallel_bond_stresses
 #pragma GCC ivdep
   for (int e = 0; e < n; ++e) {
     const double mb0 = d[MB * s + e], mb1 = d[(MB + 1) * s + e], mb2 = d[(MB + 2) * s + e];
     const double fs0 = d[FS * s + e], fs1 = d[(FS + 1) * s + e], fs2 = d[(FS + 2) * s + e];
     const double radius = d[RADIUS * s + e], area = d[AREA * s + e];
-    w[SIGMA * s + e] = w[FN * s + e] / area +
-                       std::sqrt(mb0 * mb0 + mb1 * mb1 + mb2 * mb2) * radius / d[INERTIA * s + e];
-    w[TAU * s + e] = std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area +
-                     std::fabs(d[MT * s + e]) * radius / d[POLAR * s + e];
+    w[SIGMA * s + e] =
+        w[FN * s + e] / area + std::sqrt(mb0 * mb0 + mb1 * mb1 + mb2 * mb2) * radius / d[INERTIA * s + e];
+    w[TAU * s + e] =
+        std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area + std::fabs(d[MT * s + e]) * radius / d[POLAR * s + e];
   }
 }
 
 }  // namespace
 
 FLEXNET_VECTOR_VARIANTS
-void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
-                         bool with_stresses)
+void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt, bool with_stresses)
 {
   if (stride == kBondBlock)
     batch_loop<kBondBlock>(n, stride, bonds, work, dt, with_stresses);
@@ -172,10 +170,9 @@ void parallel_bond_batch(int n, int stride, double *bonds, double *work, double 
     batch_loop<0>(n, stride, bonds, work, dt, with_stresses);
 }
 
-ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
-                                      const double dx[3], const double dv[3], const double wi[3],
-                                      const double wj[3], double ri, double rj, double dt,
-                                      bool with_stresses)
+ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s, const double dx[3],
+                                      const double dv[3], const double wi[3], const double wj[3], double ri, double rj,
+                                      double dt, bool with_stresses)
 {
   using namespace work_column;
   double bond[bond_column::COUNT] = {0.0}, work[work_column::COUNT] = {0.0};
@@ -201,8 +198,8 @@ ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondS
   return r;
 }
 
-void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i,
-                                 double arm_j, const double in[12], double out[12])
+void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i, double arm_j,
+                                 const double in[12], double out[12])
 {
   const double *ui = in, *ti = in + 3, *uj = in + 6, *tj = in + 9;
   double turn[3], lever[3], d[3], t[3], f[3], m[3];

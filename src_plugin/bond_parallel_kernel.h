@@ -35,23 +35,23 @@
 namespace flexnet {
 
 struct ParallelBondParams {
-  double kn;         // normal stiffness per unit area (Pa/m)
-  double ks;         // shear stiffness per unit area (Pa/m)
-  double lambda;     // bond radius multiplier of min(r_i, r_j) (-)
-  double sigma_c;    // tensile strength (Pa); <= 0: unbreakable in tension
-  double tau_c;      // shear strength (Pa); <= 0: unbreakable in shear
-  double damp_n;     // viscous damping of the relative normal velocity (N s/m)
-  double damp_t;     // viscous damping of the relative tangential velocity (N s/m)
-  double damp_r;     // viscous damping of the relative angular velocity (N m s)
+  double kn;       // normal stiffness per unit area (Pa/m)
+  double ks;       // shear stiffness per unit area (Pa/m)
+  double lambda;   // bond radius multiplier of min(r_i, r_j) (-)
+  double sigma_c;  // tensile strength (Pa); <= 0: unbreakable in tension
+  double tau_c;    // shear strength (Pa); <= 0: unbreakable in shear
+  double damp_n;   // viscous damping of the relative normal velocity (N s/m)
+  double damp_t;   // viscous damping of the relative tangential velocity (N s/m)
+  double damp_r;   // viscous damping of the relative angular velocity (N m s)
 };
 
 // What a bond remembers between steps (all in the global frame, kept normal to n where noted).
 struct ParallelBondState {
-  double length0;    // reference length L0 (m), the centre distance at bonding
-  double fs[3];      // shear force on i (N), normal to n
-  double mt;         // twisting moment on i about n (N m)
-  double mb[3];      // bending moment on i (N m), normal to n
-  double n[3];       // the bond's axis in the last step (zero before the first)
+  double length0;  // reference length L0 (m), the centre distance at bonding
+  double fs[3];    // shear force on i (N), normal to n
+  double mt;       // twisting moment on i about n (N m)
+  double mb[3];    // bending moment on i (N m), normal to n
+  double n[3];     // the bond's axis in the last step (zero before the first)
 };
 
 /* The state as the plain doubles that restart files and atom migration carry, in the fields'
@@ -85,18 +85,18 @@ inline ParallelBondSection bond_section(double lambda, double ri, double rj)
 
 // Forces and torques of one bond on its two particles, plus its stresses.
 struct ParallelBondResult {
-  double fi[3];          // force on i (N); force on j is -fi
-  double ti[3], tj[3];   // torques on i and j (N m)
-  double fn;             // elastic normal force (N), tension positive
-  double sigma_max;      // maximum tensile stress (Pa)
-  double tau_max;        // maximum shear stress (Pa)
+  double fi[3];         // force on i (N); force on j is -fi
+  double ti[3], tj[3];  // torques on i and j (N m)
+  double fn;            // elastic normal force (N), tension positive
+  double sigma_max;     // maximum tensile stress (Pa)
+  double tau_max;       // maximum shear stress (Pa)
 };
 
 // Elastic normal force and the peripheral stresses of Eq. 15 (P&C 2004) for a bond of the
 // current length; also what the outputs report between steps.
 inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBondState &s,
-                                   const ParallelBondSection &sec, double length, double &fn,
-                                   double &sigma_max, double &tau_max)
+                                   const ParallelBondSection &sec, double length, double &fn, double &sigma_max,
+                                   double &tau_max)
 {
   fn = p.kn * sec.area * (length - s.length0);
   sigma_max = fn / sec.area + std::sqrt(dot3(s.mb, s.mb)) * sec.radius / sec.inertia;
@@ -115,28 +115,58 @@ enum {
   // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the
   // centre line on i's side r_i / (r_i + r_j), the damping (N s/m, N s/m, N m s) and the
   // section R (m), A (m^2), I, J (m^4)
-  LENGTH0 = 0, KN_A, KS_A, KN_I, KS_J, SHARE_I, DAMP_N, DAMP_T, DAMP_R, RADIUS, AREA, INERTIA, POLAR,
+  LENGTH0 = 0,
+  KN_A,
+  KS_A,
+  KN_I,
+  KS_J,
+  SHARE_I,
+  DAMP_N,
+  DAMP_T,
+  DAMP_R,
+  RADIUS,
+  AREA,
+  INERTIA,
+  POLAR,
   // the state: ParallelBondState's values (bond_state_to_values) from FS on, L0 apart
-  FS = 13, MT = 16, MB = 17, AXIS = 20,
+  FS = 13,
+  MT = 16,
+  MB = 17,
+  AXIS = 20,
   COUNT = 23
 };
 // the batch's column of the state's value v (0 <= v < kBondStateValues), and back (in bytes)
-inline int state_column(int v) { return v == 0 ? LENGTH0 : FS + v - 1; }
-constexpr size_t state_value_offset(int column) { return (column - FS + 1) * sizeof(double); }
+inline int state_column(int v)
+{
+  return v == 0 ? LENGTH0 : FS + v - 1;
+}
+constexpr size_t state_value_offset(int column)
+{
+  return (column - FS + 1) * sizeof(double);
+}
 static_assert(COUNT == FS + kBondStateValues - 1, "the state's values end the bond columns");
 static_assert(offsetof(ParallelBondState, fs) == state_value_offset(FS) &&
                   offsetof(ParallelBondState, mt) == state_value_offset(MT) &&
                   offsetof(ParallelBondState, mb) == state_value_offset(MB) &&
                   offsetof(ParallelBondState, n) == state_value_offset(AXIS),
               "the state's columns follow ParallelBondState's fields");
-}
+}  // namespace bond_column
 namespace work_column {
 enum {
   // the step's inputs: dx = x_j - x_i (m), dv = v_j - v_i (m/s), the two angular velocities (rad/s)
-  DX = 0, DV = 3, WI = 6, WJ = 9,
+  DX = 0,
+  DV = 3,
+  WI = 6,
+  WJ = 9,
   // the results: force on i (j feels -FI), torques on i and j, length (m), elastic normal force
   // (N, tension positive) and, when asked for, the stresses of P&C 2004, Eq. 15 (Pa)
-  FI = 12, TI = 15, TJ = 18, LENGTH = 21, FN, SIGMA, TAU,
+  FI = 12,
+  TI = 15,
+  TJ = 18,
+  LENGTH = 21,
+  FN,
+  SIGMA,
+  TAU,
   COUNT
 };
 }
@@ -144,8 +174,7 @@ enum {
 // The stride that parallel_bond_batch is fastest with: blocks of this many bonds.
 const int kBondBlock = 64;
 
-void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p,
-                              double ri, double rj);
+void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p, double ri, double rj);
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s);
 void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondState &s);
 
@@ -155,16 +184,14 @@ void bond_batch_get_state(const double *bonds, int stride, int e, ParallelBondSt
    setup, where no step has been taken). The stresses cost two square roots and four
    divisions per bond, so they are computed only when asked for (with_stresses), else left
    alone. Any stride works; kBondBlock is the fastest (a loop compiled for it). */
-void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt,
-                         bool with_stresses);
+void parallel_bond_batch(int n, int stride, double *bonds, double *work, double dt, bool with_stresses);
 
 /* One bond by itself (a batch of one): dx = x_j - x_i (m), dv = v_j - v_i (m/s), wi, wj the
    angular velocities (rad/s), ri, rj the particle radii (m). Without with_stresses,
    sigma_max and tau_max are returned as 0. */
-ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s,
-                                      const double dx[3], const double dv[3], const double wi[3],
-                                      const double wj[3], double ri, double rj, double dt,
-                                      bool with_stresses = true);
+ParallelBondResult parallel_bond_step(const ParallelBondParams &p, ParallelBondState &s, const double dx[3],
+                                      const double dv[3], const double wi[3], const double wj[3], double ri, double rj,
+                                      double dt, bool with_stresses = true);
 
 // The breakage test: a bond breaks for good when either maximum stress reaches its strength.
 inline bool parallel_bond_breaks(double sigma_c, double tau_c, double sigma_max, double tau_max)
@@ -187,7 +214,10 @@ struct ParallelBondModes {
 
 // The arm from particle i's centre to the bond centre, which divides the centre line of
 // length length0 in proportion to the radii (j's arm is length0 minus it).
-inline double bond_arm_i(double length0, double ri, double rj) { return length0 * ri / (ri + rj); }
+inline double bond_arm_i(double length0, double ri, double rj)
+{
+  return length0 * ri / (ri + rj);
+}
 
 inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj)
 {
@@ -222,8 +252,8 @@ inline double damped_critical_dt(double m, double k, double c)
    (t - (t.n) n); out is (-f, -a_i n x f - m, f, -a_j n x f + m). The same with the damping
    modes (parallel_bond_damping) gives the damping matrix's action on velocities. A rigid
    motion gives 0, and K_b is symmetric (tests/unit). */
-void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i,
-                                 double arm_j, const double in[12], double out[12]);
+void parallel_bond_linear_action(const ParallelBondModes &k, const double n[3], double arm_i, double arm_j,
+                                 const double in[12], double out[12]);
 
 /* Sub-steps per time step for the net's own integration (fix bond/parallel substep auto): the
    fewest n >= 1 with dt / n <= fraction * dt_critical. */

@@ -10,10 +10,9 @@
 namespace flexnet {
 
 FLEXNET_VECTOR_VARIANTS
-void substep_kick_drift(int n, double h, const double *__restrict__ kick_v,
-                        const double *__restrict__ kick_w, const double *__restrict__ held_f,
-                        const double *__restrict__ held_t, const double *__restrict__ bond_f,
-                        const double *__restrict__ bond_t, double *__restrict__ x,
+void substep_kick_drift(int n, double h, const double *__restrict__ kick_v, const double *__restrict__ kick_w,
+                        const double *__restrict__ held_f, const double *__restrict__ held_t,
+                        const double *__restrict__ bond_f, const double *__restrict__ bond_t, double *__restrict__ x,
                         double *__restrict__ v, double *__restrict__ omega)
 {
   for (int j = 0; j < n; ++j) {

@@ -20,9 +20,9 @@ namespace flexnet {
    n values, three per atom (x, y, z): kick_v = h / m and kick_w = h / I of each value's atom,
    held_f / held_t the held forces (N) and torques (N m), bond_f / bond_t the bonds' (N, N m);
    x (m), v (m/s) and omega (rad/s) advance in place. */
-void substep_kick_drift(int n, double h, const double *kick_v, const double *kick_w,
-                        const double *held_f, const double *held_t, const double *bond_f,
-                        const double *bond_t, double *x, double *v, double *omega);
+void substep_kick_drift(int n, double h, const double *kick_v, const double *kick_w, const double *held_f,
+                        const double *held_t, const double *bond_f, const double *bond_t, double *x, double *v,
+                        double *omega);
 
 }  // namespace flexnet
 

@@ -51,9 +51,9 @@ flexnet::BondParallelSettings settings_from(LAMMPS *lmp, int narg, char **arg)
 }  // namespace
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond),
-      list(lmp, settings, store), ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, ghosts, breaks), nsub(1),
-      max_length0(0.0), dt_critical(0.0), stats_step(-1)
+    : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond), list(lmp, settings, store),
+      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, ghosts, breaks), nsub(1), max_length0(0.0),
+      dt_critical(0.0), stats_step(-1)
 {
   for (size_t w = 0; w < settings.warnings.size(); ++w) flexnet::warn(lmp, settings.warnings[w]);
 
@@ -102,7 +102,8 @@ void FixBondParallel::post_create()
   if (from_restart && (!settings.source_fix.empty() || !settings.source_file.empty()))
     error->all(FLERR, "fix bond/parallel: the bonds were restored from the restart file; "
                       "drop 'from'/'file' after read_restart");
-  if (!from_restart) flexnet::create_bonds(lmp, store, groupbit, group->names[igroup], flexnet::bond_pairs(lmp, settings));
+  if (!from_restart)
+    flexnet::create_bonds(lmp, store, groupbit, group->names[igroup], flexnet::bond_pairs(lmp, settings));
   // LIGGGHTS calls set_arrays() for every atom at the first setup after a fix with
   // create_attribute is created; that would erase the bonds just made. Atoms inserted later
   // still get set_arrays().
@@ -153,7 +154,8 @@ void FixBondParallel::check_integrators()
                                         "'substep' this fix integrates group %s itself and holds its other bonded "
                                         "atoms, so leave them out of fix %s",
                                         static_cast<long>(both), other->id, other->style,
-                                        settings.substep_group.c_str(), other->id).c_str());
+                                        settings.substep_group.c_str(), other->id)
+                            .c_str());
   }
 }
 
@@ -197,14 +199,16 @@ void FixBondParallel::check_time_step()
     error->all(FLERR, ("fix bond/parallel: 'substep auto' would need " + std::to_string(nsub) +
                        " sub-steps of time step " + flexnet::fmt(update->dt) + " s for the bonds' critical step " +
                        flexnet::fmt(dt_critical) + " s, more than " + std::to_string(kMaxAutoSubsteps) +
-                       ": check the moduli (Pa) and the particles' density (kg/m^3), or shorten the time step").c_str());
+                       ": check the moduli (Pa) and the particles' density (kg/m^3), or shorten the time step")
+                          .c_str());
   const double h = update->dt / nsub;
   if (substepping())
     flexnet::print_line(lmp, flexnet::format("fix bond/parallel: critical time step %g s (time step %g s in %d "
-                                             "sub-steps of %g s)\n", dt_critical, update->dt, nsub, h));
+                                             "sub-steps of %g s)\n",
+                                             dt_critical, update->dt, nsub, h));
   else
-    flexnet::print_line(lmp, flexnet::format("fix bond/parallel: critical time step %g s (time step %g s)\n",
-                                             dt_critical, update->dt));
+    flexnet::print_line(
+        lmp, flexnet::format("fix bond/parallel: critical time step %g s (time step %g s)\n", dt_critical, update->dt));
   if (h > dt_critical) {
     const std::string msg =
         substepping()
@@ -212,8 +216,10 @@ void FixBondParallel::check_time_step()
                               h, update->dt, nsub, dt_critical)
             : flexnet::format("fix bond/parallel: time step %g s exceeds the bonds' critical time step %g s",
                               update->dt, dt_critical);
-    if (settings.dt_error) error->all(FLERR, msg.c_str());
-    else if (comm->me == 0) error->warning(FLERR, msg.c_str());
+    if (settings.dt_error)
+      error->all(FLERR, msg.c_str());
+    else if (comm->me == 0)
+      error->warning(FLERR, msg.c_str());
   }
 }
 
@@ -324,9 +330,10 @@ void FixBondParallel::compute_stats()
       const flexnet::ParallelBondState &s = store.state(i, b);
       double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       double fn, sigma, tau;
-      flexnet::parallel_bond_stresses(flexnet::bond_params(settings, s.length0, rmass[i], rmass[j], radius[i], radius[j]),
-                                      s, flexnet::bond_section(settings.lambda, radius[i], radius[j]),
-                                      std::sqrt(flexnet::dot3(dx, dx)), fn, sigma, tau);
+      flexnet::parallel_bond_stresses(
+          flexnet::bond_params(settings, s.length0, rmass[i], rmass[j], radius[i], radius[j]), s,
+          flexnet::bond_section(settings.lambda, radius[i], radius[j]), std::sqrt(flexnet::dot3(dx, dx)), fn, sigma,
+          tau);
       sums[0] += 1.0;
       maxima[0] = std::max(maxima[0], fn);
       maxima[1] = std::max(maxima[1], sigma);
@@ -402,8 +409,9 @@ void FixBondParallel::unpack_restart(int i, int nth)
   const int length = static_cast<int>(extra[i][m]);
   const int bonds = static_cast<int>(extra[i][m + 1]);
   if (bonds > store.maxbond())
-    flexnet::error_one(lmp, flexnet::format("fix bond/parallel: atom %d has %d bonds in the restart file; max_bonds is %d",
-                                            atom->tag[i], bonds, store.maxbond()));
+    flexnet::error_one(lmp,
+                       flexnet::format("fix bond/parallel: atom %d has %d bonds in the restart file; max_bonds is %d",
+                                       atom->tag[i], bonds, store.maxbond()));
   // Restart files written before the peaks were kept have a record 4 values shorter; their
   // peaks start again from the displacement at the restart.
   const bool with_peaks = length == flexnet::BondStore::record_length(bonds);

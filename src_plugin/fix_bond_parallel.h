@@ -69,11 +69,11 @@ private:
   flexnet::NetGhostComm ghosts;
   flexnet::BondBreakLog breaks;
   flexnet::NetSubsteps substeps;
-  int nsub;                   // sub-steps of this run (1 without sub-stepping)
-  double max_length0;         // longest reference length of any bond (m)
-  double dt_critical;         // from setup (s)
-  bigint stats_step;          // the step stats were computed for (-1: out of date)
-  double stats[5];            // intact, broken, max tension, max sigma, max tau
+  int nsub;            // sub-steps of this run (1 without sub-stepping)
+  double max_length0;  // longest reference length of any bond (m)
+  double dt_critical;  // from setup (s)
+  bigint stats_step;   // the step stats were computed for (-1: out of date)
+  double stats[5];     // intact, broken, max tension, max sigma, max tau
 
   bool substepping() const { return settings.substep_request != 0; }
   void check_integrators();

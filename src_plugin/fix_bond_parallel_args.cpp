@@ -22,8 +22,8 @@ const long kMaxSubsteps = 100000;
 // The fix's keywords: a word after 'from' or 'file' that is one of them means the value was left out.
 bool is_keyword(const std::string &word)
 {
-  static const char *const keywords[] = {"kn", "ks", "youngs", "shear", "radius", "damping", "strength",
-                                         "max_bonds", "dtcheck", "substep", "from", "file"};
+  static const char *const keywords[] = {"kn",       "ks",        "youngs",  "shear",   "radius", "damping",
+                                         "strength", "max_bonds", "dtcheck", "substep", "from",   "file"};
   for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
     if (word == keywords[k]) return true;
   return false;
@@ -32,8 +32,8 @@ bool is_keyword(const std::string &word)
 }  // namespace
 
 BondParallelSettings::BondParallelSettings()
-    : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0),
-      zeta_r(0.0), sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0)
+    : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
+      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0)
 {
 }
 
@@ -46,10 +46,14 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     const std::string key = in.word();
     if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
       const double value = in.number(key, POSITIVE);
-      if (key == "kn" || key == "youngs") s.kn_or_e = value;
-      else s.ks_or_g = value;
-      if (key == "kn" || key == "ks") have_k = true;
-      else have_moduli = true;
+      if (key == "kn" || key == "youngs")
+        s.kn_or_e = value;
+      else
+        s.ks_or_g = value;
+      if (key == "kn" || key == "ks")
+        have_k = true;
+      else
+        have_moduli = true;
     } else if (key == "radius") {
       s.lambda = in.number("radius", POSITIVE);
     } else if (key == "damping") {
@@ -90,7 +94,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     in.fail(have_moduli ? "'youngs' (Pa) is required with 'shear'"
                         : "normal stiffness 'kn' (Pa/m) or 'youngs' (Pa) is required");
   if (s.ks_or_g < 0.0)
-    in.fail(have_moduli ? "'shear' (Pa) is required with 'youngs'" : "shear stiffness 'ks' (Pa/m) is required with 'kn'");
+    in.fail(have_moduli ? "'shear' (Pa) is required with 'youngs'"
+                        : "shear stiffness 'ks' (Pa/m) is required with 'kn'");
   if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
   s.modulus_mode = have_moduli;
   const std::string me = "fix bond/parallel: ";
@@ -106,8 +111,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
   return s;
 }
 
-ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj,
-                               double ri, double rj)
+ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj, double ri,
+                               double rj)
 {
   ParallelBondParams p;
   const double per_length = s.modulus_mode ? 1.0 / length0 : 1.0;

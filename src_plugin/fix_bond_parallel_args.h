@@ -14,17 +14,17 @@
 namespace flexnet {
 
 struct BondParallelSettings {
-  bool modulus_mode;          // stiffness from Young's and shear moduli (kn = E/L0, ks = G/L0)
-  double kn_or_e, ks_or_g;    // Pa/m, or Pa in modulus mode
-  double lambda;              // bond radius multiplier (-)
-  double zeta_n, zeta_t, zeta_r;  // damping ratios (-)
-  double sigma_c, tau_c;      // strengths (Pa), 0 = unbreakable
-  int maxbond;                // bonds per atom that the arrays hold
-  bool dt_error;              // dt above the critical step: error (true) or warning
-  std::string source_fix;     // 'from': the fix wirenet whose bonds are made
-  std::string source_file;    // 'file': the file of atom ID pairs
-  int substep_request;        // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
-  std::string substep_group;  // the atoms the fix integrates with sub-stepping
+  bool modulus_mode;                  // stiffness from Young's and shear moduli (kn = E/L0, ks = G/L0)
+  double kn_or_e, ks_or_g;            // Pa/m, or Pa in modulus mode
+  double lambda;                      // bond radius multiplier (-)
+  double zeta_n, zeta_t, zeta_r;      // damping ratios (-)
+  double sigma_c, tau_c;              // strengths (Pa), 0 = unbreakable
+  int maxbond;                        // bonds per atom that the arrays hold
+  bool dt_error;                      // dt above the critical step: error (true) or warning
+  std::string source_fix;             // 'from': the fix wirenet whose bonds are made
+  std::string source_file;            // 'file': the file of atom ID pairs
+  int substep_request;                // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
+  std::string substep_group;          // the atoms the fix integrates with sub-stepping
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 
   BondParallelSettings();
@@ -39,8 +39,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 /* The coefficients of one bond of reference length length0 between atoms of masses mi, mj
    (kg) and radii ri, rj (m): the stiffnesses per unit area (per length in modulus mode) and
    the damping coefficients c = 2 zeta sqrt(m k) of the two-body oscillators of each mode. */
-ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj,
-                               double ri, double rj);
+ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj, double ri,
+                               double rj);
 
 }  // namespace flexnet
 

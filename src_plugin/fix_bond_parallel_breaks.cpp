@@ -13,8 +13,7 @@
 
 namespace flexnet {
 
-void BondBreakLog::add(int tag_lo, int tag_hi, double time, const double centre[3], double sigma_max,
-                       double tau_max)
+void BondBreakLog::add(int tag_lo, int tag_hi, double time, const double centre[3], double sigma_max, double tau_max)
 {
   const double rec[kRecord] = {static_cast<double>(update->ntimestep),
                                time,
@@ -41,11 +40,10 @@ int BondBreakLog::report()
   std::vector<double> all(total);
   if (comm->me == 0)
     for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-  MPI_Gatherv(mine ? &records[0] : NULL, mine, MPI_DOUBLE, &all[0], &counts[0], &offsets[0], MPI_DOUBLE, 0,
-              world);
+  MPI_Gatherv(mine ? &records[0] : NULL, mine, MPI_DOUBLE, &all[0], &counts[0], &offsets[0], MPI_DOUBLE, 0, world);
   if (comm->me == 0) {
     // in time order (sub-steps), then by the bond's atom IDs
-    std::vector<std::pair<std::pair<double, std::pair<int, int> >, int> > order;
+    std::vector<std::pair<std::pair<double, std::pair<int, int>>, int>> order;
     for (int r = 0; r < total / kRecord; ++r) {
       const double *rec = &all[r * kRecord];
       order.push_back(std::make_pair(
@@ -56,8 +54,8 @@ int BondBreakLog::report()
       const double *rec = &all[order[k].second * kRecord];
       print_line(lmp, format("fix bond/parallel: bond %d-%d broke at step %ld (t = %.9g s) at (%g %g %g) m, "
                              "sigma_max %g Pa, tau_max %g Pa\n",
-                             static_cast<int>(rec[2]), static_cast<int>(rec[3]), static_cast<long>(rec[0]),
-                             rec[1], rec[4], rec[5], rec[6], rec[7], rec[8]));
+                             static_cast<int>(rec[2]), static_cast<int>(rec[3]), static_cast<long>(rec[0]), rec[1],
+                             rec[4], rec[5], rec[6], rec[7], rec[8]));
     }
   }
   return total / kRecord;

@@ -56,10 +56,10 @@ private:
 
   LAMMPS_NS::Fix *fix_;
   BondList &list_;
-  std::vector<Pick> cache_[2];  // per swap: send side (0), receive side (1)
-  std::vector<double> need_;    // per atom while the picks are found: 1 if sent
-  std::vector<double> *vector_; // non-NULL: the swaps carry this vector
-  size_t calls_[2];             // swaps packed / unpacked in this communication
+  std::vector<Pick> cache_[2];   // per swap: send side (0), receive side (1)
+  std::vector<double> need_;     // per atom while the picks are found: 1 if sent
+  std::vector<double> *vector_;  // non-NULL: the swaps carry this vector
+  size_t calls_[2];              // swaps packed / unpacked in this communication
 };
 
 }  // namespace flexnet

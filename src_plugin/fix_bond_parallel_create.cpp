@@ -108,7 +108,8 @@ void create_bonds(LAMMPS_NS::LAMMPS *lmp, BondStore &store, int groupbit, const 
     for (int e = 0; e < 2; ++e)
       if (ends[e] < 1 || ends[e] > maxtag || where[ends[e]] < 0)
         lmp->error->all(FLERR, format("fix bond/parallel: bond %d-%d: atom %d is not in group %s", ends[0], ends[1],
-                                      ends[e], group.c_str()).c_str());
+                                      ends[e], group.c_str())
+                                   .c_str());
     if (ends[0] == ends[1])
       lmp->error->all(FLERR, format("fix bond/parallel: bond %d-%d joins an atom to itself", ends[0], ends[1]).c_str());
     const double *xa = &all[4 * where[ends[0]] + 1], *xb = &all[4 * where[ends[1]] + 1];

@@ -38,8 +38,8 @@ ParallelBondParams BondList::params(int e) const
 {
   const BondRef &ref = bonds[e];
   const double *rmass = atom->rmass, *radius = atom->radius;
-  return bond_params(settings_, store_.state(ref.owner, ref.slot).length0, rmass[ref.lo], rmass[ref.hi],
-                     radius[ref.lo], radius[ref.hi]);
+  return bond_params(settings_, store_.state(ref.owner, ref.slot).length0, rmass[ref.lo], rmass[ref.hi], radius[ref.lo],
+                     radius[ref.hi]);
 }
 
 int BondList::partner_index(int i, int slot) const
@@ -374,9 +374,11 @@ void BondList::copy_net_out(bool ghosts)
 size_t BondList::bytes() const
 {
   return (batch_.capacity() + work_.capacity() + member_f.capacity() + member_t.capacity() + net_x.capacity() +
-          net_v.capacity() + net_omega.capacity()) * sizeof(double) +
+          net_v.capacity() + net_omega.capacity()) *
+             sizeof(double) +
          (end_member.capacity() + end_place.capacity() + end_atom.capacity() + net_atom.capacity() +
-          net_place.capacity()) * sizeof(int) +
+          net_place.capacity()) *
+             sizeof(int) +
          bonds.capacity() * sizeof(BondRef) + rows_.bytes();
 }
 

@@ -35,10 +35,10 @@ class BondBreakLog;
 
 // How the fix sees an atom, by its mask.
 struct NetMasks {
-  int groupbit;         // the fix's group: the atoms bonds may join
-  int substep_bit;      // the substep group (0 without sub-stepping)
-  bool substepping;     // the fix integrates the substep group itself
-  std::string group;    // the fix's group's name, for messages
+  int groupbit;       // the fix's group: the atoms bonds may join
+  int substep_bit;    // the substep group (0 without sub-stepping)
+  bool substepping;   // the fix integrates the substep group itself
+  std::string group;  // the fix's group's name, for messages
   bool member(int mask) const { return (mask & groupbit) != 0; }
   // moved by the sub-steps: in the fix's group and the substep group
   bool substepped(int mask) const { return (mask & groupbit) && (mask & substep_bit); }
@@ -48,19 +48,19 @@ struct NetMasks {
 };
 
 struct BondRef {
-  int lo, hi;                // local or ghost indices of the lower- and higher-ID atom
-  int owner, slot;           // the local atom and slot whose state is stored
-  int partner;               // the other atom's index
-  int partner_slot;          // its slot for this bond if it is local, else -1
-  int lo_net, hi_net;        // lo's and hi's places in the net's copy (net_x, ...)
+  int lo, hi;          // local or ghost indices of the lower- and higher-ID atom
+  int owner, slot;     // the local atom and slot whose state is stored
+  int partner;         // the other atom's index
+  int partner_slot;    // its slot for this bond if it is local, else -1
+  int lo_net, hi_net;  // lo's and hi's places in the net's copy (net_x, ...)
 };
 
 // One evaluation of the bonds.
 struct BondPass {
-  double dt;       // they advance by this (s); 0 at setup, where no time has passed and nothing breaks
-  double time;     // at the end of the step (or sub-step) in progress, for the break records (s)
-  bool rows;       // fill the local output's rows
-  bool substeps;   // inside the sub-steps: from and to the net's copy, else the atom arrays
+  double dt;      // they advance by this (s); 0 at setup, where no time has passed and nothing breaks
+  double time;    // at the end of the step (or sub-step) in progress, for the break records (s)
+  bool rows;      // fill the local output's rows
+  bool substeps;  // inside the sub-steps: from and to the net's copy, else the atom arrays
 };
 
 class BondList : protected LAMMPS_NS::Pointers {

@@ -104,12 +104,12 @@ public:
 
 private:
   int maxbond_;
-  std::vector<int> nbond_;                // number of intact bonds
-  RowTable<int> partner_;                 // partner atom IDs
-  RowTable<ParallelBondState> state_;     // one state per bond
-  RowTable<double> x0_;                   // position at bonding (m)
-  RowTable<double> disp_;                 // kDispColumns (m)
-  RowTable<double> bond_ft_;              // kForceValues
+  std::vector<int> nbond_;             // number of intact bonds
+  RowTable<int> partner_;              // partner atom IDs
+  RowTable<ParallelBondState> state_;  // one state per bond
+  RowTable<double> x0_;                // position at bonding (m)
+  RowTable<double> disp_;              // kDispColumns (m)
+  RowTable<double> bond_ft_;           // kForceValues
 };
 
 }  // namespace flexnet

@@ -23,7 +23,9 @@ class NetGhostComm;
 class NetSubsteps : protected LAMMPS_NS::Pointers {
 public:
   NetSubsteps(LAMMPS_NS::LAMMPS *lmp, BondList &list, NetGhostComm &comm, BondBreakLog &breaks)
-      : Pointers(lmp), list_(list), comm_(comm), breaks_(breaks) {}
+      : Pointers(lmp), list_(list), comm_(comm), breaks_(breaks)
+  {
+  }
   /* The step's first half: nsub sub-steps of the step ending at t_end (s), the last one
      filling the local output's rows if rows. */
   void first_half(int nsub, double t_end, bool rows);

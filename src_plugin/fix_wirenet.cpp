@@ -42,27 +42,43 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg++];
-    if (key == "type") type = flexnet::integer_arg(error, "wirenet", narg, arg, iarg, "type", 1);
-    else if (key == "width") spec.width = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "width");
-    else if (key == "height") spec.height = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "height");
-    else if (key == "mesh") spec.mesh = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "mesh");
-    else if (key == "spacing") spec.spacing = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "spacing");
-    else if (key == "angle") spec.alpha_deg = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "angle");
-    else if (key == "diameter") diameter = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "diameter");
-    else if (key == "density") density = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "density");
-    else if (key == "gap") gap = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "gap");
+    if (key == "type")
+      type = flexnet::integer_arg(error, "wirenet", narg, arg, iarg, "type", 1);
+    else if (key == "width")
+      spec.width = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "width");
+    else if (key == "height")
+      spec.height = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "height");
+    else if (key == "mesh")
+      spec.mesh = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "mesh");
+    else if (key == "spacing")
+      spec.spacing = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "spacing");
+    else if (key == "angle")
+      spec.alpha_deg = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "angle");
+    else if (key == "diameter")
+      diameter = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "diameter");
+    else if (key == "density")
+      density = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "density");
+    else if (key == "gap")
+      gap = flexnet::number_arg(error, "wirenet", narg, arg, iarg, "gap");
     else if (key == "anchor") {
       // anchor none | all | one or more of left right bottom top
       int words = 0;
       for (; iarg < narg; ++iarg, ++words) {
         const std::string edge = arg[iarg];
-        if (edge == "left") anchor_mask |= flexnet::EDGE_LEFT;
-        else if (edge == "right") anchor_mask |= flexnet::EDGE_RIGHT;
-        else if (edge == "bottom") anchor_mask |= flexnet::EDGE_BOTTOM;
-        else if (edge == "top") anchor_mask |= flexnet::EDGE_TOP;
-        else if (edge == "all" && words == 0) anchor_all = true;
-        else if (edge == "none" && words == 0) anchor_mask = 0;
-        else break;
+        if (edge == "left")
+          anchor_mask |= flexnet::EDGE_LEFT;
+        else if (edge == "right")
+          anchor_mask |= flexnet::EDGE_RIGHT;
+        else if (edge == "bottom")
+          anchor_mask |= flexnet::EDGE_BOTTOM;
+        else if (edge == "top")
+          anchor_mask |= flexnet::EDGE_TOP;
+        else if (edge == "all" && words == 0)
+          anchor_all = true;
+        else if (edge == "none" && words == 0)
+          anchor_mask = 0;
+        else
+          break;
         if (edge == "all" || edge == "none") {
           ++iarg;
           ++words;
@@ -71,8 +87,7 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
       }
       if (words == 0)
         error->all(FLERR, "fix wirenet: 'anchor' expects none, all, or edges among left right bottom top");
-    }
-    else if (key == "origin" || key == "normal" || key == "up") {
+    } else if (key == "origin" || key == "normal" || key == "up") {
       double *target = key == "origin" ? origin : (key == "normal" ? normal : up);
       for (int k = 0; k < 3; ++k) target[k] = flexnet::number_arg(error, "wirenet", narg, arg, iarg, key.c_str());
       if (key == "origin") have_origin = true;
@@ -85,14 +100,14 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 
   if (type < 1 || type > atom->ntypes)
     error->all(FLERR, ("fix wirenet: 'type' must be an existing atom type (1-" + std::to_string(atom->ntypes) +
-                       "), got " + std::to_string(type)).c_str());
+                       "), got " + std::to_string(type))
+                          .c_str());
   if (!have_origin || !have_normal) error->all(FLERR, "fix wirenet: 'origin' and 'normal' are required");
   if (!(diameter > 0.0)) error->all(FLERR, "fix wirenet: 'diameter' must be given and > 0");
   if (!(density > 0.0)) error->all(FLERR, "fix wirenet: 'density' must be given and > 0");
   if (!(gap >= 0.0)) error->all(FLERR, "fix wirenet: 'gap' must be >= 0");
   if (!(density >= 100.0 && density <= 30000.0))
-    flexnet::warn(lmp, "fix wirenet: density " + flexnet::fmt(density) +
-                           " is not a solid's in kg/m^3 (steel: 7850)");
+    flexnet::warn(lmp, "fix wirenet: density " + flexnet::fmt(density) + " is not a solid's in kg/m^3 (steel: 7850)");
   const std::string problem = flexnet::check_rhombic_net(spec);
   if (!problem.empty()) error->all(FLERR, ("fix wirenet: " + problem).c_str());
   std::string warning;
@@ -127,9 +142,10 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
       inside = inside && x[k] >= domain->boxlo[k] - slack && x[k] <= domain->boxhi[k] + slack;
     }
     if (!inside)
-      error->all(FLERR, ("fix wirenet: the net does not fit in the simulation box: its corner at " +
-                         flexnet::fmt(x[0]) + " " + flexnet::fmt(x[1]) + " " + flexnet::fmt(x[2]) +
-                         " m (origin, width, height, gap; lengths are in m)").c_str());
+      error->all(FLERR,
+                 ("fix wirenet: the net does not fit in the simulation box: its corner at " + flexnet::fmt(x[0]) + " " +
+                  flexnet::fmt(x[1]) + " " + flexnet::fmt(x[2]) + " m (origin, width, height, gap; lengths are in m)")
+                     .c_str());
   }
   const flexnet::RhombicNet net = flexnet::build_rhombic_net(spec);
   const std::string degenerate = flexnet::check_built_net(spec, net);
@@ -152,8 +168,8 @@ FixWirenet::FixWirenet(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
       if (x[k] < domain->boxlo[k] || x[k] >= domain->boxhi[k])
         error->all(FLERR, "fix wirenet: the net does not fit in the simulation box");
     // Each rank creates the particles inside its own subdomain (half-open, as create_atoms).
-    if (x[0] < domain->sublo[0] || x[0] >= domain->subhi[0] || x[1] < domain->sublo[1] ||
-        x[1] >= domain->subhi[1] || x[2] < domain->sublo[2] || x[2] >= domain->subhi[2])
+    if (x[0] < domain->sublo[0] || x[0] >= domain->subhi[0] || x[1] < domain->sublo[1] || x[1] >= domain->subhi[1] ||
+        x[2] < domain->sublo[2] || x[2] >= domain->subhi[2])
       continue;
     atom->avec->create_atom(type, x);
     const int j = atom->nlocal - 1;

@@ -30,10 +30,14 @@ int steps_per_mesh(const RhombicNetSpec &spec)
 std::string check_rhombic_net(const RhombicNetSpec &spec)
 {
   std::ostringstream msg;
-  if (!(spec.width > 0.0)) msg << "width " << spec.width << " must be > 0";
-  else if (!(spec.height > 0.0)) msg << "height " << spec.height << " must be > 0";
-  else if (!(spec.spacing > 0.0)) msg << "spacing " << spec.spacing << " must be > 0";
-  else if (!(spec.mesh > 0.0)) msg << "mesh size " << spec.mesh << " must be > 0";
+  if (!(spec.width > 0.0))
+    msg << "width " << spec.width << " must be > 0";
+  else if (!(spec.height > 0.0))
+    msg << "height " << spec.height << " must be > 0";
+  else if (!(spec.spacing > 0.0))
+    msg << "spacing " << spec.spacing << " must be > 0";
+  else if (!(spec.mesh > 0.0))
+    msg << "mesh size " << spec.mesh << " must be > 0";
   else if (!(spec.alpha_deg > 0.0 && spec.alpha_deg < 90.0))
     msg << "wire angle " << spec.alpha_deg << " must be between 0 and 90 degrees";
   else {
@@ -46,9 +50,8 @@ std::string check_rhombic_net(const RhombicNetSpec &spec)
     if (n < 1 || std::fabs(n * spec.spacing - spec.mesh) > kTol * spec.mesh)
       msg << "mesh size " << spec.mesh << " is not a multiple of the particle spacing " << spec.spacing;
     else if (points > kMaxLatticePoints)
-      msg << "spacing " << spec.spacing << " m in a net of width " << spec.width << " and height "
-          << spec.height << " m gives " << points << " lattice points, more than " << kMaxLatticePoints
-          << " (lengths are in m)";
+      msg << "spacing " << spec.spacing << " m in a net of width " << spec.width << " and height " << spec.height
+          << " m gives " << points << " lattice points, more than " << kMaxLatticePoints << " (lengths are in m)";
   }
   return msg.str();
 }
@@ -110,12 +113,11 @@ std::string check_built_net(const RhombicNetSpec &spec, const RhombicNet &net)
   int knots = 0;
   for (size_t i = 0; i < net.knot.size(); ++i) knots += net.knot[i];
   if (net.u.size() < 2 || net.bond_i.empty())
-    msg << "a net of width " << spec.width << " and height " << spec.height << " m holds "
-        << net.u.size() << " particle(s) and no wire segment at spacing " << spec.spacing
-        << " m (lengths are in m)";
+    msg << "a net of width " << spec.width << " and height " << spec.height << " m holds " << net.u.size()
+        << " particle(s) and no wire segment at spacing " << spec.spacing << " m (lengths are in m)";
   else if (knots < 2)
-    msg << "mesh size " << spec.mesh << " m does not fit in a net of width " << spec.width
-        << " and height " << spec.height << " m: " << knots << " knot, no opening (lengths are in m)";
+    msg << "mesh size " << spec.mesh << " m does not fit in a net of width " << spec.width << " and height "
+        << spec.height << " m: " << knots << " knot, no opening (lengths are in m)";
   return msg.str();
 }
 

@@ -32,10 +32,10 @@ struct RhombicNetSpec {
 enum NetEdge { EDGE_LEFT = 1, EDGE_RIGHT = 2, EDGE_BOTTOM = 4, EDGE_TOP = 8 };
 
 struct RhombicNet {
-  std::vector<double> u, v;     // particle positions in the net plane (m)
-  std::vector<int> edges;       // bit set of NetEdge: particles less than one lattice step
-                                // (spacing*cos(alpha) across, spacing*sin(alpha) up) from an edge
-  std::vector<int> knot;        // 1 where both wires cross
+  std::vector<double> u, v;         // particle positions in the net plane (m)
+  std::vector<int> edges;           // bit set of NetEdge: particles less than one lattice step
+                                    // (spacing*cos(alpha) across, spacing*sin(alpha) up) from an edge
+  std::vector<int> knot;            // 1 where both wires cross
   std::vector<int> bond_i, bond_j;  // bonded pairs (indices into u, v), each listed once
 };
 

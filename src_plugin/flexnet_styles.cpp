@@ -10,7 +10,7 @@
 #include "rolling_model_cdt_own.h"
 
 namespace {
-template<typename T>
+template <typename T>
 LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);

@@ -9,7 +9,9 @@
 
 #include <cstdio>
 
-namespace LAMMPS_NS { class LAMMPS; }
+namespace LAMMPS_NS {
+class LAMMPS;
+}
 
 namespace flexnet {
 void register_styles(LAMMPS_NS::LAMMPS *lmp);
@@ -17,6 +19,6 @@ void register_styles(LAMMPS_NS::LAMMPS *lmp);
 // The package's styles as `lmp_auto -h` lists them, after LIGGGHTS's own lists and in their
 // manner: a heading per kind, then the names.
 void print_styles(FILE *out);
-}
+}  // namespace flexnet
 
 #endif

@@ -43,16 +43,16 @@ double tridiagonal_largest_eigenvalue(const std::vector<double> &alpha, const st
   for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(std::fabs(lo), std::fabs(hi)); ++it) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
-    if (count_below(alpha, beta, mid) == n) hi = mid;  // all below: the largest is below mid
-    else lo = mid;
+    if (count_below(alpha, beta, mid) == n)
+      hi = mid;  // all below: the largest is below mid
+    else
+      lo = mid;
   }
   return hi;
 }
 
-LanczosResult lanczos_largest(int n, const double *start,
-                              const std::function<void(const double *, double *)> &apply,
-                              const std::function<double(double)> &global_sum, int max_iterations,
-                              double tolerance)
+LanczosResult lanczos_largest(int n, const double *start, const std::function<void(const double *, double *)> &apply,
+                              const std::function<double(double)> &global_sum, int max_iterations, double tolerance)
 {
   LanczosResult result = {0.0, 0, true};
   std::vector<double> q(start, start + n), q_prev(n, 0.0), w(n);

@@ -29,7 +29,7 @@ struct ModifyFixMapTag {
   friend type member_pointer(ModifyFixMapTag);
 };
 
-template<typename Tag, typename Tag::type Member>
+template <typename Tag, typename Tag::type Member>
 struct PrivateMember {
   friend typename Tag::type member_pointer(Tag) { return Member; }
 };

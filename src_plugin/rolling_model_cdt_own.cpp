@@ -35,19 +35,19 @@ using namespace LIGGGHTS::ContactModels;
 
 namespace {
 
-template<typename Style>
+template <typename Style>
 PairStyles::IGranularPairStyle *create_pair(LAMMPS *lmp, PairGran *parent, int64_t hash)
 {
-  return new PairStyles::Granular<ContactModel<Style> >(lmp, parent, hash);
+  return new PairStyles::Granular<ContactModel<Style>>(lmp, parent, hash);
 }
 
-template<typename Style>
+template <typename Style>
 Walls::IGranularWall *create_wall(LAMMPS *lmp, FixWallGran *parent, int64_t hash)
 {
-  return new Walls::Granular<ContactModel<Style> >(lmp, parent, hash);
+  return new Walls::Granular<ContactModel<Style>>(lmp, parent, hash);
 }
 
-template<int NORMAL, int TANGENTIAL, int COHESION>
+template <int NORMAL, int TANGENTIAL, int COHESION>
 void add_combination()
 {
   typedef GranStyle<NORMAL, TANGENTIAL, COHESION, ROLLING_CDT_OWN, SURFACE_DEFAULT> Style;

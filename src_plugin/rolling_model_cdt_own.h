@@ -29,18 +29,15 @@ namespace ContactModels {
 // Identifier in LIGGGHTS's 6-bit rolling-model field; stock models use 1, 2, 3, 4, 6.
 static const int ROLLING_CDT_OWN = 20;
 
-template<>
+template <>
 class RollingModel<ROLLING_CDT_OWN> : public RollingModelBase {
 public:
   RollingModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-    : RollingModelBase(lmp, hsetup, c), coeffRollFrict(NULL), stop_limit(true), in_pass(false), warned(false)
+      : RollingModelBase(lmp, hsetup, c), coeffRollFrict(NULL), stop_limit(true), in_pass(false), warned(false)
   {
   }
 
-  void registerSettings(Settings &settings)
-  {
-    settings.registerOnOff("stopLimit", stop_limit, true);
-  }
+  void registerSettings(Settings &settings) { settings.registerOnOff("stopLimit", stop_limit, true); }
 
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
 
@@ -60,15 +57,11 @@ public:
     // LIGGGHTS's per-atom vectors are contiguous (memory->create), so omega is indexed from its first row
     const int nall = atom->nlocal + atom->nghost;
     spins.resize(nall);
-    if (nall)
-      flexnet::spin_states(nall, atom->omega[0], atom->rmass, atom->radius, update->dt, stop_limit, &spins[0]);
+    if (nall) flexnet::spin_states(nall, atom->omega[0], atom->rmass, atom->radius, update->dt, stop_limit, &spins[0]);
     in_pass = true;
   }
 
-  void endPass(SurfacesIntersectData &, ForceData &, ForceData &)
-  {
-    in_pass = false;
-  }
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) { in_pass = false; }
 
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
   {
@@ -113,15 +106,13 @@ private:
   }
 
   // atom i's torque at one contact: from its spin state of the pass, or (a wall) computed here
-  void torque_on(int i, double mass, double radius, double mu_r, double fn, double lever,
-                 double torque[3]) const
+  void torque_on(int i, double mass, double radius, double mu_r, double fn, double lever, double torque[3]) const
   {
     if (in_pass)
       flexnet::eq3_rolling_torque(spins[i], mu_r, fn, lever, torque);
     else
-      flexnet::eq3_rolling_torque(atom->omega[i], mu_r, fn, lever,
-                                  flexnet::sphere_inertia(mass, radius), update->dt, stop_limit,
-                                  torque);
+      flexnet::eq3_rolling_torque(atom->omega[i], mu_r, fn, lever, flexnet::sphere_inertia(mass, radius), update->dt,
+                                  stop_limit, torque);
   }
 
   double **coeffRollFrict;
@@ -140,6 +131,6 @@ const char *const kCdtOwnName = "cdt/own";
 // Registers "cdt/own" with LIGGGHTS's contact-model factory and the pair and wall
 // template instances of every model combination listed in rolling_model_cdt_own.cpp.
 void register_rolling_model_cdt_own();
-}
+}  // namespace flexnet
 
 #endif

@@ -12,11 +12,9 @@ namespace flexnet {
 
 FLEXNET_VECTOR_VARIANTS
 void spin_states(int n, const double *__restrict__ omega, const double *__restrict__ mass,
-                 const double *__restrict__ radius, double dt, bool stop_limit,
-                 SpinState *__restrict__ states)
+                 const double *__restrict__ radius, double dt, bool stop_limit, SpinState *__restrict__ states)
 {
-  for (int i = 0; i < n; ++i)
-    states[i] = spin_state(omega + 3 * i, sphere_inertia(mass[i], radius[i]), dt, stop_limit);
+  for (int i = 0; i < n; ++i) states[i] = spin_state(omega + 3 * i, sphere_inertia(mass[i], radius[i]), dt, stop_limit);
 }
 
 }  // namespace flexnet

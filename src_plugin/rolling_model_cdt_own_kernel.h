@@ -53,12 +53,11 @@ inline SpinState spin_state(const double omega[3], double inertia, double dt, bo
 
 /* spin_state of n particles at once: omega (rad/s, three values per particle), mass (kg) and
    radius (m) of each, solid spheres (sphere_inertia). */
-void spin_states(int n, const double *omega, const double *mass, const double *radius, double dt,
-                 bool stop_limit, SpinState *states);
+void spin_states(int n, const double *omega, const double *mass, const double *radius, double dt, bool stop_limit,
+                 SpinState *states);
 
 // Returns the magnitude of the torque applied.
-inline double eq3_rolling_torque(const SpinState &s, double mu_r, double fn, double lever,
-                                 double torque[3])
+inline double eq3_rolling_torque(const SpinState &s, double mu_r, double fn, double lever, double torque[3])
 {
   double mag = mu_r * fn * lever;
   mag = mag > 0.0 ? mag : 0.0;      // tension, or no coefficient: no torque
@@ -68,8 +67,8 @@ inline double eq3_rolling_torque(const SpinState &s, double mu_r, double fn, dou
 }
 
 // The same for one contact by itself.
-inline double eq3_rolling_torque(const double omega[3], double mu_r, double fn, double lever,
-                                 double inertia, double dt, bool stop_limit, double torque[3])
+inline double eq3_rolling_torque(const double omega[3], double mu_r, double fn, double lever, double inertia, double dt,
+                                 bool stop_limit, double torque[3])
 {
   return eq3_rolling_torque(spin_state(omega, inertia, dt, stop_limit), mu_r, fn, lever, torque);
 }

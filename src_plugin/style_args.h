@@ -37,7 +37,10 @@ inline std::string format(const char *pattern, ...)
 }
 
 // A number as %g prints it: how the package's messages show values.
-inline std::string fmt(double value) { return format("%g", value); }
+inline std::string fmt(double value)
+{
+  return format("%g", value);
+}
 
 struct ArgError : std::runtime_error {
   explicit ArgError(const std::string &message) : std::runtime_error(message) {}
@@ -49,8 +52,7 @@ enum NumberBound { ANY_NUMBER, POSITIVE, NON_NEGATIVE };
    (`fix <style>: ...`) and the keyword in what it throws. */
 class ArgReader {
 public:
-  ArgReader(const std::string &style, const std::vector<std::string> &args)
-      : style_(style), args_(args), next_(0) {}
+  ArgReader(const std::string &style, const std::vector<std::string> &args) : style_(style), args_(args), next_(0) {}
   bool done() const { return next_ >= args_.size(); }
   // the next word, or "" past the end
   std::string word() { return done() ? std::string() : args_[next_++]; }

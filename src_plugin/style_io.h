@@ -41,16 +41,15 @@ inline Value read_arg(LAMMPS_NS::Error *error, const char *style, int narg, char
 }
 
 // A number, or an error naming the style, the keyword `what` and the bad value (ArgReader::number).
-inline double number_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg,
-                         const char *what, NumberBound bound = ANY_NUMBER)
+inline double number_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg, const char *what,
+                         NumberBound bound = ANY_NUMBER)
 {
-  return read_arg<double>(error, style, narg, arg, iarg,
-                          [&](ArgReader &reader) { return reader.number(what, bound); });
+  return read_arg<double>(error, style, narg, arg, iarg, [&](ArgReader &reader) { return reader.number(what, bound); });
 }
 
 // A whole number of at least `lowest`, or an error (ArgReader::integer).
-inline int integer_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg,
-                       const char *what, int lowest)
+inline int integer_arg(LAMMPS_NS::Error *error, const char *style, int narg, char **arg, int &iarg, const char *what,
+                       int lowest)
 {
   return read_arg<int>(error, style, narg, arg, iarg, [&](ArgReader &reader) { return reader.integer(what, lowest); });
 }
@@ -74,7 +73,10 @@ inline void warn(LAMMPS_NS::LAMMPS *lmp, const std::string &msg)
   if (me == 0) lmp->error->warning(FLERR, msg.c_str());
 }
 
-inline void print_line(LAMMPS_NS::LAMMPS *lmp, const std::string &line) { print_line(lmp, line.c_str()); }
+inline void print_line(LAMMPS_NS::LAMMPS *lmp, const std::string &line)
+{
+  print_line(lmp, line.c_str());
+}
 
 inline void error_one(LAMMPS_NS::LAMMPS *lmp, const char *msg)
 {
@@ -89,7 +91,10 @@ inline void error_one(LAMMPS_NS::LAMMPS *lmp, const char *msg)
   MPI_Abort(lmp->world, 1);
 }
 
-inline void error_one(LAMMPS_NS::LAMMPS *lmp, const std::string &msg) { error_one(lmp, msg.c_str()); }
+inline void error_one(LAMMPS_NS::LAMMPS *lmp, const std::string &msg)
+{
+  error_one(lmp, msg.c_str());
+}
 
 }  // namespace flexnet
 

@@ -10,8 +10,8 @@
 namespace {
 
 using flexnet::ParallelBondParams;
-using flexnet::ParallelBondState;
 using flexnet::ParallelBondResult;
+using flexnet::ParallelBondState;
 
 const double kR = 0.005, kL0 = 0.015, kDt = 1e-6;
 const double kE = 2e11, kG = 8e10;  // steel wire
@@ -297,8 +297,8 @@ void expect_linear_action_matches_the_bond(const ParallelBondParams &p, bool dam
   for (int k = 0; k < 12; ++k) in[k] = damping ? vel[k] : vel[k] * dt;
   ParallelBondState s = fresh();
   const ParallelBondResult r = flexnet::parallel_bond_step(p, s, dx, dv, wi, wj, ri, rj, dt);
-  const flexnet::ParallelBondModes modes = damping ? flexnet::parallel_bond_damping(p)
-                                                   : flexnet::parallel_bond_stiffness(p, ri, rj);
+  const flexnet::ParallelBondModes modes =
+      damping ? flexnet::parallel_bond_damping(p) : flexnet::parallel_bond_stiffness(p, ri, rj);
   const double arm_i = flexnet::bond_arm_i(kL0, ri, rj);
   flexnet::parallel_bond_linear_action(modes, n, arm_i, kL0 - arm_i, in, out);
   double scale = 0.0;
@@ -366,15 +366,14 @@ TEST(ParallelBond, DampingShortensTheCriticalTimeStep)
   // velocity Verlet on m x'' + c x' + k x = 0: dt_c = 2/omega (sqrt(1 + zeta^2) - zeta)
   EXPECT_DOUBLE_EQ(flexnet::damped_critical_dt(1.0, 4.0, 0.0), 1.0);
   const double zeta = 0.5, omega = 2.0;
-  EXPECT_NEAR(flexnet::damped_critical_dt(1.0, 4.0, 2.0 * zeta * omega),
-              2.0 / omega * (std::sqrt(1.25) - 0.5), 1e-15);
+  EXPECT_NEAR(flexnet::damped_critical_dt(1.0, 4.0, 2.0 * zeta * omega), 2.0 / omega * (std::sqrt(1.25) - 0.5), 1e-15);
 }
 
 TEST(ParallelBond, SubstepCountKeepsTheInnerStepBelowTheLimit)
 {
   // fewest n with dt / n <= fraction * dt_c
   EXPECT_EQ(flexnet::substep_count(1e-6, 2e-6, 0.8), 1);
-  EXPECT_EQ(flexnet::substep_count(1.6e-6, 2e-6, 0.8), 1);   // exactly at the limit
+  EXPECT_EQ(flexnet::substep_count(1.6e-6, 2e-6, 0.8), 1);  // exactly at the limit
   EXPECT_EQ(flexnet::substep_count(1.7e-6, 2e-6, 0.8), 2);
   EXPECT_EQ(flexnet::substep_count(1e-5, 6.3e-7, 0.8), 20);  // 1e-5 / 20 = 5e-7 <= 5.04e-7
   for (int k = 1; k < 200; ++k) {

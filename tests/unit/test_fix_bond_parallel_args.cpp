@@ -82,14 +82,16 @@ TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
   EXPECT_EQ(error_of("from net youngs 2e9 shear"), p + "missing value for 'shear'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 max_bonds 2.5"),
             p + "'max_bonds' expects a whole number >= 1, got '2.5'");
-  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 dtcheck maybe"), p + "'dtcheck' expects error or warn, got 'maybe'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 dtcheck maybe"),
+            p + "'dtcheck' expects error or warn, got 'maybe'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 0 g"),
             p + "'substep' expects auto or a positive integer, got '0'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 4"),
             p + "'substep' needs the group of atoms to integrate after its count");
   EXPECT_EQ(error_of("from youngs 2e9 shear 1e9"), p + "missing value for 'from'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 stiffness 3"), p + "unknown keyword 'stiffness'");
-  EXPECT_EQ(error_of("from net kn 1 youngs 2e9 shear 1e9"), p + "give either 'kn' and 'ks' or 'youngs' and 'shear', not both");
+  EXPECT_EQ(error_of("from net kn 1 youngs 2e9 shear 1e9"),
+            p + "give either 'kn' and 'ks' or 'youngs' and 'shear', not both");
   EXPECT_EQ(error_of("from net shear 1e9"), p + "'youngs' (Pa) is required with 'shear'");
   EXPECT_EQ(error_of("from net kn 1e12"), p + "shear stiffness 'ks' (Pa/m) is required with 'kn'");
   EXPECT_EQ(error_of("from net file f youngs 2e9 shear 1e9"), p + "give 'from' or 'file', not both");
@@ -115,7 +117,8 @@ TEST(BondParallelArgs, CoefficientsOfOneBond)
   EXPECT_NEAR(p.damp_n, 2.0 * 0.05 * std::sqrt(m_eff * p.kn * A), 1e-12 * p.damp_n);
   EXPECT_NEAR(p.damp_t, 2.0 * 0.1 * std::sqrt(m_eff * p.ks * A), 1e-12 * p.damp_t);
   EXPECT_NEAR(p.damp_r, 2.0 * 0.2 * std::sqrt(0.4 * m_eff * rj * rj * p.kn * I), 1e-12 * p.damp_r);
-  const flexnet::ParallelBondParams undamped = flexnet::bond_params(parse("from net kn 1e12 ks 4e11"), L0, mi, mj, ri, rj);
+  const flexnet::ParallelBondParams undamped =
+      flexnet::bond_params(parse("from net kn 1e12 ks 4e11"), L0, mi, mj, ri, rj);
   EXPECT_EQ(undamped.kn, 1e12);
   EXPECT_EQ(undamped.damp_n, 0.0);
 }

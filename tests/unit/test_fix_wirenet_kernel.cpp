@@ -80,8 +80,7 @@ TEST(RhombicNet, MeshNotMultipleOfSpacingIsRejected)
 {
   flexnet::RhombicNetSpec spec = paper_net();
   spec.mesh = 0.08;
-  EXPECT_EQ(flexnet::check_rhombic_net(spec),
-            "mesh size 0.08 is not a multiple of the particle spacing 0.015");
+  EXPECT_EQ(flexnet::check_rhombic_net(spec), "mesh size 0.08 is not a multiple of the particle spacing 0.015");
   for (double mesh : {0.075, 0.105, 0.135, 0.15}) {
     spec.mesh = mesh;
     EXPECT_EQ(flexnet::check_rhombic_net(spec), "") << mesh;
@@ -100,13 +99,11 @@ TEST(RhombicNet, DegenerateNetsAreRejected)
   spec.width = spec.height = 0.001;
   const flexnet::RhombicNet tiny = flexnet::build_rhombic_net(spec);
   EXPECT_EQ(tiny.u.size(), 1u);
-  EXPECT_NE(flexnet::check_built_net(spec, tiny).find("holds 1 particle(s) and no wire segment"),
-            std::string::npos);
+  EXPECT_NE(flexnet::check_built_net(spec, tiny).find("holds 1 particle(s) and no wire segment"), std::string::npos);
   spec = paper_net();
   spec.mesh = 75.0;
   EXPECT_EQ(flexnet::check_rhombic_net(spec), "");
-  EXPECT_NE(flexnet::check_built_net(spec, flexnet::build_rhombic_net(spec)).find("no opening"),
-            std::string::npos);
+  EXPECT_NE(flexnet::check_built_net(spec, flexnet::build_rhombic_net(spec)).find("no opening"), std::string::npos);
 }
 
 TEST(RhombicNet, TooManyLatticePointsAreRejectedBeforeBuilding)

@@ -11,7 +11,10 @@ const double kPi = 3.14159265358979323846;
 
 // The n x n matrix tridiag(-1, 2, -1) (a fixed-fixed chain of unit springs and masses): its
 // largest eigenvalue is 2 + 2 cos(pi / (n + 1)).
-double chain_largest(int n) { return 2.0 + 2.0 * std::cos(kPi / (n + 1)); }
+double chain_largest(int n)
+{
+  return 2.0 + 2.0 * std::cos(kPi / (n + 1));
+}
 
 TEST(Lanczos, TridiagonalLargestEigenvalueOfTheChain)
 {
@@ -46,7 +49,10 @@ TEST(Lanczos, DiagonalOperatorEndsOnAnInvariantSpace)
     start[i] = flexnet::lanczos_start_entry(7 * i + 3);
   }
   const auto whole = flexnet::lanczos_largest(
-      n, &start[0], [&](const double *q, double *y) { for (int i = 0; i < n; ++i) y[i] = d[i] * q[i]; },
+      n, &start[0],
+      [&](const double *q, double *y) {
+        for (int i = 0; i < n; ++i) y[i] = d[i] * q[i];
+      },
       [](double s) { return s; }, 200, 1e-13);
   EXPECT_TRUE(whole.converged);
   EXPECT_NEAR(whole.value, d[n - 1], 1e-9 * d[n - 1]);
