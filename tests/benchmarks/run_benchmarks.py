@@ -40,11 +40,14 @@ import tempfile
 import time
 from pathlib import Path
 
+from flexnet import paper
 from flexnet.decks import deck_variables
 from flexnet.runs import loop_times, mpirun_prefix, var_args
 
 HERE = Path(__file__).resolve().parent
 DECKS = HERE / "decks"
+
+
 def run_pairs(exe, deck, a, b, nprocs, repeat):
     """Runs the variable sets a and b in turn, a b a b ..., `repeat` times each; returns the
     median seconds per step of each and the median of the pairwise ratios b/a, which holds
@@ -207,7 +210,7 @@ def bench_rolling(exe, quick, repeat=5):
 
 
 ROOT = HERE.parents[1]
-PAPER_DT = 1.71e-7              # Table 4
+PAPER_DT = paper.TABLE4["dt_s"]
 PREVIOUS_DT = 1e-5              # the barrier decks' step until 2026-12-18 (5e-6 s until 2026-12-13)
 
 
