@@ -139,3 +139,37 @@ def write_summary(rows, nprocs):
                      f"| {r['runs']} | `{r['deck']}` | {r['seeds']} |")
     (output() / "summary.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+
+
+def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):
+    """Bisection for x in [lo, hi] with measure(x) = target, for a measure that increases with
+    x (the angle of repose with the sliding friction): ends when a measurement is within
+    `tolerance` of the target or after max_runs measurements (the two ends included).
+    Returns {"x", "value", "converged", "bracketed", "history": [(x, value), ...]}; when the
+    target lies outside [measure(lo), measure(hi)] it stops there (bracketed False) and
+    returns the nearer end."""
+    history = []
+
+    def run(x):
+        value = measure(x)
+        history.append((x, value))
+        return value
+
+    f_lo, f_hi = run(lo), run(hi)
+    for x, value in ((lo, f_lo), (hi, f_hi)):
+        if abs(value - target) <= tolerance:
+            return {"x": x, "value": value, "converged": True, "bracketed": True, "history": history}
+    if not f_lo < target < f_hi:
+        x, value = (lo, f_lo) if abs(f_lo - target) <= abs(f_hi - target) else (hi, f_hi)
+        return {"x": x, "value": value, "converged": False, "bracketed": False, "history": history}
+    while len(history) < max_runs:
+        mid = 0.5 * (lo + hi)
+        value = run(mid)
+        if abs(value - target) <= tolerance:
+            return {"x": mid, "value": value, "converged": True, "bracketed": True, "history": history}
+        if value < target:
+            lo = mid
+        else:
+            hi = mid
+    x, value = min(history, key=lambda h: abs(h[1] - target))
+    return {"x": x, "value": value, "converged": False, "bracketed": True, "history": history}

@@ -37,11 +37,21 @@ Run from the repository root:
   /usr/bin/python3 calibration/run_calibration.py stiffness --mu-r 0.068 --mu-s 0.6 --seeds 2
   /usr/bin/python3 calibration/run_calibration.py invert --target 22 --range 0.364 0.6
 
+  grid        the amplified grains' sand pile (calibration/pile_map.py: tube, base, lift and
+              step scaled with the grains) over a (--grid-mu-s, --grid-mu-r) grid, --seeds
+              seeds per point: the map of the mean angle with its 95 % interval (grid_map.csv
+              and .png in sand_pile/output/) and the pair picked per Table 1 angle on its
+              iso-angle curve (grid_pairs.csv); invert --test sand_pile_mu_r then finds the
+              mu_r of a target angle at a held mu_s (the second parameter).
+
   reference   copies the results of the calls before (each part's CSV, Markdown and PNG
               files at the top of its output folder, and the summary) into the committed
               reference folders: the one deliberate step that changes the repository's data.
 
 Run from the repository root:
+  /usr/bin/python3 calibration/run_calibration.py grid --seeds 3
+  /usr/bin/python3 calibration/run_calibration.py invert --test sand_pile_mu_r --mu-s 0.6 --target 30 \
+      --range 0.1 0.2 --var ampl 1.8 ...   (the grid's AMPLIFIED_PILE variables)
   /usr/bin/python3 calibration/run_calibration.py reference
 
 Each run goes to calibration/<part>/output/<case>_seed<seed>[_<var><value>...]/ and each
@@ -57,11 +67,13 @@ from dataclasses import dataclass
 
 import pandas as pd
 
+import pile_map
 import repose_angle
 import sliding_angle
 from dumps import read_last
-from calibration_runs import (ROOT, RunOptions, output, recorded_run, run_folder, run_unless_done, save_runs,
-                              update_references, variables_label, variables_tag, write_summary)
+from calibration_runs import (ROOT, RunOptions, invert_increasing, output, recorded_run, run_folder,
+                              run_unless_done, save_runs, update_references, variables_label, variables_tag,
+                              write_summary)
 from flexnet import paper
 from flexnet.decks import deck_variables
 
@@ -77,37 +89,45 @@ SEEDS = [15485863, 32452867, 49979693, 67867979, 86028157]
 SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
 
 
-def base_top(variables):
-    """Height of the sand pile's base (m) for these deck settings: the top of the layer of
-    fixed spheres with base_spheres 1, the plane z = 0 without it."""
+def pile_geometry(variables):
+    """For these deck variables: the height of the sand pile's base (m; the top of the layer of
+    fixed spheres with base_spheres 1, the plane z = 0 without it), the silhouette's bin width
+    (m; SILHOUETTE_BIN at the real grains' size, scaled with ampl) and the base's half-width (m)."""
     values = deck_variables(ROOT / SAND_PILE_DECK, variables.items())
-    return float(values["base_spheres"]) * float(values["base_d"])
+    return (float(values["base_spheres"]) * float(values["base_d"]), SILHOUETTE_BIN * float(values["ampl"]),
+            0.5 * float(values["base_w"]))
 
 
-def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None):
+def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None, record="angles.csv", run=True):
     """One sand pile (run unless its dump exists or opts.redo) with the variables (default
-    opts.variables): its angles (postprocess/repose_angle.py), with mu_r, mu_s, seed and the
-    variables' label; with plot, its side view with the fitted shoulders as
-    calibration/sand_pile/output/pile_<pair><variables>.png."""
+    opts.variables): its angles (postprocess/repose_angle.py) and how far it ran out (r_max_m,
+    against the base's half-width base_half_m), with mu_r, mu_s, seed and the variables' label;
+    a pile in the record (its part's runs CSV) whose folder has gone is taken from there; one
+    neither done nor recorded is run, or without run skipped (None). With plot, its side view
+    with the fitted shoulders as calibration/sand_pile/output/pile_<pair><variables>.png."""
     given = opts.variables if variables is None else variables
     out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", given)
     variables = dict(given, mu_r=mu_r, mu_s=mu_s, seed=seed)
     what = f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}"
     if not opts.redo and not (out / "pile.dump").exists():
-        row = recorded_run("angles.csv", "sand_pile",
+        row = recorded_run(record, "sand_pile",
                            {"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                             "settings": variables_label(given)})
         if row is not None:
-            print(f"{what}: done before (angles.csv; its output folder is gone)", flush=True)
+            print(f"{what}: done before ({record}; its output folder is gone)", flush=True)
             return row
+        if not run:
+            return None
     run_unless_done(opts, SAND_PILE_DECK, out, "pile.dump", what, variables)
-    atoms, base_z = read_last(out / "pile.dump"), base_top(variables)
-    result = repose_angle.repose_angles(atoms, bin_width=SILHOUETTE_BIN, base_z=base_z)
+    atoms = read_last(out / "pile.dump")
+    base_z, bin_width, base_half = pile_geometry(variables)
+    result = repose_angle.repose_angles(atoms, bin_width=bin_width, base_z=base_z)
     if plot:
         output("sand_pile").mkdir(parents=True, exist_ok=True)
-        repose_angle.plot(repose_angle.above_base(atoms, base_z), "x", SILHOUETTE_BIN, result,
+        repose_angle.plot(repose_angle.above_base(atoms, base_z), "x", bin_width, result,
                           output("sand_pile") / f"pile_mur{mu_r}_mus{mu_s}{variables_tag(given)}.png")
-    result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": variables_label(given)})
+    result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": variables_label(given),
+                   "r_max_m": pile_map.runout(atoms, base_z), "base_half_m": base_half})
     return result
 
 
@@ -177,6 +197,32 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
     return rows
 
 
+def grid(opts, mu_s_values, mu_r_values, collect_only=False):
+    """The grid part: a sand pile of the amplified grains in the scaled test (pile_map's
+    AMPLIFIED_PILE, with opts.variables over it) at every (mu_s, mu_r) and seed; the runs in
+    sand_pile/output/grid.csv, the map (mean angle and its interval per point) in grid_map.csv
+    and grid_map.png, and the pair picked per Table 1 angle (pile_map.pick_pair) in
+    grid_pairs.csv. With collect_only, the piles not done yet are left out rather than run (a
+    campaign's state so far). Returns the picks {target: (mu_s, mu_r, rule)}."""
+    variables = list(dict(pile_map.AMPLIFIED_PILE, **dict(opts.variables)).items())
+    piles = [pile_angles(opts, mu_r, mu_s, seed, variables=variables, record="grid.csv", run=not collect_only)
+             for seed in SEEDS[:opts.seeds] for mu_r in mu_r_values for mu_s in mu_s_values]
+    piles = [pile for pile in piles if pile is not None]
+    out = output("sand_pile")
+    out.mkdir(parents=True, exist_ok=True)
+    save_runs(out / "grid.csv", piles, keys=["mu_r", "mu_s", "seed", "settings"])
+    table = pile_map.angle_map(pd.DataFrame(piles))
+    table.to_csv(out / "grid_map.csv", index=False)
+    picks = {target: pile_map.pick_pair(table, target) for target in pile_map.TARGETS}
+    pd.DataFrame([{"target_deg": t, "mu_s": p[0], "mu_r": p[1], "rule": p[2]} for t, p in picks.items()]).to_csv(
+        out / "grid_pairs.csv", index=False)
+    pile_map.plot_map(table, picks, out / "grid_map.png")
+    print(table.to_string(index=False))
+    for target, (mu_s, mu_r, rule) in picks.items():
+        print(f"grid: {target:g} deg: mu_s {mu_s:.3g}, mu_r {mu_r:.3g} ({rule})")
+    return picks
+
+
 SLIDING_DECK = "calibration/column_sliding/in.column_sliding"
 # the paper's column sliding test: mu_sc and the interface friction angle it gave (deg)
 PAPER_SLIDING = (paper.SLIDING_MU_SC, paper.INTERFACE_FRICTION_DEG)
@@ -219,50 +265,18 @@ def sliding(opts):
              "seeds": " ".join(str(r["seed"]) for r in columns if not pd.isna(r["sliding_deg"]))}]
 
 
-def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):
-    """Bisection for x in [lo, hi] with measure(x) = target, for a measure that increases with
-    x (the angle of repose with the sliding friction): ends when a measurement is within
-    `tolerance` of the target or after max_runs measurements (the two ends included).
-    Returns {"x", "value", "converged", "bracketed", "history": [(x, value), ...]}; when the
-    target lies outside [measure(lo), measure(hi)] it stops there (bracketed False) and
-    returns the nearer end."""
-    history = []
-
-    def run(x):
-        value = measure(x)
-        history.append((x, value))
-        return value
-
-    f_lo, f_hi = run(lo), run(hi)
-    for x, value in ((lo, f_lo), (hi, f_hi)):
-        if abs(value - target) <= tolerance:
-            return {"x": x, "value": value, "converged": True, "bracketed": True, "history": history}
-    if not f_lo < target < f_hi:
-        x, value = (lo, f_lo) if abs(f_lo - target) <= abs(f_hi - target) else (hi, f_hi)
-        return {"x": x, "value": value, "converged": False, "bracketed": False, "history": history}
-    while len(history) < max_runs:
-        mid = 0.5 * (lo + hi)
-        value = run(mid)
-        if abs(value - target) <= tolerance:
-            return {"x": mid, "value": value, "converged": True, "bracketed": True, "history": history}
-        if value < target:
-            lo = mid
-        else:
-            hi = mid
-    x, value = min(history, key=lambda h: abs(h[1] - target))
-    return {"x": x, "value": value, "converged": False, "bracketed": True, "history": history}
-
-
 # what `invert` varies and measures, per test: (deck variable, result key, part)
 INVERSIONS = {"sand_pile": ("mu_s", "repose_deg", "sand_pile"),
+              "sand_pile_mu_r": ("mu_r", "repose_deg", "sand_pile"),
               "sliding": ("mu_sc", "sliding_deg", "column_sliding")}
 
 
 @dataclass
 class Search:
     """An inverse calibration: the test (a key of INVERSIONS), the angle wanted (deg), the
-    rolling friction, the friction range searched, the tolerance (deg) and the most values
-    measured."""
+    rolling friction (held, unless the test varies it), the friction range searched, the
+    tolerance (deg), the most values measured, and the sliding friction held when the test
+    varies mu_r (the second parameter of the pile's two-parameter calibration)."""
     test: str
     target: float
     mu_r: float = 0.068
@@ -270,6 +284,7 @@ class Search:
     hi: float = 1.0
     tolerance: float = 1.0
     max_runs: int = 8
+    mu_s: float = 0.6
 
 
 def invert(opts, search):
@@ -288,6 +303,8 @@ def invert(opts, search):
         for seed in SEEDS[:opts.seeds]:
             if test == "sand_pile":
                 result = pile_angles(opts, mu_r, x, seed)
+            elif test == "sand_pile_mu_r":
+                result = pile_angles(opts, x, search.mu_s, seed)
             else:
                 result = sliding_run(opts, mu_r, x, seed)
             result["target_deg"] = target
@@ -300,7 +317,8 @@ def invert(opts, search):
     result = invert_increasing(measure, target, lo, hi, tolerance, max_runs)
     output(part).mkdir(parents=True, exist_ok=True)
     save_runs(output(part) / "inverse.csv", measured)
-    what = f"inverse calibration ({test}): mu_r {mu_r}, target {target} deg"
+    held = f"mu_s {search.mu_s}" if test == "sand_pile_mu_r" else f"mu_r {mu_r}"
+    what = f"inverse calibration ({test}): {held}, target {target} deg"
     if result["converged"]:
         print(f"{what}: {name} = {result['x']:.4g} (angle {result['value']:.2f} deg, within "
               f"{tolerance} deg, {len(result['history'])} measurements)")
@@ -392,18 +410,26 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("parts", nargs="*",
                         default=["sand_pile", "sliding", "amplification"],
-                        choices=["sand_pile", "sliding", "stiffness", "invert", "amplification", "reference"],
+                        choices=["sand_pile", "sliding", "stiffness", "invert", "amplification", "grid",
+                                 "reference"],
                         help="which parts to run (default: sand_pile sliding amplification); "
                              "invert: the inverse calibration of --test's friction for --target; "
                              "reference: copy the results in the output folders to the committed "
                              "reference folders")
     parser.add_argument("--test", choices=sorted(INVERSIONS), default="sand_pile",
-                        help="invert: which test's friction to find (default sand_pile: mu_s; "
-                             "sliding: mu_sc)")
+                        help="invert: which test's friction to find (default sand_pile: mu_s at "
+                             "--mu-r; sand_pile_mu_r: mu_r at --mu-s; sliding: mu_sc)")
     parser.add_argument("--target", type=float, help="invert: the angle wanted (deg)")
     parser.add_argument("--mu-r", type=float, default=0.068,
                         help="invert, stiffness: rolling friction (-)")
-    parser.add_argument("--mu-s", type=float, default=0.6, help="stiffness: sliding friction (-)")
+    parser.add_argument("--mu-s", type=float, default=0.6,
+                        help="stiffness, invert --test sand_pile_mu_r: sliding friction (-)")
+    parser.add_argument("--grid-mu-s", type=float, nargs="+", default=[0.3, 0.6, 0.9],
+                        help="grid: the sliding frictions (default 0.3 0.6 0.9)")
+    parser.add_argument("--grid-mu-r", type=float, nargs="+", default=[0.07, 0.1, 0.15, 0.2],
+                        help="grid: the rolling frictions (default 0.07 0.1 0.15 0.2)")
+    parser.add_argument("--collect-only", action="store_true",
+                        help="grid: map the piles done so far, run none")
     parser.add_argument("--stiffer", type=float, default=10.0,
                         help="stiffness: the stiffer run's moduli times this (default 10)")
     parser.add_argument("--stiffness-tolerance", type=float, default=2.0,
@@ -435,7 +461,7 @@ def main(argv=None):
         if args.target is None:
             parser.error("invert needs --target (deg)")
         result = invert(opts, Search(args.test, args.target, args.mu_r, args.range[0], args.range[1],
-                                     args.tolerance, args.max_runs))
+                                     args.tolerance, args.max_runs, args.mu_s))
         return 0 if result["converged"] else 1
     rows = []
     if "sand_pile" in args.parts:
@@ -446,7 +472,10 @@ def main(argv=None):
         rows += stiffness(opts, args.mu_r, args.mu_s, args.stiffer, args.stiffness_tolerance)
     if "amplification" in args.parts:
         rows += amplification(opts)
-    write_summary(rows, args.np)
+    if "grid" in args.parts:
+        grid(opts, args.grid_mu_s, args.grid_mu_r, args.collect_only)
+    if rows:
+        write_summary(rows, args.np)
     return 0
 
 

@@ -213,8 +213,8 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
                                             index=False)
     ran = []
     monkeypatch.setattr(rc, "run_unless_done", lambda *args: ran.append(args[2].name))
-    monkeypatch.setattr(rc, "read_last", lambda path: None)
-    monkeypatch.setattr(rc, "base_top", lambda variables: 0.0)
+    monkeypatch.setattr(rc, "read_last", lambda path: pd.DataFrame({"x": [0.3], "y": [0.4], "z": [0.01]}))
+    monkeypatch.setattr(rc, "pile_geometry", lambda variables: (0.0, 0.03, 0.8))
     monkeypatch.setattr(rc.repose_angle, "repose_angles",
                         lambda atoms, bin_width, base_z: {"repose_deg": 31.0})
     opts = rc.RunOptions(variables=settings)
@@ -222,6 +222,7 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
     assert first["repose_deg"] == 28.0 and ran == []     # the row of these settings
     second = rc.pile_angles(opts, 0.068, 0.6, rc.SEEDS[1])
     assert second["repose_deg"] == 31.0 and ran == [f"mur0.068_mus0.6_seed{rc.SEEDS[1]}_ampl1.0"]
+    assert second["r_max_m"] == pytest.approx(0.5) and second["base_half_m"] == 0.8   # the runout
     rc.pile_angles(rc.RunOptions(variables=settings, redo=True), 0.068, 0.6, rc.SEEDS[0])   # --redo
     assert ran[-1] == f"mur0.068_mus0.6_seed{rc.SEEDS[0]}_ampl1.0"
 
@@ -251,3 +252,29 @@ def test_reference_copies_the_results_not_the_runs(tmp_path, monkeypatch):
     assert sorted(p.relative_to(tmp_path).as_posix() for p in copied) == [
         "calibration/reference/summary.md", "calibration/sand_pile/reference/angles.csv"]
     assert not (tmp_path / "calibration/sand_pile/reference/mur0.068_mus0.6_seed1").exists()
+
+
+def test_grid_part_maps_the_piles_and_picks_the_pairs(tmp_path, monkeypatch, capsys):
+    # a fake amplified pile, phi = 10 + 100 mu_r + 5 mu_s (seed scatter -1, 0, +1 degrees); with
+    # collect_only a pile not done (here: mu_r 0.2 of the third seed) is left out, not run
+    at(monkeypatch, tmp_path)
+    scatter = dict(zip(rc.SEEDS, [-1.0, 0.0, 1.0]))
+    seen = []
+
+    def fake_pile(opts, mu_r, mu_s, seed, variables, record, run):
+        seen.append((dict(variables)["ampl"], record, run))
+        if seed == rc.SEEDS[2] and mu_r == 0.2:
+            return None
+        return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s + scatter[seed], "mu_r": mu_r, "mu_s": mu_s,
+                "seed": seed, "settings": rc.variables_label(variables), "r_max_m": 1.0, "base_half_m": 1.8}
+
+    monkeypatch.setattr(rc, "pile_angles", fake_pile)
+    picks = rc.grid(rc.RunOptions(seeds=3), [0.3, 0.6, 0.9], [0.07, 0.1, 0.15, 0.2], collect_only=True)
+    assert len(seen) == 36 and set(seen) == {("1.8", "grid.csv", False)}
+    out = tmp_path / "calibration/sand_pile/output"
+    table = pd.read_csv(out / "grid_map.csv")
+    assert len(table) == 12 and list(table[table["mu_r"] == 0.2]["piles"]) == [2, 2, 2]
+    # 30 deg at mu_s 0.6: between mu_r 0.15 (28 deg) and 0.2, whose two seeds average 32.5 deg
+    assert picks[30.0][:2] == pytest.approx((0.6, 0.15 + 0.05 * 2.0 / 4.5))
+    assert len(pd.read_csv(out / "grid.csv")) == 33 and (out / "grid_map.png").exists()
+    assert "30 deg: mu_s 0.6, mu_r 0.172 (paper's mu_s)" in capsys.readouterr().out

@@ -1,0 +1,109 @@
+"""The angle of repose over a (mu_s, mu_r) grid of sand piles, and the rule that picks one pair
+per target angle (issue 27: mu_s alone saturates, so the calibration is a two-parameter search).
+
+The piles are those of calibration/sand_pile/in.sand_pile with the barrier cases' amplified
+grains in a pile test scaled with them (AMPLIFIED_PILE): tube, base bumps and grains 1.8 times
+the real-size test's, so that as many grains span the tube as in the paper's 1.5 m x 0.2 m
+tube with the real grains; the lift speed sqrt(1.8) times (the Froude number v^2 / (g d)
+kept); the time step 1.8 times shorter contacts' 5e-6 s less a margin (a Hertz contact
+lasts in proportion to the grain size at one modulus); the filling time sqrt(1.8) times.
+The base is 3.6 m wide (the lowest-mu_r piles run out to a radius of 1.75 m).
+
+Pure functions on the runs' table (one row per pile: mu_s, mu_r, seed, repose_deg, r_max_m,
+base_half_m); calibration/run_calibration.py's `grid` part runs the piles and calls them.
+"""
+import numpy as np
+import pandas as pd
+
+from flexnet import paper, stats
+from plotting import pyplot, save
+
+AMPLIFIED_PILE = [("ampl", "1.8"), ("tube_d", "0.36"), ("tube_l", "2.7"), ("lift_v", "0.0671"),
+                  ("base_d", "0.036774"), ("base_w", "3.6"), ("box_half", "1.9"), ("dt", "8.8e-6"),
+                  ("t_fill", "1.34"), ("t_max", "60")]
+TARGETS = [pair.phi_deg for pair in paper.TABLE1]
+
+
+def runout(atoms, base_z):
+    """The largest horizontal distance (m) from the tube's axis of a grain on the base."""
+    on = atoms[atoms["z"] > base_z]
+    return float(np.hypot(on["x"], on["y"]).max()) if len(on) else float("nan")
+
+
+def angle_map(runs):
+    """One row per (mu_s, mu_r): piles, mean angle with its 95 % t interval and standard
+    deviation, and how many piles ran beyond their base (whose angle is not a pile's)."""
+    rows = []
+    for (mu_s, mu_r), group in runs.groupby(["mu_s", "mu_r"]):
+        angles = group["repose_deg"].to_numpy(dtype=float)
+        mean, low, high = stats.mean_interval(angles)
+        rows.append({"mu_s": mu_s, "mu_r": mu_r, "piles": len(angles), "repose_deg": mean,
+                     "ci_low": low, "ci_high": high,
+                     "sd": float(np.std(angles, ddof=1)) if len(angles) > 1 else float("nan"),
+                     "ran_off": int((group["r_max_m"] > group["base_half_m"]).sum())})
+    return pd.DataFrame(rows).sort_values(["mu_s", "mu_r"], ignore_index=True)
+
+
+def iso_mu_r(table, mu_s, target):
+    """The mu_r at which the mean angle of the column mu_s of an angle_map crosses the target,
+    linear between the neighbouring grid points (NaN where the column does not reach it); the
+    first crossing from the lowest mu_r, since the angle rises with mu_r."""
+    column = table[(table["mu_s"] == mu_s) & (table["ran_off"] == 0)].sort_values("mu_r")
+    r, a = column["mu_r"].to_numpy(), column["repose_deg"].to_numpy()
+    for k in range(len(r) - 1):
+        if (a[k] - target) * (a[k + 1] - target) <= 0 and a[k] != a[k + 1]:
+            return float(r[k] + (target - a[k]) * (r[k + 1] - r[k]) / (a[k + 1] - a[k]))
+    return float("nan")
+
+
+def pick_pair(table, target, mu_s=None):
+    """The pair for a target angle on its iso-angle curve: at the paper's mu_s for that angle
+    (Table 1; or the mu_s given), the curve's mu_r interpolated linearly in mu_s between the
+    grid's columns; where the curve does not reach that mu_s, the smallest mu_r on it (at the
+    column that gives it). Returns (mu_s, mu_r, rule), or NaNs if no column reaches the target."""
+    if mu_s is None:
+        mu_s = {pair.phi_deg: pair.mu_s for pair in paper.TABLE1}[target]
+    curve = {s: iso_mu_r(table, s, target) for s in sorted(table["mu_s"].unique())}
+    reached = {s: r for s, r in curve.items() if not np.isnan(r)}
+    if not reached:
+        return float("nan"), float("nan"), "not reached"
+    below = [s for s in curve if s <= mu_s]
+    above = [s for s in curve if s >= mu_s]
+    if below and above and max(below) in reached and min(above) in reached:
+        s0, s1 = max(below), min(above)
+        r = reached[s0] if s0 == s1 else reached[s0] + (mu_s - s0) * (reached[s1] - reached[s0]) / (s1 - s0)
+        return float(mu_s), float(r), "paper's mu_s"
+    s0 = min(reached, key=reached.get)
+    return float(s0), float(reached[s0]), "smallest mu_r"
+
+
+def plot_map(table, picks, path):
+    """Left: the mean angle against mu_r, one line per mu_s, with its interval, the targets
+    dashed; right: the iso-angle curves in the (mu_s, mu_r) plane and the picked pairs."""
+    fig, (left, right) = pyplot().subplots(1, 2, figsize=(11, 4.5))
+    for mu_s, column in table.groupby("mu_s"):
+        column = column.sort_values("mu_r")
+        err = np.vstack([column["repose_deg"] - column["ci_low"], column["ci_high"] - column["repose_deg"]])
+        left.errorbar(column["mu_r"], column["repose_deg"], yerr=np.nan_to_num(err), marker="o", capsize=3,
+                      label=f"mu_s {mu_s:g}")
+        off = column[column["ran_off"] > 0]
+        left.scatter(off["mu_r"], off["repose_deg"], marker="x", color="k", zorder=5)
+    for target in TARGETS:
+        left.axhline(target, color="grey", ls="--", lw=0.8)
+        curve = [(s, iso_mu_r(table, s, target)) for s in sorted(table["mu_s"].unique())]
+        curve = [(s, r) for s, r in curve if not np.isnan(r)]
+        if curve:
+            right.plot([r for _, r in curve], [s for s, _ in curve], marker=".", label=f"{target:g} deg")
+    for target, (mu_s, mu_r, _) in picks.items():
+        if not np.isnan(mu_r):
+            right.scatter([mu_r], [mu_s], marker="*", s=120, color="k", zorder=5)
+            right.annotate(f"phi{target:g}", (mu_r, mu_s), textcoords="offset points", xytext=(5, 5))
+    left.set_xlabel("rolling friction mu_r (-)")
+    left.set_ylabel("angle of repose (deg), mean and 95 % interval")
+    left.set_title("amplified piles (x: ran beyond the base)")
+    left.legend()
+    right.set_xlabel("rolling friction mu_r (-)")
+    right.set_ylabel("sliding friction mu_s (-)")
+    right.set_title("iso-angle curves, picked pairs (*)")
+    right.legend()
+    save(fig, path)
