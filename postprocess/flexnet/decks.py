@@ -7,17 +7,32 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]  # the repository
 VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+index\s+(\S+)")
 INCLUDE = re.compile(r"^\s*include\s+(\S+)")
+JUMP = re.compile(r"^\s*jump\s+SELF\s+(\S+)")
+LABEL = re.compile(r"^\s*label\s+(\S+)")
+REFERENCE = re.compile(r"\$\{(\w+)\}")
 
 
 def deck_variables(deck, variables=(), root=ROOT):
     """The index-style variables of a deck and the decks it includes, as LIGGGHTS sets them:
     the command line's -var settings (variables: pairs or a dict) first, then the first
-    definition met (later ones are ignored)."""
+    definition met (later ones are ignored). A bare `jump SELF label` skips ahead to its label
+    (how cases/common/in.materials picks a set); one whose label is not ahead (a loop) is not
+    followed."""
     values = dict(variables)
 
     def read(path):
-        for line in Path(path).read_text().splitlines():
-            line = line.split("#", 1)[0]
+        lines = [line.split("#", 1)[0] for line in Path(path).read_text().splitlines()]
+        k = 0
+        while k < len(lines):
+            line = lines[k]
+            k += 1
+            jump = JUMP.match(line)
+            if jump:
+                target = REFERENCE.sub(lambda m: str(values.get(m.group(1), m.group(0))), jump.group(1))
+                ahead = [j for j in range(k, len(lines)) if (LABEL.match(lines[j]) or [None, None])[1] == target]
+                if ahead:
+                    k = ahead[0] + 1
+                continue
             match = VARIABLE.match(line)
             if match:
                 values.setdefault(match.group(1), match.group(2).strip('"'))

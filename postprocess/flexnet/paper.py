@@ -1,7 +1,8 @@
 """The paper's tables and measured values, as every driver and test reads them (the paper:
-"Numerical study of the retention behavior of a flexible barrier impacted by granular flows"
-in ../shared/paper; our copy prints Table 1's body without its numbers, which come from the
-earlier sessions' reading and are kept here once)."""
+"Numerical study of retention efficiency of a flexible barrier in mitigating granular flow
+comparing with large-scale physical modeling test data"; our copy of its text prints Table 1's
+body without its numbers, which the project's decks carried before this module and which are
+kept here once)."""
 from collections import namedtuple
 
 # Table 1: the piles of the paper's DEM (EDEM) calibration, angle of repose and its pair

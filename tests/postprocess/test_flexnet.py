@@ -73,3 +73,14 @@ def test_no_file_edits_sys_path():
                  for path in (ROOT / folder).rglob("*.py") if edit.search(path.read_text(errors="replace"))
                  and path.name != "test_flexnet.py"]
     assert offenders == []
+
+
+@pytest.mark.parametrize("variables, expected", [((), ("paper30", "0.6", "0.068", "30")),
+                                                 ((("material", "paper19"),), ("paper19", "0.233", "0.068", "19")),
+                                                 ((("material", "paper35"), ("mu_s", "0.5")),
+                                                  ("paper35", "0.5", "0.1", "35"))])
+def test_deck_variables_read_the_material_set(variables, expected):
+    # cases/common/in.materials picks its set by a jump to the set's label; a -var wins over it
+    values = deck_variables(ROOT / "cases/full_scale/in.barrier", variables)
+    assert (values["material"], values["mu_s"], values["mu_r"], values["phi_deg"]) == expected
+    assert values["mu_sc"] == "0.488"

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The one validation table: every comparison of ours with the paper, made from the committed
+reference results (never typed by hand), as cases/paper_vs_ours.csv with the columns
+quantity, paper, ours, ci_low, ci_high, runs, tolerance, verdict, source.
+
+ours is the mean over the runs (seeds) and [ci_low, ci_high] its 95 % Student's t interval
+(flexnet.stats). The verdict: "agrees" when the interval lies within paper +- tolerance,
+"disagrees" when it lies wholly outside, "not resolved" otherwise (more seeds narrow it) or with
+one run only; "not measured" where the committed data have no run yet (the row says which file
+will hold it); "no number in the paper" where the paper shows the quantity only in a figure.
+
+  /usr/bin/python3 postprocess/paper_vs_ours.py              # writes cases/paper_vs_ours.csv
+  /usr/bin/python3 postprocess/paper_vs_ours.py --check      # exit 1 if the file is not current
+"""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+import barrier_plots
+from flexnet import paper, stats
+from flexnet.decks import ROOT
+from plotting import command_line
+
+COLUMNS = ["quantity", "paper", "ours", "ci_low", "ci_high", "runs", "tolerance", "verdict", "source"]
+TABLE = ROOT / "cases" / "paper_vs_ours.csv"
+# the real-size pile protocol whose piles the issue and calibration/README.md quote for Table 1's
+# pairs as printed (a tube of the paper's size on a base of fixed spheres)
+TABLE1_PROTOCOL = "ampl=1.0 lift_v=0.05 t_max=45 base_spheres=1 base_own=1 base_w=1.6"
+ANGLE_TOLERANCE = 1.0       # deg: the calibration's target
+P_TOLERANCE = 0.5           # percentage points: "around 1.7 %"
+STABLE_TOLERANCE = 0.5      # s: "within 2 seconds"
+MATERIALS = ROOT / "calibration/sand_pile/reference/material_piles.csv"
+
+
+def verdict(paper_value, ci_low, ci_high, tolerance, runs):
+    """agrees / disagrees / not resolved / not measured / no number in the paper (see above)."""
+    if runs == 0:
+        return "not measured"
+    if paper_value is None or (isinstance(paper_value, float) and math.isnan(paper_value)):
+        return "no number in the paper"
+    if runs < 2 or math.isnan(ci_low):
+        return "not resolved"
+    if paper_value - tolerance <= ci_low and ci_high <= paper_value + tolerance:
+        return "agrees"
+    if ci_high < paper_value - tolerance or ci_low > paper_value + tolerance:
+        return "disagrees"
+    return "not resolved"
+
+
+def row(quantity, paper_value, values, tolerance, source):
+    """A row from the runs' values of one quantity."""
+    values = [v for v in values if not pd.isna(v)]
+    mean, low, high = stats.mean_interval(values) if values else (float("nan"),) * 3
+    return {"quantity": quantity, "paper": paper_value, "ours": mean, "ci_low": low, "ci_high": high,
+            "runs": len(values), "tolerance": tolerance,
+            "verdict": verdict(paper_value, low, high, tolerance, len(values)), "source": source}
+
+
+def relative(path):
+    return str(Path(path).relative_to(ROOT))
+
+
+def calibrated_angle_rows(path=MATERIALS):
+    """The angle of repose of each calibrated set (its verification piles) against its target."""
+    piles = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=["material", "repose_deg"])
+    return [row(f"angle of repose of material phi{target:g}, amplified pile (deg)", target,
+                piles[piles["material"] == f"phi{target:g}"]["repose_deg"].tolist(), ANGLE_TOLERANCE,
+                relative(path)) for target in (p.phi_deg for p in paper.TABLE1)]
+
+
+def table1_rows(path=ROOT / "calibration/sand_pile/reference/angles.csv"):
+    """Table 1's pairs as printed: our real-size piles against the paper's angles."""
+    piles = pd.read_csv(path, dtype={"settings": str})
+    piles = piles[piles["settings"].fillna("") == TABLE1_PROTOCOL]
+    rows = []
+    for pair in paper.TABLE1:
+        hit = piles[np.isclose(piles["mu_s"], pair.mu_s) & np.isclose(piles["mu_r"], pair.mu_r)]
+        rows.append(row(f"angle of repose at Table 1's mu_s {pair.mu_s:g}, mu_r {pair.mu_r:g}, real-size pile (deg)",
+                        pair.phi_deg, hit["repose_deg"].tolist(), ANGLE_TOLERANCE, relative(path)))
+    return rows
+
+
+def sliding_row(path=ROOT / "calibration/column_sliding/reference/angles.csv"):
+    """The column's continuous-sliding tilt at the paper's mu_sc (deck defaults, real-size grains)."""
+    runs = pd.read_csv(path, dtype={"settings": str})
+    runs = runs[(runs["settings"].fillna("") == "") & np.isclose(runs["mu_sc"], paper.SLIDING_MU_SC)]
+    return row(f"column sliding angle at mu_sc {paper.SLIDING_MU_SC:g}, real-size grains (deg)",
+               paper.INTERFACE_FRICTION_DEG, runs["sliding_deg"].tolist(), ANGLE_TOLERANCE, relative(path))
+
+
+def amplification_row(path=ROOT / "calibration/reference/summary.csv"):
+    """Table 2's choice: the paper found the 1.8-times amplified system (C2-3) to retain like
+    the original one (C1-2); ours is the difference of their final P, with its Welch interval
+    from the summary's means and standard deviations."""
+    summary = pd.read_csv(path)
+
+    def case(test):
+        hit = summary[summary["quantity"].str.startswith(f"final P of {test} ")]
+        return hit.iloc[-1] if len(hit) else None
+
+    a, b = case(paper.AMPLIFICATION_CHOICE), case("C1-2")
+    quantity = f"final P of {paper.AMPLIFICATION_CHOICE} (x1.8) minus C1-2 (original size), scale-down domain (points)"
+    if a is None or b is None:
+        return row(quantity, 0.0, [], P_TOLERANCE, relative(path))
+    va, vb = a["spread"] ** 2 / a["runs"], b["spread"] ** 2 / b["runs"]
+    diff, se = a["ours"] - b["ours"], math.sqrt(va + vb)
+    dof = (va + vb) ** 2 / (va ** 2 / (a["runs"] - 1) + vb ** 2 / (b["runs"] - 1))
+    half = stats.t_quantile(dof) * se
+    runs = int(min(a["runs"], b["runs"]))
+    return {"quantity": quantity, "paper": 0.0, "ours": diff, "ci_low": diff - half, "ci_high": diff + half,
+            "runs": runs, "tolerance": P_TOLERANCE,
+            "verdict": verdict(0.0, diff - half, diff + half, P_TOLERANCE, runs), "source": relative(path)}
+
+
+def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
+    """The full-scale case (Section 4): final P, the time to a stable deposit (the project's
+    criterion, barrier_plots.stabilisation_time), the peak deflection and the final deposit
+    height, from its committed time series (one run per committed series)."""
+    frame = barrier_plots.read_timeseries(folder / "timeseries.csv")
+    source = relative(folder / "timeseries.csv")
+    figures = barrier_plots.summary_row("full scale", frame)
+    return [row("full-scale final P (%)", 1.7, [figures["P_final_percent"]], P_TOLERANCE, source),
+            row("full-scale time from first contact to a stable deposit (s)", 2.0,
+                [barrier_plots.stabilisation_time(frame)], STABLE_TOLERANCE, source),
+            row("full-scale peak net deflection (m; the paper: Fig. 9a only)", float("nan"),
+                [figures["deflection_max_m"]], float("nan"), source),
+            row("full-scale final deposit height at the net (m; the paper: Fig. 9b only)", float("nan"),
+                [figures["deposit_final_m"]], float("nan"), source)]
+
+
+def comparison_table():
+    rows = calibrated_angle_rows() + table1_rows() + [sliding_row(), amplification_row()] + full_scale_rows()
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def main(argv=None):
+    parser = command_line(__doc__)
+    parser.add_argument("--out", type=Path, default=TABLE, help="the CSV to write (default cases/paper_vs_ours.csv)")
+    parser.add_argument("--check", action="store_true", help="only check that --out is what the data give")
+    args = parser.parse_args(argv)
+    table = comparison_table()
+    text = table.to_csv(index=False, float_format="%.6g")
+    if args.check:
+        current = args.out.exists() and args.out.read_text() == text
+        print(f"{args.out}: {'current' if current else 'NOT current: run postprocess/paper_vs_ours.py'}")
+        return 0 if current else 1
+    args.out.write_text(text)
+    print(table.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,35 @@
+"""postprocess/paper_vs_ours.py: the verdict rule on intervals of known position, a row's mean
+and interval worked by hand, and cases/paper_vs_ours.csv being exactly what the committed data
+give (regenerated here: a change to a reference result must come with the table's update)."""
+import math
+
+import pytest
+
+import paper_vs_ours as pvo
+
+
+@pytest.mark.parametrize("low, high, runs, expected", [
+    (29.2, 30.5, 3, "agrees"),           # inside 30 +- 1
+    (25.0, 28.5, 3, "disagrees"),        # wholly below 29
+    (28.5, 30.5, 3, "not resolved"),     # straddles 29
+    (31.5, 33.0, 3, "disagrees"),        # wholly above 31
+    (float("nan"), float("nan"), 1, "not resolved"),
+    (float("nan"), float("nan"), 0, "not measured")])
+def test_verdict(low, high, runs, expected):
+    assert pvo.verdict(30.0, low, high, 1.0, runs) == expected
+
+
+def test_no_number_in_the_paper():
+    assert pvo.verdict(float("nan"), 0.1, 0.2, float("nan"), 3) == "no number in the paper"
+
+
+def test_row_by_hand():
+    # 20, 21, 22: mean 21, s = 1, half-width t(2) / sqrt(3) = 2.484: [18.52, 23.48] straddles 19
+    r = pvo.row("x", 19.0, [20.0, 21.0, 22.0, float("nan")], 1.0, "somewhere.csv")
+    assert r["ours"] == 21.0 and r["runs"] == 3
+    assert r["ci_high"] - 21.0 == pytest.approx(4.3027 / math.sqrt(3.0), rel=1e-4)
+    assert r["verdict"] == "not resolved"
+
+
+def test_committed_table_is_current():
+    assert pvo.main(["--check"]) == 0, "cases/paper_vs_ours.csv is stale: run postprocess/paper_vs_ours.py"
