@@ -1,11 +1,12 @@
-"""LIGGGHTS custom dumps (`dump custom`, `write_dump ... custom`) as pandas DataFrames: the
-one reader of the text format that every script here uses."""
+"""LIGGGHTS custom dumps (`dump custom`, `write_dump ... custom`) and local dumps (`dump local`,
+whose rows are entries such as bonds or contacts) as pandas DataFrames: the one reader of the
+text format that every script here uses."""
 import numpy as np
 import pandas as pd
 
 
 def snapshots(path):
-    """Each snapshot of the dump in file order, as (step, DataFrame of its atoms)."""
+    """Each snapshot of the dump in file order, as (step, DataFrame of its atoms or entries)."""
     def table():
         return pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)), columns=columns)
 
@@ -16,7 +17,7 @@ def snapshots(path):
             if columns is not None:
                 yield step, table()
             step, columns, rows = int(next(lines)), None, []
-        elif line.startswith("ITEM: ATOMS"):
+        elif line.startswith("ITEM: ATOMS") or line.startswith("ITEM: ENTRIES"):
             columns = line.split()[2:]
         elif columns is not None and line.strip():
             rows.append(line.split())
