@@ -83,16 +83,19 @@ def run_folder(part, name, variables):
 
 def save_runs(path, records, replace_label=None, keys=None):
     """Appends these runs' records to a runs CSV; with replace_label, earlier runs of the same
-    settings label are replaced by them; with keys (column names), earlier runs that equal
-    a new one in all of them."""
+    settings label are replaced by them; with keys (column names), earlier runs that equal a
+    new one in all of them, and a run listed twice among the new ones is kept once."""
     previous = pd.read_csv(path, dtype={"settings": str}) if path.exists() else pd.DataFrame()
     if replace_label is not None and not previous.empty and "settings" in previous:
         previous = previous[previous["settings"].fillna("") != replace_label]
-    if keys and not previous.empty:
-        old = previous[keys].fillna("").astype(str).agg("|".join, axis=1)
-        new = pd.DataFrame(records)[keys].fillna("").astype(str).agg("|".join, axis=1)
-        previous = previous[~old.isin(set(new))]
-    pd.concat([previous, pd.DataFrame(records)], ignore_index=True).to_csv(path, index=False)
+    records = pd.DataFrame(records)
+    if keys:
+        label = records[keys].fillna("").astype(str).agg("|".join, axis=1)
+        records = records[~label.duplicated(keep="last")]   # one row per run, also among the new
+        if not previous.empty:
+            old = previous[keys].fillna("").astype(str).agg("|".join, axis=1)
+            previous = previous[~old.isin(set(label))]
+    pd.concat([previous, records], ignore_index=True).to_csv(path, index=False)
 
 
 def recorded_run(name, part, match):

@@ -316,7 +316,9 @@ def invert(opts, search):
 
     result = invert_increasing(measure, target, lo, hi, tolerance, max_runs)
     output(part).mkdir(parents=True, exist_ok=True)
-    save_runs(output(part) / "inverse.csv", measured)
+    # a value measured again (a later call, or both ends of a range at one value) replaces its rows
+    friction = "mu_s" if part == "sand_pile" else "mu_sc"
+    save_runs(output(part) / "inverse.csv", measured, keys=["mu_r", friction, "seed", "settings"])
     held = f"mu_s {search.mu_s}" if test == "sand_pile_mu_r" else f"mu_r {mu_r}"
     what = f"inverse calibration ({test}): {held}, target {target} deg"
     if result["converged"]:

@@ -278,3 +278,11 @@ def test_grid_part_maps_the_piles_and_picks_the_pairs(tmp_path, monkeypatch, cap
     assert picks[30.0][:2] == pytest.approx((0.6, 0.15 + 0.05 * 2.0 / 4.5))
     assert len(pd.read_csv(out / "grid.csv")) == 33 and (out / "grid_map.png").exists()
     assert "30 deg: mu_s 0.6, mu_r 0.172 (paper's mu_s)" in capsys.readouterr().out
+
+
+def test_save_runs_keeps_a_run_listed_twice_once(tmp_path):
+    # invert measures both ends of a range that is one value: the same runs come twice
+    path = tmp_path / "inverse.csv"
+    run = {"sliding_deg": 21.0, "mu_r": 0.15, "mu_sc": 0.4, "seed": 15485863, "settings": "ampl=1.8"}
+    rc.save_runs(path, [run, dict(run), dict(run, seed=32452867)], keys=["mu_r", "mu_sc", "seed", "settings"])
+    assert len(pd.read_csv(path)) == 2
