@@ -3,13 +3,14 @@ per target angle (issue 27: mu_s alone saturates, so the calibration is a two-pa
 
 The piles are those of calibration/sand_pile/in.sand_pile with the barrier cases' amplified
 grains in a pile test scaled with them (AMPLIFIED_PILE): tube, base bumps and grains 1.8 times
-the real-size test's, so that as many grains span the tube as in the paper's 1.5 m x 0.2 m
-tube with the real grains; the lift speed sqrt(1.8) times (the Froude number v^2 / (g d)
-kept); the time step 1.8 times shorter contacts' 5e-6 s less a margin (a Hertz contact
-lasts in proportion to the grain size at one modulus); the filling time sqrt(1.8) times.
-The base is 3.6 m wide (the lowest-mu_r piles run out to a radius of 1.75 m).
+the real-size test's, so that the tube holds as many grains (850-880) as the paper's 1.5 m x
+0.2 m tube holds real ones; the lift speed and the filling time sqrt(1.8) times (the Froude
+number v^2 / (g d) kept); the time step 8.8e-6 s, the real-size test's 5e-6 s times about
+1.8^0.9 (the Hertz contact time scales as R^0.9 at impact speeds that scale as sqrt(R); 1.8^0.9
+gives 8.5e-6 s, and the 4 % more was kept from the first probes). The base is 3.6 m wide in a
++-1.9 m box (the piles at mu_r 0.05 ran out to a radius of 1.75 m on a 2.88 m base).
 
-Pure functions on the runs' table (one row per pile: mu_s, mu_r, seed, repose_deg, r_max_m,
+Pure functions on the runs' table (one row per pile: mu_s, mu_r, seed, repose_deg, r99_m,
 base_half_m); calibration/run_calibration.py's `grid` part runs the piles and calls them.
 """
 import numpy as np
@@ -24,15 +25,17 @@ AMPLIFIED_PILE = [("ampl", "1.8"), ("tube_d", "0.36"), ("tube_l", "2.7"), ("lift
 TARGETS = [pair.phi_deg for pair in paper.TABLE1]
 
 
-def runout(atoms, base_z):
-    """The largest horizontal distance (m) from the tube's axis of a grain on the base."""
+def runout(atoms, base_z, share=99.0):
+    """How far the pile ran out: the horizontal distance (m) from the tube's axis within which
+    share percent of the grains on the base lie (a grain or two bouncing away is not the pile)."""
     on = atoms[atoms["z"] > base_z]
-    return float(np.hypot(on["x"], on["y"]).max()) if len(on) else float("nan")
+    return float(np.percentile(np.hypot(on["x"], on["y"]), share)) if len(on) else float("nan")
 
 
 def angle_map(runs):
     """One row per (mu_s, mu_r): piles, mean angle with its 95 % t interval and standard
-    deviation, and how many piles ran beyond their base (whose angle is not a pile's)."""
+    deviation, and how many piles ran beyond their base (r99_m, the radius of 99 % of the grains, past the
+    base's half-width: their angle is not a pile's)."""
     rows = []
     for (mu_s, mu_r), group in runs.groupby(["mu_s", "mu_r"]):
         angles = group["repose_deg"].to_numpy(dtype=float)
@@ -40,7 +43,7 @@ def angle_map(runs):
         rows.append({"mu_s": mu_s, "mu_r": mu_r, "piles": len(angles), "repose_deg": mean,
                      "ci_low": low, "ci_high": high,
                      "sd": float(np.std(angles, ddof=1)) if len(angles) > 1 else float("nan"),
-                     "ran_off": int((group["r_max_m"] > group["base_half_m"]).sum())})
+                     "ran_off": int((group["r99_m"] > group["base_half_m"]).sum())})
     return pd.DataFrame(rows).sort_values(["mu_s", "mu_r"], ignore_index=True)
 
 

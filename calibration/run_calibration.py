@@ -100,8 +100,8 @@ def pile_geometry(variables):
 
 def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None, record="angles.csv", run=True):
     """One sand pile (run unless its dump exists or opts.redo) with the variables (default
-    opts.variables): its angles (postprocess/repose_angle.py) and how far it ran out (r_max_m,
-    against the base's half-width base_half_m), with mu_r, mu_s, seed and the variables' label;
+    opts.variables): its angles (postprocess/repose_angle.py) and how far it ran out (r99_m,
+    pile_map.runout, against the base's half-width base_half_m), with mu_r, mu_s, seed and the variables' label;
     a pile in the record (its part's runs CSV) whose folder has gone is taken from there; one
     neither done nor recorded is run, or without run skipped (None). With plot, its side view
     with the fitted shoulders as calibration/sand_pile/output/pile_<pair><variables>.png."""
@@ -127,7 +127,7 @@ def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None, record="angl
         repose_angle.plot(repose_angle.above_base(atoms, base_z), "x", bin_width, result,
                           output("sand_pile") / f"pile_mur{mu_r}_mus{mu_s}{variables_tag(given)}.png")
     result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": variables_label(given),
-                   "r_max_m": pile_map.runout(atoms, base_z), "base_half_m": base_half})
+                   "r99_m": pile_map.runout(atoms, base_z), "base_half_m": base_half})
     return result
 
 

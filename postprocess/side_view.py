@@ -6,6 +6,9 @@ coloured by size group (types 1-4, legend), the bed, the tank's back wall, the c
 the net (its basal gap and height) drawn, the time since the run's start stamped and a scale
 bar. The geometry comes from the run's run.json (next to the dump; --run to give it).
 
+With --deposit the view is framed on the deposit behind the net (the paper's Fig. 10b): from
+the net up the slope as far as the deposit reaches, up to 1.5 times the net's top.
+
 Example (from the repository root, after bash cases/demo/run.sh):
   /usr/bin/python3 postprocess/side_view.py cases/demo/output/grains.final.dump \\
       --out cases/demo/output/side_view.png
@@ -45,8 +48,23 @@ def channel_lines(run):
     }
 
 
-def draw(ax, atoms, run, title):
-    """Grains, channel and legend on ax; returns the view's limits (x0, x1, y0, y1)."""
+def deposit_frame(atoms, run, margin=0.08):
+    """View limits (x0, x1, y0, y1) around the deposit behind the net: the grains resting within
+    1.5 net tops of the bed, from 8 net tops upstream of the net to 0.2 m past it, and the net."""
+    grains = atoms[atoms["type"] < NET_TYPE]
+    top = run["gap_m"] + run["net_h_m"]
+    lying = grains[(grains["z"] < 1.5 * top) & (grains["x"] < run["x_net_m"] + 0.2)
+                   & (grains["x"] > run["x_net_m"] - 8.0 * top)]
+    xs = np.concatenate([lying["x"].to_numpy(), [run["x_net_m"]] * 2, [run["x_net_m"] - top]])
+    zs = np.concatenate([lying["z"].to_numpy(), [0.0, top], [0.0]])
+    r = np.concatenate([lying["radius"].to_numpy(), [0.0] * 3])
+    hx, hz = to_view(xs, zs, run["slope_deg"])
+    return (hx - r).min() - margin, (hx + r).max() + margin, (hz - r).min() - margin, (hz + r).max() + margin
+
+
+def draw(ax, atoms, run, title, limits=None):
+    """Grains, channel and legend on ax; returns the view's limits (x0, x1, y0, y1), framed on
+    the grains and the net unless limits are given."""
     from matplotlib.collections import EllipseCollection
     slope = run["slope_deg"]
     grains = atoms[atoms["type"] < NET_TYPE]
@@ -70,7 +88,7 @@ def draw(ax, atoms, run, title):
     ax.set_title(title, fontsize=10)
     ax.set_xlabel("horizontal (m)")
     ax.set_ylabel("vertical (m)")
-    limits = frame(hx, hz, d, run)
+    limits = limits or frame(hx, hz, d, run)
     ax.set_xlim(limits[0], limits[1])
     ax.set_ylim(limits[2], limits[3])
     width = limits[1] - limits[0]
@@ -104,6 +122,7 @@ def main(argv=None):
     parser.add_argument("dump", type=Path, help="a grains dump (its last snapshot is drawn)")
     parser.add_argument("--run", type=Path, help="the run's run.json or folder (default: the dump's folder)")
     parser.add_argument("--time", type=float, help="simulated time of the snapshot (s; default from the dump's step)")
+    parser.add_argument("--deposit", action="store_true", help="frame the view on the deposit behind the net")
     parser.add_argument("--out", type=Path, required=True, help="the PNG to write")
     args = parser.parse_args(argv)
     run = load(args.run or args.dump)
@@ -113,8 +132,9 @@ def main(argv=None):
     since = "" if contact is None else f" ({t - contact:.2f} s after first contact)"
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(10, 5))
-    x0, x1, y0, y1 = draw(ax, atoms, run, f"{Path(run['input']).parent.name}: t = {t:.2f} s{since}, "
-                                          f"{len(atoms[atoms['type'] < NET_TYPE])} grains")
+    what = "the deposit behind the net" if args.deposit else f"{len(atoms[atoms['type'] < NET_TYPE])} grains"
+    x0, x1, y0, y1 = draw(ax, atoms, run, f"{Path(run['input']).parent.name}: t = {t:.2f} s{since}, {what}",
+                          deposit_frame(atoms, run) if args.deposit else None)
     fig.set_size_inches(10, min(10, max(3.5, 10 * (y1 - y0) / (x1 - x0) + 0.8)))
     save(fig, args.out)
     print(args.out)

@@ -46,7 +46,8 @@ run_logged() {
 packages=(liggghts libliggghts-dev liggghts-doc libopenmpi-dev openmpi-bin cmake g++ make
           libgtest-dev python3-pandas python3-matplotlib python3-pytest python3-scipy
           clang-format python3-pyflakes  # the test suite's layout checks
-          paraview python3-paraview xvfb)  # the scene for ParaView, and rendering it headless
+          paraview python3-paraview xvfb  # the scene for ParaView, and rendering it headless
+          ffmpeg)  # the demo's film
 # the parametric sweep's Slurm path is tested against a single-node Slurm
 cluster=(slurm-wlm munge)
 missing() {

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The default demo (README's first command): set-up if needed, then the scale-down barrier
 # case (cases/demo/in.barrier) on all cores with a progress line on the terminal (the full
-# screen output goes to screen.txt), then its plots and grading table, all into
-# cases/demo/output/ (or $DEMO_OUT). Extra arguments go to lmp_auto (e.g. -var t_flow 1.0;
-# not -var out: LIGGGHTS keeps the first -var of a name, and this script gives out first).
+# screen output goes to screen.txt), then its plots (side, front and deposit views, P(t),
+# deposition, deposit profile), the grading table and a film (film.mp4, from grains dumps every
+# 0.1 s; DEMO_FILM=0 switches both off), all into cases/demo/output/ (or $DEMO_OUT). Extra
+# arguments go to lmp_auto (e.g. -var t_flow 1.0; not -var out, nor -var dump_every with the
+# film: LIGGGHTS keeps the first -var of a name, and this script gives those first).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 python="$(bash "$root/src_plugin/setup.sh")"
@@ -14,7 +16,10 @@ mkdir -p "$out"
 nprocs="$(nproc)"
 read -r -a mpi <<< "$("$python" -m flexnet.runs mpirun-prefix "$nprocs")"
 echo "demo: running cases/demo/in.barrier on $nprocs rank(s); screen output in $out/screen.txt"
-"${mpi[@]}" "$lmp" -in cases/demo/in.barrier -var out "$out" "$@" > "$out/screen.txt" 2>&1 &
+# the film's frames: the grains every 0.1 s (DEMO_FILM=0: no film, no dumps)
+film=("-var" "dump_every" "10000")
+[ "${DEMO_FILM:-1}" = 0 ] && film=()
+"${mpi[@]}" "$lmp" -in cases/demo/in.barrier -var out "$out" "${film[@]}" "$@" > "$out/screen.txt" 2>&1 &
 run=$!
 "$python" postprocess/progress.py "$out" --pid "$run" || true
 if ! wait "$run"; then
@@ -27,4 +32,11 @@ echo "demo: run finished; plotting"
 "$python" postprocess/deposit_profile.py "$out/grains.final.dump" --out-dir "$out"
 "$python" postprocess/grading.py "$out/grains.initial.dump" --csv "$out/grading.csv"
 "$python" postprocess/side_view.py "$out/grains.final.dump" --out "$out/side_view.png" > /dev/null
-echo "demo: plots in $out/ (side_view.png, passing_ratio.png, deposition.png, deposit_profile.png)"
+"$python" postprocess/side_view.py "$out/grains.final.dump" --deposit --out "$out/deposit_view.png" > /dev/null
+"$python" postprocess/front_view.py "$out/grains.final.dump" --out "$out/front_view.png" > /dev/null
+pictures="side_view.png, front_view.png, deposit_view.png, passing_ratio.png, deposition.png, deposit_profile.png"
+if [ "${DEMO_FILM:-1}" != 0 ]; then
+  "$python" postprocess/film.py "$out" --out "$out/film.mp4" > /dev/null
+  pictures="$pictures, film.mp4"
+fi
+echo "demo: plots in $out/ ($pictures)"

@@ -19,7 +19,7 @@ def synthetic_runs(ran_off=()):
             for seed, noise in ((1, -1.0), (2, 0.0), (3, 1.0)):
                 rows.append({"mu_s": mu_s, "mu_r": mu_r, "seed": seed,
                              "repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s + noise,
-                             "r_max_m": 2.0 if (mu_s, mu_r) in ran_off else 1.0, "base_half_m": 1.8})
+                             "r99_m": 2.0 if (mu_s, mu_r) in ran_off else 1.0, "base_half_m": 1.8})
     return pd.DataFrame(rows)
 
 
@@ -62,3 +62,12 @@ def test_piles_beyond_the_base_are_left_out_of_the_curve(tmp_path):
     pile_map.plot_map(table, picks, tmp_path / "map.png")
     assert (tmp_path / "map.png").stat().st_size > 20000
     assert np.isfinite(picks[30.0][1])
+
+
+def test_runout_leaves_a_stray_grain_out():
+    # 199 grains within 1 m of the axis and one that bounced 3 m away: the pile's runout is ~1 m
+    import pandas as pd
+    r = np.concatenate([np.linspace(0.0, 1.0, 199), [3.0]])
+    atoms = pd.DataFrame({"x": r, "y": np.zeros_like(r), "z": np.full_like(r, 0.05)})
+    assert pile_map.runout(atoms, base_z=0.04) == pytest.approx(1.0, abs=0.02)
+    assert pile_map.runout(atoms, base_z=0.04, share=100.0) == 3.0

@@ -222,7 +222,7 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
     assert first["repose_deg"] == 28.0 and ran == []     # the row of these settings
     second = rc.pile_angles(opts, 0.068, 0.6, rc.SEEDS[1])
     assert second["repose_deg"] == 31.0 and ran == [f"mur0.068_mus0.6_seed{rc.SEEDS[1]}_ampl1.0"]
-    assert second["r_max_m"] == pytest.approx(0.5) and second["base_half_m"] == 0.8   # the runout
+    assert second["r99_m"] == pytest.approx(0.5) and second["base_half_m"] == 0.8   # the runout (one grain)
     rc.pile_angles(rc.RunOptions(variables=settings, redo=True), 0.068, 0.6, rc.SEEDS[0])   # --redo
     assert ran[-1] == f"mur0.068_mus0.6_seed{rc.SEEDS[0]}_ampl1.0"
 
@@ -266,7 +266,7 @@ def test_grid_part_maps_the_piles_and_picks_the_pairs(tmp_path, monkeypatch, cap
         if seed == rc.SEEDS[2] and mu_r == 0.2:
             return None
         return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s + scatter[seed], "mu_r": mu_r, "mu_s": mu_s,
-                "seed": seed, "settings": rc.variables_label(variables), "r_max_m": 1.0, "base_half_m": 1.8}
+                "seed": seed, "settings": rc.variables_label(variables), "r99_m": 1.0, "base_half_m": 1.8}
 
     monkeypatch.setattr(rc, "pile_angles", fake_pile)
     picks = rc.grid(rc.RunOptions(seeds=3), [0.3, 0.6, 0.9], [0.07, 0.1, 0.15, 0.2], collect_only=True)
