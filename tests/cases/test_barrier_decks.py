@@ -46,7 +46,7 @@ def expected_count(mass):
 
 
 SHORT = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "thermo_every": 5000,
-         "snap_every": 0}
+         "snap_every": 0, "vtk_every": 5000}
 PASSING = {"mass": 30, "x_tank": 0.3, "x_net": 1.5, "x_catch": 2.5, "t_settle": 0.5,
            "t_flow": 1.2, "mesh": 0.105, "snap_every": 0, "thermo_every": 50000,
            "crossings_every": 200}
@@ -181,3 +181,35 @@ def test_rigid_netting_barrier_has_no_bonds(tmp_path):
     screen = run_case("cases/demo/in.barrier", tmp_path,
                       {"rigid": 1, "mesh": 0.15, "t_settle": 2e-6, "t_flow": 2e-6})
     assert "anchored in group mesh_anchored" in screen and "bond/parallel" not in screen
+
+
+def test_demo_scene_and_pictures(demo_runs):
+    # the scene for ParaView from the 2-rank run, read back by VTK: every particle (611 grains,
+    # 412 net particles) at each of the 3 output steps, the net's 412 points and 443 intact
+    # bonds, the 6 walls; and the front view with the net drawn (its dark particles)
+    import vtk
+    import front_view
+    import scene_vtk
+    out = demo_runs[2][0]
+    written = scene_vtk.write_scene(out)
+    assert len(written["net"]) == 3
+    reader = vtk.vtkPolyDataReader()
+    reader.SetFileName(str(written["net"][-1]))
+    reader.ReadAllScalarsOn()
+    reader.Update()
+    net = reader.GetOutput()
+    intact = net.GetCellData().GetArray("intact")
+    assert (net.GetNumberOfPoints(), net.GetNumberOfLines()) == (412, 443)
+    assert intact.GetRange() == (1.0, 1.0) and net.GetCellData().GetArray("fn_N") is not None
+    particles = vtk.vtkGenericDataObjectReader()
+    particles.SetFileName(str(list(scene_vtk.step_files(out, r"particles_(\d+)\.vtk").values())[-1]))
+    particles.Update()
+    assert particles.GetOutput().GetNumberOfPoints() == 611 + 412
+    assert particles.GetOutput().GetPointData().GetArray("radius") is not None
+    walls = vtk.vtkPolyDataReader()
+    walls.SetFileName(str(written["walls"]))
+    walls.Update()
+    assert walls.GetOutput().GetNumberOfPolys() == 6
+    picture = front_view.render(out / "grains.final.dump", out / "front.png")
+    rgb = (front_view.pyplot().imread(picture)[:, :, :3] * 255).round()
+    assert (abs(rgb - [0x22, 0x22, 0x22]) < 4).all(axis=2).sum() > 5000
