@@ -25,7 +25,9 @@ weak one. It then measures arching:
                   openings are bridged. Reported: their number (at most one per half mesh of
                   the net's plane) and the share of the strong grain-net force at their ends
 and draws a front view (the net's plane, y across the channel and z up from the bed) of the
-band's contacts: line width and colour by force, strong network dark, weak network light.
+band's contacts: line width and colour by force, strong network dark, weak network light,
+over the net's particles (net_vtk.<step>.dump of the same step, else net.final.dump) so that
+the openings the chains bridge show.
 
 Net particles are told from grains by their atom IDs (a range), read from the run's log
 (the "fix wirenet: created ... atom IDs A-B" line) or given with --net-ids.
@@ -41,6 +43,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from dumps import read_last
 from flexnet.run_description import fill_from_run
 from plotting import command_line, pyplot, save
 
@@ -184,11 +187,24 @@ def local_arches(contacts, net_ids, mesh, wire_d=WIRE_D):
              "local_arch_share": carried / total if total > 0 else float("nan")}, found)
 
 
-def plot_front_view(contacts, threshold, path, title="", marks=()):
-    """Contacts of the band seen along the slope (y across, z up): width and colour by force."""
+def net_at(folder, step):
+    """The net's particles (id, y, z, ...) at a step: net_vtk.<step>.dump (written with
+    -var vtk_every), else the run's net.final.dump, else None."""
+    for path in (Path(folder) / f"net_vtk.{step}.dump", Path(folder) / "net.final.dump"):
+        if path.exists():
+            return read_last(path)
+    return None
+
+
+def plot_front_view(contacts, threshold, path, title="", marks=(), net=None):
+    """Contacts of the band seen along the slope (y across, z up): width and colour by force;
+    with net (its particles' y, z), the net drawn under them, so that the openings the chains
+    bridge show (the front view of postprocess/front_view.py, the paper's Fig. 12)."""
     from matplotlib.collections import LineCollection
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
+    if net is not None and len(net):
+        ax.scatter(net["y"], net["z"], s=4, color="#9a9a9a", zorder=0, label="net particles")
     fmax = float(contacts["f"].max()) if len(contacts) else 1.0
     for subset, alpha in ((contacts[contacts["f"] <= threshold], 0.35),
                           (contacts[contacts["f"] > threshold], 1.0)):
@@ -206,6 +222,7 @@ def plot_front_view(contacts, threshold, path, title="", marks=()):
         marks = np.array(marks)
         ax.plot(marks[:, 0], marks[:, 1], "o", markersize=7, markerfacecolor="none",
                 markeredgecolor="tab:blue", label="local arch (opening bridged)")
+    if len(marks) or (net is not None and len(net)):
         ax.legend(loc="upper right", fontsize=8)
     ax.set_aspect("equal")
     ax.set_xlabel("across the channel y (m)")
@@ -254,7 +271,7 @@ def main(argv=None):
                         args.out_dir / f"force_chains.{step}.png",
                         f"t = {step * args.dt:.2f} s: {measures['n_arches']} arches, arching share "
                         f"{measures['arching_share']:.2f}; {local['n_local_arches']} openings "
-                        f"bridged, share {local['local_arch_share']:.2f}", marks)
+                        f"bridged, share {local['local_arch_share']:.2f}", marks, net_at(path.parent, step))
     table = pd.DataFrame(rows).sort_values("step")
     table.to_csv(args.out_dir / "force_chains.csv", index=False)
     print(table.to_string(index=False))

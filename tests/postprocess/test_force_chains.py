@@ -134,3 +134,17 @@ def test_command_line(tmp_path):
     table = pd.read_csv(out / "force_chains.csv")
     assert table.loc[0, "n_arches"] == 1 and table.loc[0, "n_local_arches"] == 1
     assert table.loc[0, "time_s"] == pytest.approx(400000 * 2e-5)
+
+
+def test_front_view_draws_the_net_under_the_chains(tmp_path):
+    # with the net's dump of the same step next to the contacts, its particles are drawn (grey)
+    dump = synthetic_dump(tmp_path / "contacts.400000.local")
+    net = [(1000 + k, 6.5, -0.25 + 0.5 * (k % 20) / 19, 0.05 + 0.4 * (k // 20) / 4) for k in range(100)]
+    (tmp_path / "net_vtk.400000.dump").write_text(
+        "ITEM: TIMESTEP\n400000\nITEM: NUMBER OF ATOMS\n100\nITEM: BOX BOUNDS ff ff ff\n0 8\n-1 1\n0 1\n"
+        "ITEM: ATOMS id x y z\n" + "".join(f"{i} {x} {y} {z}\n" for i, x, y, z in net))
+    assert len(fc.net_at(tmp_path, 400000)) == 100 and fc.net_at(tmp_path / "nowhere", 400000) is None
+    band = fc.near_net(fc.read_contacts(dump), X_NET, 0.15)
+    fc.plot_front_view(band, 1.0, tmp_path / "with_net.png", net=fc.net_at(tmp_path, 400000))
+    rgb = (fc.pyplot().imread(tmp_path / "with_net.png")[:, :, :3] * 255).round()
+    assert ((abs(rgb - [0x9a, 0x9a, 0x9a]) < 4).all(axis=2)).sum() > 200
