@@ -44,6 +44,11 @@ Run from the repository root:
               iso-angle curve (grid_pairs.csv); invert --test sand_pile_mu_r then finds the
               mu_r of a target angle at a held mu_s (the second parameter).
 
+  materials   named material sets (--materials phi30 ..., cases/common/in.materials) in the
+              amplified scaled pile, or with --real-size in the real-size one, --seeds seeds:
+              the check of a calibrated set (sand_pile/output/material_piles.csv), and its
+              scale effect (material_piles_real.csv).
+
   reference   copies the results of the calls before (each part's CSV, Markdown and PNG
               files at the top of its output folder, and the summary) into the committed
               reference folders: the one deliberate step that changes the repository's data.
@@ -67,11 +72,9 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-import pile_map
-import repose_angle
 import sliding_angle
-from dumps import read_last
-from calibration_runs import (ROOT, RunOptions, invert_increasing, output, recorded_run, run_folder,
+from sand_pile_runs import SAND_PILE_DECK, SEEDS, grid, materials, pile_angles
+from calibration_runs import (ROOT, RunOptions, invert_increasing, output, run_folder,
                               run_unless_done, save_runs, update_references, variables_label, variables_tag,
                               write_summary)
 from flexnet import paper
@@ -80,55 +83,6 @@ from flexnet.decks import deck_variables
 
 # Table 1 of the paper: (mu_r, mu_s) and the angle of repose the paper's piles gave
 TABLE1 = [(pair.mu_r, pair.mu_s, pair.phi_deg) for pair in paper.TABLE1]
-# silhouette bins of the side view (m): below the smallest real-size grain (37 mm)
-SILHOUETTE_BIN = 0.03
-# insertion seeds (primes > 10000), one per repetition
-SEEDS = [15485863, 32452867, 49979693, 67867979, 86028157]
-
-
-SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
-
-
-def pile_geometry(variables):
-    """For these deck variables: the height of the sand pile's base (m; the top of the layer of
-    fixed spheres with base_spheres 1, the plane z = 0 without it), the silhouette's bin width
-    (m; SILHOUETTE_BIN at the real grains' size, scaled with ampl) and the base's half-width (m)."""
-    values = deck_variables(ROOT / SAND_PILE_DECK, variables.items())
-    return (float(values["base_spheres"]) * float(values["base_d"]), SILHOUETTE_BIN * float(values["ampl"]),
-            0.5 * float(values["base_w"]))
-
-
-def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None, record="angles.csv", run=True):
-    """One sand pile (run unless its dump exists or opts.redo) with the variables (default
-    opts.variables): its angles (postprocess/repose_angle.py) and how far it ran out (r99_m,
-    pile_map.runout, against the base's half-width base_half_m), with mu_r, mu_s, seed and the variables' label;
-    a pile in the record (its part's runs CSV) whose folder has gone is taken from there; one
-    neither done nor recorded is run, or without run skipped (None). With plot, its side view
-    with the fitted shoulders as calibration/sand_pile/output/pile_<pair><variables>.png."""
-    given = opts.variables if variables is None else variables
-    out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", given)
-    variables = dict(given, mu_r=mu_r, mu_s=mu_s, seed=seed)
-    what = f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}"
-    if not opts.redo and not (out / "pile.dump").exists():
-        row = recorded_run(record, "sand_pile",
-                           {"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
-                            "settings": variables_label(given)})
-        if row is not None:
-            print(f"{what}: done before ({record}; its output folder is gone)", flush=True)
-            return row
-        if not run:
-            return None
-    run_unless_done(opts, SAND_PILE_DECK, out, "pile.dump", what, variables)
-    atoms = read_last(out / "pile.dump")
-    base_z, bin_width, base_half = pile_geometry(variables)
-    result = repose_angle.repose_angles(atoms, bin_width=bin_width, base_z=base_z)
-    if plot:
-        output("sand_pile").mkdir(parents=True, exist_ok=True)
-        repose_angle.plot(repose_angle.above_base(atoms, base_z), "x", bin_width, result,
-                          output("sand_pile") / f"pile_mur{mu_r}_mus{mu_s}{variables_tag(given)}.png")
-    result.update({"mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": variables_label(given),
-                   "r99_m": pile_map.runout(atoms, base_z), "base_half_m": base_half})
-    return result
 
 
 def sand_pile(opts):
@@ -195,32 +149,6 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
                  "runs": 2 * seeds, "deck": f"{SAND_PILE_DECK} {variables_label(opts.variables)}".strip(),
                  "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
     return rows
-
-
-def grid(opts, mu_s_values, mu_r_values, collect_only=False):
-    """The grid part: a sand pile of the amplified grains in the scaled test (pile_map's
-    AMPLIFIED_PILE, with opts.variables over it) at every (mu_s, mu_r) and seed; the runs in
-    sand_pile/output/grid.csv, the map (mean angle and its interval per point) in grid_map.csv
-    and grid_map.png, and the pair picked per Table 1 angle (pile_map.pick_pair) in
-    grid_pairs.csv. With collect_only, the piles not done yet are left out rather than run (a
-    campaign's state so far). Returns the picks {target: (mu_s, mu_r, rule)}."""
-    variables = list(dict(pile_map.AMPLIFIED_PILE, **dict(opts.variables)).items())
-    piles = [pile_angles(opts, mu_r, mu_s, seed, variables=variables, record="grid.csv", run=not collect_only)
-             for seed in SEEDS[:opts.seeds] for mu_r in mu_r_values for mu_s in mu_s_values]
-    piles = [pile for pile in piles if pile is not None]
-    out = output("sand_pile")
-    out.mkdir(parents=True, exist_ok=True)
-    save_runs(out / "grid.csv", piles, keys=["mu_r", "mu_s", "seed", "settings"])
-    table = pile_map.angle_map(pd.DataFrame(piles))
-    table.to_csv(out / "grid_map.csv", index=False)
-    picks = {target: pile_map.pick_pair(table, target) for target in pile_map.TARGETS}
-    pd.DataFrame([{"target_deg": t, "mu_s": p[0], "mu_r": p[1], "rule": p[2]} for t, p in picks.items()]).to_csv(
-        out / "grid_pairs.csv", index=False)
-    pile_map.plot_map(table, picks, out / "grid_map.png")
-    print(table.to_string(index=False))
-    for target, (mu_s, mu_r, rule) in picks.items():
-        print(f"grid: {target:g} deg: mu_s {mu_s:.3g}, mu_r {mu_r:.3g} ({rule})")
-    return picks
 
 
 SLIDING_DECK = "calibration/column_sliding/in.column_sliding"
@@ -413,7 +341,7 @@ def main(argv=None):
     parser.add_argument("parts", nargs="*",
                         default=["sand_pile", "sliding", "amplification"],
                         choices=["sand_pile", "sliding", "stiffness", "invert", "amplification", "grid",
-                                 "reference"],
+                                 "materials", "reference"],
                         help="which parts to run (default: sand_pile sliding amplification); "
                              "invert: the inverse calibration of --test's friction for --target; "
                              "reference: copy the results in the output folders to the committed "
@@ -432,6 +360,9 @@ def main(argv=None):
                         help="grid: the rolling frictions (default 0.07 0.1 0.15 0.2)")
     parser.add_argument("--collect-only", action="store_true",
                         help="grid: map the piles done so far, run none")
+    parser.add_argument("--materials", nargs="+", default=["phi30"],
+                        help="materials: the sets of cases/common/in.materials to pile (default phi30)")
+    parser.add_argument("--real-size", action="store_true", help="materials: the real-size pile instead")
     parser.add_argument("--stiffer", type=float, default=10.0,
                         help="stiffness: the stiffer run's moduli times this (default 10)")
     parser.add_argument("--stiffness-tolerance", type=float, default=2.0,
@@ -474,6 +405,8 @@ def main(argv=None):
         rows += stiffness(opts, args.mu_r, args.mu_s, args.stiffer, args.stiffness_tolerance)
     if "amplification" in args.parts:
         rows += amplification(opts)
+    if "materials" in args.parts:
+        rows += materials(opts, args.materials, args.real_size)
     if "grid" in args.parts:
         grid(opts, args.grid_mu_s, args.grid_mu_r, args.collect_only)
     if rows:

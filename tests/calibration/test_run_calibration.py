@@ -9,14 +9,15 @@ import pytest
 
 import calibration_runs
 import run_calibration as rc
+import sand_pile_runs
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def at(monkeypatch, root):
     """The calibration's repository root (decks, output and reference folders) moved to root."""
-    monkeypatch.setattr(rc, "ROOT", root)
-    monkeypatch.setattr(calibration_runs, "ROOT", root)
+    for module in (rc, calibration_runs, sand_pile_runs):
+        monkeypatch.setattr(module, "ROOT", root)
 
 
 def row(deck, ours):
@@ -212,10 +213,10 @@ def test_a_pile_whose_folder_has_gone_comes_from_angles_csv(tmp_path, monkeypatc
                    "settings": ""}]).to_csv(tmp_path / "calibration/sand_pile/reference/angles.csv",
                                             index=False)
     ran = []
-    monkeypatch.setattr(rc, "run_unless_done", lambda *args: ran.append(args[2].name))
-    monkeypatch.setattr(rc, "read_last", lambda path: pd.DataFrame({"x": [0.3], "y": [0.4], "z": [0.01]}))
-    monkeypatch.setattr(rc, "pile_geometry", lambda variables: (0.0, 0.03, 0.8))
-    monkeypatch.setattr(rc.repose_angle, "repose_angles",
+    monkeypatch.setattr(sand_pile_runs, "run_unless_done", lambda *args: ran.append(args[2].name))
+    monkeypatch.setattr(sand_pile_runs, "read_last", lambda path: pd.DataFrame({"x": [0.3], "y": [0.4], "z": [0.01]}))
+    monkeypatch.setattr(sand_pile_runs, "pile_geometry", lambda variables: (0.0, 0.03, 0.8))
+    monkeypatch.setattr(sand_pile_runs.repose_angle, "repose_angles",
                         lambda atoms, bin_width, base_z: {"repose_deg": 31.0})
     opts = rc.RunOptions(variables=settings)
     first = rc.pile_angles(opts, 0.068, 0.6, rc.SEEDS[0])
@@ -268,7 +269,7 @@ def test_grid_part_maps_the_piles_and_picks_the_pairs(tmp_path, monkeypatch, cap
         return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s + scatter[seed], "mu_r": mu_r, "mu_s": mu_s,
                 "seed": seed, "settings": rc.variables_label(variables), "r99_m": 1.0, "base_half_m": 1.8}
 
-    monkeypatch.setattr(rc, "pile_angles", fake_pile)
+    monkeypatch.setattr(sand_pile_runs, "pile_angles", fake_pile)
     picks = rc.grid(rc.RunOptions(seeds=3), [0.3, 0.6, 0.9], [0.07, 0.1, 0.15, 0.2], collect_only=True)
     assert len(seen) == 36 and set(seen) == {("1.8", "grid.csv", False)}
     out = tmp_path / "calibration/sand_pile/output"
@@ -286,3 +287,25 @@ def test_save_runs_keeps_a_run_listed_twice_once(tmp_path):
     run = {"sliding_deg": 21.0, "mu_r": 0.15, "mu_sc": 0.4, "seed": 15485863, "settings": "ampl=1.8"}
     rc.save_runs(path, [run, dict(run), dict(run, seed=32452867)], keys=["mu_r", "mu_sc", "seed", "settings"])
     assert len(pd.read_csv(path)) == 2
+
+
+def test_materials_part_piles_each_named_set(tmp_path, monkeypatch):
+    # the sets' mu_s and mu_r come from cases/common/in.materials; a fake pile stands at
+    # 10 + 100 mu_r + 5 mu_s degrees
+    monkeypatch.setattr(calibration_runs, "ROOT", tmp_path)         # outputs in tmp, decks real
+    seen = []
+
+    def fake_pile(opts, mu_r, mu_s, seed, variables, record):
+        seen.append((mu_s, mu_r, dict(variables)["ampl"]))
+        return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s, "mu_r": mu_r, "mu_s": mu_s, "seed": seed,
+                "settings": rc.variables_label(variables)}
+
+    monkeypatch.setattr(sand_pile_runs, "pile_angles", fake_pile)
+    rows = rc.materials(rc.RunOptions(seeds=2), ["paper30", "paper35"])
+    assert set(seen) == {(0.6, 0.068, "1.8"), (0.8, 0.1, "1.8")} and len(seen) == 4
+    assert [r["paper"] for r in rows] == [30.0, 35.0] and rows[0]["ours"] == pytest.approx(19.8)
+    piles = pd.read_csv(tmp_path / "calibration/sand_pile/output/material_piles.csv")
+    assert list(piles["material"]) == ["paper30", "paper30", "paper35", "paper35"]
+    rc.materials(rc.RunOptions(seeds=1), ["paper19"], real_size=True)
+    assert seen[-1] == (0.233, 0.068, "1.0")
+    assert (tmp_path / "calibration/sand_pile/output/material_piles_real.csv").exists()
