@@ -39,18 +39,31 @@ def reference(part=""):
 PARTS = ("sand_pile", "column_sliding", "amplification")
 
 
+# rows of a results CSV that are one result: a newer row with the same values replaces it
+REFERENCE_KEYS = {"summary.csv": ["quantity", "deck"]}
+
+
 def update_references():
     """Copies each part's results (the CSV, Markdown and PNG files at the top of its output
-    folder, not the runs) and the summary into the reference folders; returns what was copied."""
+    folder, not the runs) and the summary into the reference folders; a CSV is merged into the
+    reference's (its rows added, a row equal to one there, or of the same quantity and deck in
+    the summary, replacing it), so that runs made elsewhere stay. Returns what was written."""
     copied = []
     for part in ("",) + PARTS:
         if not output(part).is_dir():
             continue
         for path in sorted(output(part).iterdir()):
-            if path.is_file() and path.suffix in (".csv", ".md", ".png"):
-                reference(part).mkdir(parents=True, exist_ok=True)
-                shutil.copy2(path, reference(part) / path.name)
-                copied.append(reference(part) / path.name)
+            if not (path.is_file() and path.suffix in (".csv", ".md", ".png")):
+                continue
+            target = reference(part) / path.name
+            reference(part).mkdir(parents=True, exist_ok=True)
+            if path.suffix == ".csv" and target.exists():
+                merged = pd.concat([pd.read_csv(target), pd.read_csv(path)], ignore_index=True)
+                keys = REFERENCE_KEYS.get(path.name)
+                merged.drop_duplicates(subset=keys, keep="last").to_csv(target, index=False)
+            else:
+                shutil.copy2(path, target)
+            copied.append(target)
     return copied
 
 

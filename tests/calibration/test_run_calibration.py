@@ -309,3 +309,17 @@ def test_materials_part_piles_each_named_set(tmp_path, monkeypatch):
     rc.materials(rc.RunOptions(seeds=1), ["paper19"], real_size=True)
     assert seen[-1] == (0.233, 0.068, "1.0")
     assert (tmp_path / "calibration/sand_pile/output/material_piles_real.csv").exists()
+
+
+def test_reference_merges_the_runs_of_other_machines(tmp_path, monkeypatch):
+    # a reference runs CSV keeps its rows; the output's new rows join it, an equal row once
+    at(monkeypatch, tmp_path)
+    ref = tmp_path / "calibration/column_sliding/reference"
+    out = tmp_path / "calibration/column_sliding/output"
+    ref.mkdir(parents=True)
+    out.mkdir(parents=True)
+    pd.DataFrame({"mu_sc": [0.488, 0.3], "sliding_deg": [24.0, 15.0]}).to_csv(ref / "inverse.csv", index=False)
+    pd.DataFrame({"mu_sc": [0.3, 0.4], "sliding_deg": [15.0, 21.0]}).to_csv(out / "inverse.csv", index=False)
+    rc.update_references()
+    merged = pd.read_csv(ref / "inverse.csv")
+    assert list(merged["mu_sc"]) == [0.488, 0.3, 0.4]
