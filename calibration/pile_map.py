@@ -101,6 +101,10 @@ def plot_map(table, picks, path):
         if not np.isnan(mu_r):
             right.scatter([mu_r], [mu_s], marker="*", s=120, color="k", zorder=5)
             right.annotate(f"phi{target:g}", (mu_r, mu_s), textcoords="offset points", xytext=(5, 5))
+    # intervals of two seeds can be tens of degrees wide: the axis follows the means
+    means = table["repose_deg"].dropna()
+    if len(means):
+        left.set_ylim(min(means.min(), min(TARGETS)) - 4.0, max(means.max(), max(TARGETS)) + 4.0)
     left.set_xlabel("rolling friction mu_r (-)")
     left.set_ylabel("angle of repose (deg), mean and 95 % interval")
     left.set_title("amplified piles (x: ran beyond the base)")

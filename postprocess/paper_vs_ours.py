@@ -21,7 +21,7 @@ import pandas as pd
 
 import barrier_plots
 from flexnet import paper, stats
-from flexnet.decks import ROOT
+from flexnet.decks import ROOT, deck_variables
 from plotting import command_line
 
 COLUMNS = ["quantity", "paper", "ours", "ci_low", "ci_high", "runs", "tolerance", "verdict", "source"]
@@ -63,12 +63,31 @@ def relative(path):
     return str(Path(path).relative_to(ROOT))
 
 
-def calibrated_angle_rows(path=MATERIALS):
-    """The angle of repose of each calibrated set (its verification piles) against its target."""
-    piles = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=["material", "repose_deg"])
-    return [row(f"angle of repose of material phi{target:g}, amplified pile (deg)", target,
-                piles[piles["material"] == f"phi{target:g}"]["repose_deg"].tolist(), ANGLE_TOLERANCE,
+def calibrated_angle_rows(path=MATERIALS, real_size=ROOT / "calibration/sand_pile/reference/material_piles_real.csv"):
+    """The angle of repose of each calibrated set (its verification piles) against its target,
+    and of the sets piled at real size too (the scale effect: the real material stands at 30)."""
+    def piles(file):
+        return pd.read_csv(file) if Path(file).exists() else pd.DataFrame(columns=["material", "repose_deg"])
+
+    amplified, real = piles(path), piles(real_size)
+    rows = [row(f"angle of repose of material phi{target:g}, amplified pile (deg)", target,
+                amplified[amplified["material"] == f"phi{target:g}"]["repose_deg"].tolist(), ANGLE_TOLERANCE,
                 relative(path)) for target in (p.phi_deg for p in paper.TABLE1)]
+    for name in sorted(real["material"].unique()):
+        target = float(name[3:]) if name.startswith("phi") else float("nan")
+        rows.append(row(f"angle of repose of material {name}, real-size pile (deg)", target,
+                        real[real["material"] == name]["repose_deg"].tolist(), ANGLE_TOLERANCE, relative(real_size)))
+    return rows
+
+
+def calibrated_sliding_row(path=ROOT / "calibration/column_sliding/reference/inverse.csv", material="phi30"):
+    """The column of the amplified grains sliding at the calibrated set's mu_sc."""
+    mu_sc = float(deck_variables(ROOT / "calibration/column_sliding/in.column_sliding", [("material", material)])["mu_sc"])
+    runs = pd.read_csv(path, dtype={"settings": str}) if Path(path).exists() else pd.DataFrame(
+        columns=["mu_sc", "settings", "sliding_deg"])
+    runs = runs[np.isclose(runs["mu_sc"].astype(float), mu_sc) & runs["settings"].fillna("").str.contains("ampl=1.8")]
+    return row(f"column sliding angle at material {material}'s mu_sc {mu_sc:g}, amplified grains (deg)",
+               paper.INTERFACE_FRICTION_DEG, runs["sliding_deg"].tolist(), ANGLE_TOLERANCE, relative(path))
 
 
 def table1_rows(path=ROOT / "calibration/sand_pile/reference/angles.csv"):
@@ -132,7 +151,8 @@ def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
 
 
 def comparison_table():
-    rows = calibrated_angle_rows() + table1_rows() + [sliding_row(), amplification_row()] + full_scale_rows()
+    rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
+            + full_scale_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
