@@ -57,6 +57,8 @@ def update_references():
                 continue
             target = reference(part) / path.name
             reference(part).mkdir(parents=True, exist_ok=True)
+            if path.name == "summary.md":
+                continue                       # made from the merged summary.csv below
             if path.suffix == ".csv" and target.exists():
                 merged = pd.concat([pd.read_csv(target), pd.read_csv(path)], ignore_index=True)
                 keys = REFERENCE_KEYS.get(path.name)
@@ -64,6 +66,12 @@ def update_references():
             else:
                 shutil.copy2(path, target)
             copied.append(target)
+    summary = reference() / "summary.csv"
+    if summary.exists() and (output() / "summary.csv").exists():
+        (reference() / "summary.md").write_text(summary_markdown(
+            pd.read_csv(summary), f"Merged by `calibration/run_calibration.py reference` on {time.strftime('%Y-%m-%d')} "
+                                  "from the runs of every machine."))
+        copied.append(reference() / "summary.md")
     return copied
 
 
@@ -144,17 +152,21 @@ def write_summary(rows, nprocs):
         merged += [table.iloc[[k]] for k in range(len(table)) if k not in placed]
         table = pd.concat(merged, ignore_index=True)
     table.to_csv(path, index=False)
-    lines = ["# Calibration summary", "",
-             f"Written by `calibration/run_calibration.py` on {time.strftime('%Y-%m-%d')}, "
-             f"{nprocs} MPI rank(s) per run. Spread: sample standard deviation over the seeds.",
-             "", "| quantity | paper | ours | spread | runs | deck | seeds |",
-             "|---|---|---|---|---|---|---|"]
+    text = summary_markdown(table, f"Written by `calibration/run_calibration.py` on {time.strftime('%Y-%m-%d')}, "
+                                   f"{nprocs} MPI rank(s) per run.")
+    (output() / "summary.md").write_text(text)
+    print(text)
+
+
+def summary_markdown(table, written):
+    """The summary table as Markdown, after a line saying how it was written."""
+    lines = ["# Calibration summary", "", f"{written} Spread: sample standard deviation over the seeds.",
+             "", "| quantity | paper | ours | spread | runs | deck | seeds |", "|---|---|---|---|---|---|---|"]
     for _, r in table.iterrows():
         paper = "-" if pd.isna(r["paper"]) else f"{r['paper']:g}"
         lines.append(f"| {r['quantity']} | {paper} | {r['ours']:.1f} | {r['spread']:.1f} "
                      f"| {r['runs']} | `{r['deck']}` | {r['seeds']} |")
-    (output() / "summary.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    return "\n".join(lines) + "\n"
 
 
 def invert_increasing(measure, target, lo, hi, tolerance, max_runs=8):

@@ -248,10 +248,13 @@ def test_reference_copies_the_results_not_the_runs(tmp_path, monkeypatch):
     (out / "mur0.068_mus0.6_seed1" / "pile.dump").write_text("dump")
     (out / "angles.csv").write_text("repose_deg\n25.0\n")
     (tmp_path / "calibration/output").mkdir(parents=True)
-    (tmp_path / "calibration/output/summary.md").write_text("# summary\n")
+    rc.write_summary([row("pile", 25.0)], 1)            # output/summary.csv and .md
     copied = rc.update_references()
     assert sorted(p.relative_to(tmp_path).as_posix() for p in copied) == [
-        "calibration/reference/summary.md", "calibration/sand_pile/reference/angles.csv"]
+        "calibration/reference/summary.csv", "calibration/reference/summary.md",
+        "calibration/sand_pile/reference/angles.csv"]
+    # the reference's summary.md is made from the merged summary.csv, not copied
+    assert "Merged by" in (tmp_path / "calibration/reference/summary.md").read_text()
     assert not (tmp_path / "calibration/sand_pile/reference/mur0.068_mus0.6_seed1").exists()
 
 
