@@ -79,37 +79,39 @@ def test_net_and_walls_files_open_in_vtk(tmp_path):
     assert sorted(parts["part"]) == [0, 1, 1, 2, 3, 4]
 
 
-def xvfb_display():
-    """A private X server (Debian's ParaView renders through X), or a failure saying what to install."""
-    if shutil.which("Xvfb") is None or shutil.which("pvbatch") is None:
-        pytest.fail("pvbatch and Xvfb are needed: apt-get install paraview xvfb (or bash src_plugin/setup.sh)")
-    number = 400 + os.getpid() % 500
+def start_xvfb(number):
+    """A private X server on display :number (Debian's ParaView renders through X)."""
     server = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "1280x1024x24", "-nolisten", "tcp", "-ac"],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     for _ in range(100):        # up to 10 s for its socket
         if Path(f"/tmp/.X11-unix/X{number}").exists():
             break
         time.sleep(0.1)
-    return server, f":{number}"
+    time.sleep(0.5)
+    return server
 
 
 def test_paraview_opens_the_scene_headless(tmp_path):
     write_run(tmp_path / "run")       # the script writes the scene itself: one command
-    server, display = xvfb_display()
-    try:
-        cmd = ["pvbatch", str(ROOT / "postprocess/paraview_scene.py"), str(tmp_path / "run"),
-               "--screenshot", str(tmp_path / "scene.png"), "--size", "400", "300"]
-        # Debian's ParaView 5.11 under Xvfb now and then fails to open the display at its
-        # first render ("bad X server connection"); that, and only that, is tried again
-        for _ in range(4):
+    if shutil.which("Xvfb") is None or shutil.which("pvbatch") is None:
+        pytest.fail("pvbatch and Xvfb are needed: apt-get install paraview xvfb (or bash src_plugin/setup.sh)")
+    cmd = ["pvbatch", str(ROOT / "postprocess/paraview_scene.py"), str(tmp_path / "run"),
+           "--screenshot", str(tmp_path / "scene.png"), "--size", "400", "300"]
+    # Debian's ParaView 5.11 under Xvfb now and then fails to open the display at its first
+    # render ("bad X server connection"), more often on a busy machine; that, and only that,
+    # is tried again, each time on a fresh X server
+    for attempt in range(8):
+        server = start_xvfb(400 + (os.getpid() + 37 * attempt) % 500)
+        try:
             proc = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=300,
-                                  env=dict(os.environ, DISPLAY=display))
-            if proc.returncode == 0 or "bad X server connection" not in proc.stdout + proc.stderr:
-                break
-    finally:
-        server.kill()
-        server.wait()
-    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+                                  env=dict(os.environ, DISPLAY=f":{400 + (os.getpid() + 37 * attempt) % 500}"))
+        finally:
+            server.kill()
+            server.wait()
+        if proc.returncode == 0 or "bad X server connection" not in proc.stdout + proc.stderr:
+            break
+    output = proc.stdout + proc.stderr
+    assert proc.returncode == 0, f"after {attempt + 1} attempts: " + output[:1500] + "\n...\n" + output[-1500:]
     assert (tmp_path / "run/scene/scene.pvsm").stat().st_size > 10000
     png = (tmp_path / "scene.png").read_bytes()
     width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
