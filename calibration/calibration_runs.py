@@ -39,8 +39,22 @@ def reference(part=""):
 PARTS = ("sand_pile", "column_sliding", "amplification")
 
 
-# rows of a results CSV that are one result: a newer row with the same values replaces it
+# the columns that name one result of a results CSV: a newer row with the same values replaces
+# it (floats that a CSV round trip changes in the last digit are no names); tables made from
+# another file (the grid's map and picks) are replaced whole
 REFERENCE_KEYS = {"summary.csv": ["quantity", "deck"]}
+DERIVED = {"grid_map.csv", "grid_pairs.csv"}
+
+
+def result_keys(name, columns):
+    """The columns naming one row of the results CSV name (with these columns)."""
+    if name in REFERENCE_KEYS:
+        return REFERENCE_KEYS[name]
+    for keys in (["material", "seed", "settings"], ["mu_r", "mu_s", "seed", "settings"],
+                 ["mu_r", "mu_sc", "seed", "settings"]):
+        if set(keys) <= set(columns):
+            return keys
+    return None
 
 
 def update_references():
@@ -59,9 +73,12 @@ def update_references():
             reference(part).mkdir(parents=True, exist_ok=True)
             if path.name == "summary.md":
                 continue                       # made from the merged summary.csv below
-            if path.suffix == ".csv" and target.exists():
-                merged = pd.concat([pd.read_csv(target), pd.read_csv(path)], ignore_index=True)
-                keys = REFERENCE_KEYS.get(path.name)
+            if path.suffix == ".csv" and target.exists() and path.name not in DERIVED:
+                merged = pd.concat([pd.read_csv(target, dtype={"settings": str}),
+                                    pd.read_csv(path, dtype={"settings": str})], ignore_index=True)
+                keys = result_keys(path.name, merged.columns)
+                if keys and "settings" in keys:
+                    merged["settings"] = merged["settings"].fillna("")
                 merged.drop_duplicates(subset=keys, keep="last").to_csv(target, index=False)
             else:
                 shutil.copy2(path, target)

@@ -326,3 +326,21 @@ def test_reference_merges_the_runs_of_other_machines(tmp_path, monkeypatch):
     rc.update_references()
     merged = pd.read_csv(ref / "inverse.csv")
     assert list(merged["mu_sc"]) == [0.488, 0.3, 0.4]
+
+
+def test_reference_merges_a_run_by_its_names_not_its_floats(tmp_path, monkeypatch):
+    # the same pile read back from a CSV differs in its last float digit: still one row; the
+    # grid's map is replaced whole
+    at(monkeypatch, tmp_path)
+    ref = tmp_path / "calibration/sand_pile/reference"
+    out = tmp_path / "calibration/sand_pile/output"
+    ref.mkdir(parents=True)
+    out.mkdir(parents=True)
+    pile = {"mu_r": 0.1, "mu_s": 0.6, "seed": 15485863, "settings": "ampl=1.8"}
+    pd.DataFrame([dict(pile, H_m=0.4140509999999999)]).to_csv(ref / "grid.csv", index=False)
+    pd.DataFrame([dict(pile, H_m=0.414051)]).to_csv(out / "grid.csv", index=False)
+    pd.DataFrame({"mu_s": [0.3], "piles": [1]}).to_csv(ref / "grid_map.csv", index=False)
+    pd.DataFrame({"mu_s": [0.6], "piles": [2]}).to_csv(out / "grid_map.csv", index=False)
+    rc.update_references()
+    assert len(pd.read_csv(ref / "grid.csv")) == 1
+    assert list(pd.read_csv(ref / "grid_map.csv")["mu_s"]) == [0.6]
