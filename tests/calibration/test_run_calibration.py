@@ -314,13 +314,18 @@ def test_materials_part_piles_each_named_set(tmp_path, monkeypatch):
     assert (tmp_path / "calibration/sand_pile/output/material_piles_real.csv").exists()
 
 
+def reference_and_output(tmp_path, monkeypatch, part):
+    """A part's reference and output folders under a repository moved to tmp_path."""
+    at(monkeypatch, tmp_path)
+    folders = [tmp_path / "calibration" / part / name for name in ("reference", "output")]
+    for folder in folders:
+        folder.mkdir(parents=True)
+    return folders
+
+
 def test_reference_merges_the_runs_of_other_machines(tmp_path, monkeypatch):
     # a reference runs CSV keeps its rows; the output's new rows join it, an equal row once
-    at(monkeypatch, tmp_path)
-    ref = tmp_path / "calibration/column_sliding/reference"
-    out = tmp_path / "calibration/column_sliding/output"
-    ref.mkdir(parents=True)
-    out.mkdir(parents=True)
+    ref, out = reference_and_output(tmp_path, monkeypatch, "column_sliding")
     pd.DataFrame({"mu_sc": [0.488, 0.3], "sliding_deg": [24.0, 15.0]}).to_csv(ref / "inverse.csv", index=False)
     pd.DataFrame({"mu_sc": [0.3, 0.4], "sliding_deg": [15.0, 21.0]}).to_csv(out / "inverse.csv", index=False)
     rc.update_references()
@@ -331,11 +336,7 @@ def test_reference_merges_the_runs_of_other_machines(tmp_path, monkeypatch):
 def test_reference_merges_a_run_by_its_names_not_its_floats(tmp_path, monkeypatch):
     # the same pile read back from a CSV differs in its last float digit: still one row; the
     # grid's map is replaced whole
-    at(monkeypatch, tmp_path)
-    ref = tmp_path / "calibration/sand_pile/reference"
-    out = tmp_path / "calibration/sand_pile/output"
-    ref.mkdir(parents=True)
-    out.mkdir(parents=True)
+    ref, out = reference_and_output(tmp_path, monkeypatch, "sand_pile")
     pile = {"mu_r": 0.1, "mu_s": 0.6, "seed": 15485863, "settings": "ampl=1.8"}
     pd.DataFrame([dict(pile, H_m=0.4140509999999999)]).to_csv(ref / "grid.csv", index=False)
     pd.DataFrame([dict(pile, H_m=0.414051)]).to_csv(out / "grid.csv", index=False)
