@@ -1,8 +1,23 @@
 """LIGGGHTS custom dumps (`dump custom`, `write_dump ... custom`) and local dumps (`dump local`,
 whose rows are entries such as bonds or contacts) as pandas DataFrames: the one reader of the
 text format that every script here uses."""
+import re
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
+
+
+def step_files(folder, pattern):
+    """{step: path}, in step order, of the files in folder whose names match pattern (a regular
+    expression with one (\\d+) group for the step), e.g. r"grains\\.(\\d+)\\.dump"."""
+    regex = re.compile(pattern)
+    found = {}
+    for path in Path(folder).iterdir():
+        match = regex.fullmatch(path.name)
+        if match:
+            found[int(match.group(1))] = path
+    return dict(sorted(found.items()))
 
 
 def snapshots(path):

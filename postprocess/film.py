@@ -6,7 +6,6 @@ players open.
 
   /usr/bin/python3 postprocess/film.py cases/demo/output --out cases/demo/output/film.mp4
 """
-import re
 import shutil
 import subprocess
 import sys
@@ -16,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 import side_view
-from dumps import last_snapshot
+from dumps import last_snapshot, step_files
 from flexnet.run_description import load
 from plotting import command_line, pyplot
 
@@ -25,12 +24,7 @@ FRAME_PIXELS = (1280, 720)   # even sizes, as H.264's 4:2:0 colours need
 
 def grain_dumps(run):
     """The run's grains.<step>.dump files in step order."""
-    found = []
-    for path in Path(run).glob("grains.*.dump"):
-        match = re.fullmatch(r"grains\.(\d+)\.dump", path.name)
-        if match:
-            found.append((int(match.group(1)), path))
-    return [path for _, path in sorted(found)]
+    return list(step_files(run, r"grains\.(\d+)\.dump").values())
 
 
 def channel_frame(description, margin=0.1):

@@ -17,18 +17,12 @@ import argparse
 import json
 import os
 import math
-import re
 import sys
 from pathlib import Path
 
 from paraview import simple as pv
 
-
-def by_step(files, pattern):
-    """The files whose names match pattern (one (\\d+) group: the step), in step order."""
-    regex = re.compile(pattern)
-    found = [(int(regex.fullmatch(f.name).group(1)), f) for f in files if regex.fullmatch(f.name)]
-    return [str(f) for _, f in sorted(found)]
+from dumps import step_files
 
 
 def upright(source, slope_deg):
@@ -45,8 +39,8 @@ def build_scene(run):
     run = Path(run)
     description = json.loads((run / "run.json").read_text())
     slope = float(description["slope_deg"])
-    particles = by_step(run.iterdir(), r"particles_(\d+)\.vtk")
-    nets = by_step((run / "scene").iterdir(), r"net_(\d+)\.vtk")
+    particles = [str(p) for p in step_files(run, r"particles_(\d+)\.vtk").values()]
+    nets = [str(p) for p in step_files(run / "scene", r"net_(\d+)\.vtk").values()]
     if not particles or not nets:
         raise SystemExit(f"{run}: no particles_<step>.vtk or scene/net_<step>.vtk: run the deck with -var vtk_every N, "
                          "then postprocess/scene_vtk.py")

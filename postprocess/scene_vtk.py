@@ -17,13 +17,12 @@ local output (bonds.<step>.local); the geometry comes from the run's run.json.
 
   /usr/bin/python3 postprocess/scene_vtk.py cases/demo/output
 """
-import re
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from dumps import snapshots
+from dumps import snapshots, step_files
 from flexnet.run_description import load
 from plotting import command_line
 
@@ -34,17 +33,6 @@ WALL_PARTS = {"bed": 0, "sides": 1, "back": 2, "door": 3, "catch": 4}
 def read_one(path):
     """The only snapshot of a dump file (one step per file) as (step, DataFrame)."""
     return next(iter(snapshots(path)))
-
-
-def step_files(folder, pattern):
-    """{step: path} of the files matching pattern (with one (\\d+) group for the step)."""
-    regex = re.compile(pattern)
-    found = {}
-    for path in Path(folder).iterdir():
-        match = regex.fullmatch(path.name)
-        if match:
-            found[int(match.group(1))] = path
-    return dict(sorted(found.items()))
 
 
 def net_lines(particles, bonds, all_pairs):

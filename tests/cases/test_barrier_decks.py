@@ -202,7 +202,7 @@ def test_demo_scene_and_pictures(demo_runs):
     assert (net.GetNumberOfPoints(), net.GetNumberOfLines()) == (412, 443)
     assert intact.GetRange() == (1.0, 1.0) and net.GetCellData().GetArray("fn_N") is not None
     particles = vtk.vtkGenericDataObjectReader()
-    particles.SetFileName(str(list(scene_vtk.step_files(out, r"particles_(\d+)\.vtk").values())[-1]))
+    particles.SetFileName(str(list(dumps.step_files(out, r"particles_(\d+)\.vtk").values())[-1]))
     particles.Update()
     assert particles.GetOutput().GetNumberOfPoints() == 611 + 412
     assert particles.GetOutput().GetPointData().GetArray("radius") is not None
