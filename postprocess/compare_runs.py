@@ -29,14 +29,13 @@ tolerance is equivalent.
   /usr/bin/python3 postprocess/compare_runs.py --ensemble 3 A1.csv A2.csv A3.csv B1.csv B2.csv \
       --tolerance-P 1.0 --tolerance-deflection 0.1 --tolerance-deposit 0.05
 """
-import math
 import sys
 
 import numpy as np
 import pandas as pd
 
 from barrier_plots import largest_deflection, read_timeseries, since_contact
-from flexnet.stats import t_quantile
+from flexnet.stats import welch_difference
 from plotting import command_line
 
 
@@ -84,15 +83,10 @@ def mean_difference(reference, runs):
     a, b = np.asarray(reference, dtype=float), np.asarray(runs, dtype=float)
     if len(a) < 2 or len(b) < 2:
         raise ValueError("an ensemble needs at least two runs of each setting")
-    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
-    se = math.sqrt(va + vb)
-    diff = float(b.mean() - a.mean())
-    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if se > 0 else np.inf
-    half = t_quantile(dof) * se
+    diff, se, dof, low, high = welch_difference(a.mean(), a.std(ddof=1), len(a), b.mean(), b.std(ddof=1), len(b))
     return {"mean_reference": float(a.mean()), "sd_reference": float(a.std(ddof=1)),
             "mean_runs": float(b.mean()), "sd_runs": float(b.std(ddof=1)),
-            "difference": diff, "se": se, "dof": dof,
-            "ci_low": diff - half, "ci_high": diff + half}
+            "difference": diff, "se": se, "dof": dof, "ci_low": low, "ci_high": high}
 
 
 def verdict(ci_low, ci_high, tolerance):

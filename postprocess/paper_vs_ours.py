@@ -124,14 +124,11 @@ def amplification_row(path=ROOT / "calibration/reference/summary.csv"):
     quantity = f"final P of {paper.AMPLIFICATION_CHOICE} (x1.8) minus C1-2 (original size), scale-down domain (points)"
     if a is None or b is None:
         return row(quantity, 0.0, [], P_TOLERANCE, relative(path))
-    va, vb = a["spread"] ** 2 / a["runs"], b["spread"] ** 2 / b["runs"]
-    diff, se = a["ours"] - b["ours"], math.sqrt(va + vb)
-    dof = (va + vb) ** 2 / (va ** 2 / (a["runs"] - 1) + vb ** 2 / (b["runs"] - 1))
-    half = stats.t_quantile(dof) * se
+    diff, _, _, low, high = stats.welch_difference(b["ours"], b["spread"], b["runs"], a["ours"], a["spread"], a["runs"])
     runs = int(min(a["runs"], b["runs"]))
-    return {"quantity": quantity, "paper": 0.0, "ours": diff, "ci_low": diff - half, "ci_high": diff + half,
+    return {"quantity": quantity, "paper": 0.0, "ours": diff, "ci_low": low, "ci_high": high,
             "runs": runs, "tolerance": P_TOLERANCE,
-            "verdict": verdict(0.0, diff - half, diff + half, P_TOLERANCE, runs), "source": relative(path)}
+            "verdict": verdict(0.0, low, high, P_TOLERANCE, runs), "source": relative(path)}
 
 
 def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):

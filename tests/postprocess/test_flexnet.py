@@ -84,3 +84,11 @@ def test_deck_variables_read_the_material_set(variables, expected):
     values = deck_variables(ROOT / "cases/full_scale/in.barrier", variables)
     assert (values["material"], values["mu_s"], values["mu_r"], values["phi_deg"]) == expected
     assert values["mu_sc"] == "0.488"
+
+
+def test_welch_difference_by_hand():
+    # means 2 and 5, sd 1 and sqrt(2), 3 and 2 values: se sqrt(1/3 + 1), dof 1.6842
+    diff, se, dof, low, high = stats.welch_difference(2.0, 1.0, 3, 5.0, math.sqrt(2.0), 2)
+    assert diff == 3.0 and se == pytest.approx(math.sqrt(4.0 / 3.0))
+    assert dof == pytest.approx((4.0 / 3.0) ** 2 / ((1.0 / 3.0) ** 2 / 2 + 1.0))
+    assert high - diff == pytest.approx(stats.t_quantile(dof) * se) and diff - low == pytest.approx(high - diff)
