@@ -184,8 +184,7 @@ void FixBondParallel::setup(int)
   pass.rows = true;
   pass.substeps = false;
   list.compute(pass, breaks);
-  array_local = list.rows();
-  size_local_rows = list.rows_filled();
+  publish_rows();
 }
 
 // The sub-steps of this run, and the time step checked against the bonds' critical step.
@@ -232,8 +231,7 @@ double FixBondParallel::step_end_time() const
 void FixBondParallel::initial_integrate(int)
 {
   substeps.first_half(nsub, step_end_time(), update->ntimestep == output->next_dump_any);
-  array_local = list.rows();
-  size_local_rows = list.rows_filled();
+  publish_rows();
   report_breaks();
 }
 
@@ -252,10 +250,7 @@ void FixBondParallel::post_force(int)
     pass.rows = update->ntimestep == output->next_dump_any;
     pass.substeps = false;
     list.compute(pass, breaks);
-    if (pass.rows) {
-      array_local = list.rows();
-      size_local_rows = list.rows_filled();
-    }
+    if (pass.rows) publish_rows();
     report_breaks();
     return;
   }
@@ -269,6 +264,13 @@ void FixBondParallel::post_force(int)
       torque[i][k] += kept[3 + k];
     }
   }
+}
+
+// The local output (dump local) is the list's rows of its last pass with rows.
+void FixBondParallel::publish_rows()
+{
+  array_local = list.rows();
+  size_local_rows = list.rows_filled();
 }
 
 void FixBondParallel::report_breaks()

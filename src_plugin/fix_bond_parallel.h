@@ -81,6 +81,7 @@ private:
   void check_time_step();
   void compute_stats();
   void report_breaks();
+  void publish_rows();
 };
 
 }  // namespace LAMMPS_NS
