@@ -17,7 +17,8 @@ def deck_variables(deck, variables=(), root=ROOT):
     the command line's -var settings (variables: pairs or a dict) first, then the first
     definition met (later ones are ignored). A bare `jump SELF label` skips ahead to its label
     (how cases/common/in.materials picks a set); one whose label is not ahead (a loop) is not
-    followed."""
+    followed, and one whose label the file does not have stops with ValueError, as LIGGGHTS
+    stops ("Label wasn't found"), rather than reading on into the wrong set."""
     values = dict(variables)
 
     def read(path):
@@ -29,7 +30,10 @@ def deck_variables(deck, variables=(), root=ROOT):
             jump = JUMP.match(line)
             if jump:
                 target = REFERENCE.sub(lambda m: str(values.get(m.group(1), m.group(0))), jump.group(1))
-                ahead = [j for j in range(k, len(lines)) if (LABEL.match(lines[j]) or [None, None])[1] == target]
+                labels = [j for j in range(len(lines)) if (LABEL.match(lines[j]) or [None, None])[1] == target]
+                if not labels and "$" not in target:
+                    raise ValueError(f"{path}: jump SELF {target}: no label {target} in the file")
+                ahead = [j for j in labels if j >= k]
                 if ahead:
                     k = ahead[0] + 1
                 continue

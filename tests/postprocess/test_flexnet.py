@@ -86,6 +86,13 @@ def test_deck_variables_read_the_material_set(variables, expected):
     assert values["mu_sc"] == "0.488"
 
 
+def test_deck_variables_stop_at_an_unknown_set():
+    # LIGGGHTS stops at a jump to a label the file lacks; reading on would give the first set's
+    # values under the unknown name (this once gave a pile "phi35" the friction of paper19)
+    with pytest.raises(ValueError, match="no label phi99"):
+        deck_variables(ROOT / "cases/full_scale/in.barrier", [("material", "phi99")])
+
+
 def test_welch_difference_by_hand():
     # means 2 and 5, sd 1 and sqrt(2), 3 and 2 values: se sqrt(1/3 + 1), dof 1.6842
     diff, se, dof, low, high = stats.welch_difference(2.0, 1.0, 3, 5.0, math.sqrt(2.0), 2)
