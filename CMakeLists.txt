@@ -59,6 +59,11 @@ target_compile_options(lmp_auto PRIVATE -fvisibility=hidden -fvisibility-inlines
 # Our sources build without a warning under -Wall -Wextra (the library's headers are system
 # headers, and rolling_model_cdt_own.cpp silences the one warning GCC still reports from their
 # inlined code); tests/setup/test_setup.py builds with this on to keep it so.
+# The contact batch's selections become vector masks only where the compiler may compute both
+# sides of a selection, which -fno-trapping-math allows. No result changes (IEEE arithmetic is
+# the same; only the floating-point exception flags, which nothing reads, may differ).
+set(FLEXNET_SELECT_SOURCES "${CMAKE_SOURCE_DIR}/src_plugin/pair_gran_contact_loop_kernel.cpp")
+set_source_files_properties(${FLEXNET_SELECT_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 option(FLEXNET_WERROR "Treat warnings in this package's sources as errors" OFF)
 if(FLEXNET_WERROR)
   target_compile_options(lmp_auto PRIVATE -Werror)

@@ -4,7 +4,9 @@
    Modify::fix_map (style name -> creator) is private in LIGGGHTS 3.8 and the
    library offers no plugin hook, yet lmp_auto must add its fix styles to it;
    LAMMPS::help() (the -h listing) is private too, and lmp_auto calls it once
-   its styles exist, to list them after LIGGGHTS's own.
+   its styles exist, to list them after LIGGGHTS's own. PairGran's list of
+   contact-history values is protected, and the own contact loop must find
+   the tangential spring in it (history_offset).
    C++ allows an explicit template instantiation to name a private member
    ([temp.explicit]/12, C++11 14.7.2p12); the instantiations below store a
    pointer-to-member in a friend function, which lmp_auto then calls.
@@ -16,8 +18,10 @@
 
 #include <map>
 #include <string>
+#include <vector>
 #include "lammps.h"
 #include "modify.h"
+#include "pair_gran.h"
 
 namespace flexnet {
 
@@ -53,6 +57,23 @@ inline void print_help(LAMMPS_NS::LAMMPS *lmp)
 inline FixMap &fix_map(LAMMPS_NS::Modify *modify)
 {
   return *(modify->*member_pointer(ModifyFixMapTag()));
+}
+
+// A protected member is reachable through a class derived from its owner (never instantiated).
+struct PairGranHistory : LAMMPS_NS::PairGran {
+  static int offset(LAMMPS_NS::PairGran *pg, const std::string &name)
+  {
+    const std::vector<HistoryArg> &values = pg->*(&PairGranHistory::history_arg);
+    for (size_t k = 0; k < values.size(); ++k)
+      if (values[k].name == name) return static_cast<int>(k);
+    return -1;
+  }
+};
+
+// Where the contact-history value `name` sits among a granular pair style's (-1: nowhere).
+inline int history_offset(LAMMPS_NS::PairGran *pg, const std::string &name)
+{
+  return PairGranHistory::offset(pg, name);
 }
 
 }  // namespace flexnet

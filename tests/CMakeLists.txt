@@ -4,12 +4,14 @@ find_package(GTest REQUIRED)
 # The pure sources (no LIGGGHTS): kernels (*_kernel.cpp), the argument parser and the bond store
 # of fix bond/parallel, the Lanczos iteration. Each has its test, tests/unit/test_<source>.cpp.
 set(FLEXNET_PURE_SOURCES fix_wirenet_kernel bond_parallel_kernel bond_parallel_substep_kernel
-    rolling_model_cdt_own_kernel fix_bond_parallel_args fix_bond_parallel_store lanczos)
+    rolling_model_cdt_own_kernel pair_gran_contact_loop_kernel fix_bond_parallel_args fix_bond_parallel_store
+    lanczos)
 set(FLEXNET_UNIT_SOURCES "")
 foreach(name ${FLEXNET_PURE_SOURCES})
   list(APPEND FLEXNET_UNIT_SOURCES unit/test_${name}.cpp "${CMAKE_SOURCE_DIR}/src_plugin/${name}.cpp")
 endforeach()
 add_executable(flexnet_unit_tests ${FLEXNET_UNIT_SOURCES})
+set_source_files_properties(${FLEXNET_SELECT_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-trapping-math)  # as lmp_auto
 target_compile_options(flexnet_unit_tests PRIVATE -fno-math-errno -ffp-contract=off -Wall -Wextra)  # as lmp_auto
 if(FLEXNET_WERROR)
   target_compile_options(flexnet_unit_tests PRIVATE -Werror)

@@ -16,6 +16,13 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            same flow and binary: step times, and, when valgrind is installed (Debian package
            valgrind), the instructions executed per step (callgrind), a count that the
            machine's noise does not move.
+  contacts the package's contact loop (pair_style gran ... contact_loop own) against LIGGGHTS's
+           (contact_loop stock), same binary, a deck switch: LIGGGHTS's "Pair time" of a piece
+           of the demo (10,000 steps from t = 0.6 s, its 611 grains settling in the tank, from
+           a restart file the benchmark makes first) and, from --restart, of the full-scale
+           case (2000 steps), the two loops in turn on 1 rank; the speed-up
+           of the pair loop and its cost per contact (the contacts counted at four points of
+           the piece by a separate run with the contact output on).
   cases    the barrier decks: the demo run whole on 1 and 2 ranks (wall time, particle-steps
            per second, speed-up), and, from a restart file of the full-scale case in its flow
            (--restart), a piece of its run on 1 and 2 ranks: particle-steps per second, the
@@ -71,15 +78,22 @@ def median(values):
 def run_lmp(exe, args, variables, nprocs, cwd, log):
     """Runs lmp_auto with args and -var settings in cwd; returns the loop times read from the
     log file [(seconds, procs, steps, atoms), ...] and the wall time (s)."""
+    runs, wall, _ = run_lmp_log(exe, args, variables, nprocs, cwd, log)
+    return runs, wall
+
+
+def run_lmp_log(exe, args, variables, nprocs, cwd, log):
+    """run_lmp, and the log's text."""
     cmd = mpirun_prefix(nprocs) + [exe] + list(args) + var_args(variables)
     start = time.monotonic()
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace")
     wall = time.monotonic() - start
     log = Path(log)
-    runs = loop_times(log.read_text(errors="replace")) if log.exists() else []
+    text = log.read_text(errors="replace") if log.exists() else ""
+    runs = loop_times(text)
     if proc.returncode != 0 or not runs:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
-    return runs, wall
+    return runs, wall, text
 
 
 def run_once(exe, deck, variables, nprocs, workdir):
@@ -313,6 +327,80 @@ def bench_cases(exe, quick, restart=None, full_log=None):
     return rows
 
 
+PAIR_TIME = re.compile(r"^Pair\s+time \(%\) = ([0-9.eE+-]+)", re.M)
+
+
+def pair_seconds(log_text):
+    """LIGGGHTS's "Pair time" of the log's last run (s)."""
+    found = PAIR_TIME.findall(log_text)
+    if not found:
+        raise ValueError("no Pair time in the log")
+    return float(found[-1])
+
+
+def count_contacts(exe, deck, variables, steps):
+    """Mean number of contacts between particles at four points of the piece: the rows of the
+    contact output (compute pair/gran/local) written every steps/4 steps."""
+    with tempfile.TemporaryDirectory() as out:
+        run_lmp(exe, ["-in", deck, "-var", "out", out], dict(variables, contacts_every=steps // 4), 1, ROOT,
+                Path(out, "log.liggghts"))
+        counts = []
+        for path in sorted(Path(out).glob("contacts.*.local")):
+            lines = path.read_text().splitlines()
+            at = lines.index(next(line for line in lines if line.startswith("ITEM: NUMBER OF ENTRIES")))
+            counts.append(int(lines[at + 1]))
+    return sum(counts[-4:]) / len(counts[-4:])
+
+
+def bench_contacts(exe, quick, repeat=5, restart=None):
+    steps = 400 if quick else 2000
+    repeat = 1 if quick else repeat
+    with tempfile.TemporaryDirectory() as work:
+        # the demo's grains settling in the tank at t = 0.6 s (0.3 s with --quick)
+        settled = Path(work, "settled")
+        run_lmp(exe, ["-in", "cases/demo/in.barrier", "-var", "out", str(settled)],
+                {"run_steps": 30000 if quick else 60000, "snap_every": 0, "thermo_every": 60000}, 1, ROOT,
+                settled / "log.liggghts")
+        pieces = {"demo, grains settling in the tank": (
+            "cases/demo/in.barrier", {"resume": 1, "restart_file": str(settled / "restart.end"),
+                                      "run_steps": 5 * steps, "out_every": 1000, "thermo_every": 5 * steps,
+                                      "snap_every": 0, "restart_every": 100 * steps})}
+        if restart is not None:
+            pieces["full scale, from the restart file"] = (
+                "cases/full_scale/in.barrier", {"resume": 1, "restart_file": str(Path(restart).resolve()),
+                                                "run_steps": steps, "out_every": 10 * steps,
+                                                "thermo_every": 10 * steps, "snap_every": 0,
+                                                "restart_every": 100 * steps})
+        else:
+            print("  full scale: skipped (give --restart with a restart file of its flow)", flush=True)
+        return contact_loop_figures(exe, pieces, repeat)
+
+
+def contact_loop_figures(exe, pieces, repeat):
+    rows = []
+    for name, (deck, variables) in pieces.items():
+        times = {"stock": [], "own": []}
+        ratios = []
+        for _ in range(repeat):
+            for loop in ("stock", "own"):
+                with tempfile.TemporaryDirectory() as out:
+                    runs, _, text = run_lmp_log(exe, ["-in", deck, "-var", "out", out],
+                                                dict(variables, contact_loop=loop), 1, ROOT, Path(out, "log.liggghts"))
+                times[loop].append(pair_seconds(text) / runs[-1][2])
+            ratios.append(times["stock"][-1] / times["own"][-1])
+        contacts = count_contacts(exe, deck, dict(variables, contact_loop="stock"), variables["run_steps"])
+        stock, own = median(times["stock"]), median(times["own"])
+        print(f"  {name}: {contacts:.0f} contacts, pair loop stock {stock * 1e3:.4f} / own {own * 1e3:.4f} ms/step, "
+              f"speed-up {median(ratios):.3f}", flush=True)
+        rows += [{"figure": f"{name}: contacts between particles (mean of 4 counts)", "value": contacts, "unit": "-"},
+                 {"figure": f"{name}: LIGGGHTS's pair loop, per contact, 1 rank", "value": stock / contacts * 1e9,
+                  "unit": "ns"},
+                 {"figure": f"{name}: own pair loop, per contact, 1 rank", "value": own / contacts * 1e9, "unit": "ns"},
+                 {"figure": f"{name}: own loop's speed-up (median of {repeat} pairs)", "value": median(ratios),
+                  "unit": "x"}]
+    return rows
+
+
 def write_outputs(name, rows, outdir):
     outdir.mkdir(parents=True, exist_ok=True)
     with open(outdir / f"{name}.csv", "w", newline="") as handle:
@@ -328,8 +416,8 @@ def write_outputs(name, rows, outdir):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("benchmarks", nargs="*", default=["net", "rolling", "cases"],
-                        choices=["net", "rolling", "cases"], help="which benchmarks to run (default: all)")
+    parser.add_argument("benchmarks", nargs="*", default=["net", "rolling", "contacts", "cases"],
+                        choices=["net", "rolling", "contacts", "cases"], help="which benchmarks to run (default: all)")
     parser.add_argument("--restart", type=Path,
                         help="cases: a restart file of cases/full_scale/in.barrier in its flow")
     parser.add_argument("--full-log", type=Path,
@@ -338,7 +426,7 @@ def main(argv=None):
     parser.add_argument("--exe", default=os.environ.get("LMP_AUTO") or shutil.which("lmp_auto"),
                         help="the lmp_auto to time (default: $LMP_AUTO, else lmp_auto on PATH)")
     parser.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
-    parser.add_argument("--repeat", type=int, default=5, help="net, rolling: pairs of runs (default 5)")
+    parser.add_argument("--repeat", type=int, default=5, help="net, rolling, contacts: pairs of runs (default 5)")
     parser.add_argument("--outdir", type=Path, default=HERE / "output",
                         help="where the CSV and Markdown tables go")
     args = parser.parse_args(argv)
@@ -349,6 +437,8 @@ def main(argv=None):
         print(f"benchmark {name}:", flush=True)
         if name == "cases":
             rows = bench_cases(args.exe, args.quick, args.restart, args.full_log)
+        elif name == "contacts":
+            rows = bench_contacts(args.exe, args.quick, args.repeat, args.restart)
         else:
             rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick, args.repeat)
         print(write_outputs(name, rows, args.outdir))

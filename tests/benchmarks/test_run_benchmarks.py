@@ -3,7 +3,7 @@ deriving the net's share and the cost per bond (the benchmarks themselves are no
 import pytest
 
 from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, median,
-                            net_cost_figures, particle_steps, time_to_solution,
+                            net_cost_figures, pair_seconds, particle_steps, time_to_solution,
                             whole_run_figures)
 
 
@@ -68,3 +68,11 @@ def test_whole_run_figures_refuse_a_partial_or_other_rank_run():
         whole_run_figures(WHOLE.splitlines()[0], 160000, 960000)
     with pytest.raises(ValueError):
         whole_run_figures(WHOLE.replace("on 2 procs", "on 1 procs"), 160000, 960000)
+
+
+def test_pair_seconds_reads_the_last_runs_breakdown():
+    log = ("Loop time of 2.0 on 1 procs for 100 steps with 10 atoms\n\nPair  time (%) = 0.5 (25)\n"
+           "Loop time of 4.0 on 1 procs for 100 steps with 10 atoms\n\nPair  time (%) = 1.25 (31.25)\n")
+    assert pair_seconds(log) == 1.25
+    with pytest.raises(ValueError):
+        pair_seconds("Loop time of 2.0 on 1 procs for 100 steps with 10 atoms\n")

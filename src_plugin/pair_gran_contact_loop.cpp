@@ -1,0 +1,306 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: the own contact loop of pair_style gran (see
+   pair_gran_contact_loop.h).
+------------------------------------------------------------------------- */
+
+#include "liggghts_granular_templates.h"
+
+#include <cstring>
+#include <string>
+#include <vector>
+#include "pair_gran_contact_loop.h"
+#include "pair_gran_contact_loop_kernel.h"
+#include "private_access.h"
+#include "rolling_model_cdt_own_kernel.h"
+#include "style_args.h"
+
+using namespace LAMMPS_NS;
+using namespace LIGGGHTS;
+using namespace LIGGGHTS::ContactModels;
+
+namespace {
+
+const char *const kStyle = "pair_style gran";
+const char *const kKeyword = "contact_loop";
+typedef GranStyle<HERTZ, TANGENTIAL_HISTORY, COHESION_OFF, ROLLING_CDT_OWN, SURFACE_DEFAULT> OwnStyle;
+typedef PairStyles::Granular<ContactModel<OwnStyle>> StockLoop;
+
+// A model setting's on/off value as LIGGGHTS's Settings accept it (already checked by them).
+bool is_on(const char *value)
+{
+  return std::strcmp(value, "on") == 0 || std::strcmp(value, "yes") == 0;
+}
+
+class GranularContactLoop : public StockLoop {
+public:
+  GranularContactLoop(LAMMPS *lmp, PairGran *parent, int64_t hash)
+      : StockLoop(lmp, parent, hash), lmp_(lmp), own_(true), stop_limit_(true), shear_offset_(-1), Yeff_(NULL),
+        Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), x_(NULL), v_(NULL), omega_(NULL),
+        f_(NULL), torque_(NULL), pg_(NULL), newton_(false), nlocal_(0)
+  {
+    batch_.n = 0;
+    contact_.dt = 0.0;
+    contact_.nktv2p = 1.0;
+    contact_.update_history = true;
+    contact_.tangential_damping = true;
+    contact_.limit_force = false;
+  }
+
+  // contact_loop own|stock is this class's; the rest goes to the library's models, whose own
+  // values of the settings the own loop follows are read here too
+  void settings(int nargs, char **args, IContactHistorySetup *hsetup)
+  {
+    std::vector<char *> rest;
+    for (int i = 0; i < nargs; ++i) {
+      if (std::strcmp(args[i], kKeyword) != 0) {
+        rest.push_back(args[i]);
+        continue;
+      }
+      const char *value = i + 1 < nargs ? args[i + 1] : "";
+      if (std::strcmp(value, "own") != 0 && std::strcmp(value, "stock") != 0)
+        lmp_->error->all(FLERR,
+                         flexnet::format("%s: %s must be own or stock, got '%s'", kStyle, kKeyword, value).c_str());
+      own_ = std::strcmp(value, "own") == 0;
+      ++i;
+    }
+    StockLoop::settings(static_cast<int>(rest.size()), rest.empty() ? NULL : &rest[0], hsetup);
+    for (size_t i = 0; i + 1 < rest.size(); ++i) {
+      if (std::strcmp(rest[i], "tangential_damping") == 0) contact_.tangential_damping = is_on(rest[i + 1]);
+      if (std::strcmp(rest[i], "limitForce") == 0) contact_.limit_force = is_on(rest[i + 1]);
+      if (std::strcmp(rest[i], "stopLimit") == 0) stop_limit_ = is_on(rest[i + 1]);
+    }
+    // settings of the models that the own loop does not have: the stock loop computes them
+    static const char *const kStockOnly[] = {"heating_normal_hertz",    "heating_tangential_history",
+                                             "heating_tracking",        "computeElasticPotential",
+                                             "computeDissipatedEnergy", "disableNormalWhenBonded"};
+    for (size_t i = 0; i + 1 < rest.size(); ++i)
+      for (const char *key : kStockOnly)
+        if (std::strcmp(rest[i], key) == 0 && is_on(rest[i + 1])) stock_only_ = key;
+  }
+
+  void init_granular()
+  {
+    StockLoop::init_granular();
+    // the matrices the library's models have just connected to (each init makes them anew)
+    PropertyRegistry &registry = lmp_->force->registry;
+    Yeff_ = registry.getMatrixProperty("Yeff", kStyle)->data;
+    Geff_ = registry.getMatrixProperty("Geff", kStyle)->data;
+    betaeff_ = registry.getMatrixProperty("betaeff", kStyle)->data;
+    coeffFrict_ = registry.getMatrixProperty("coeffFrict", kStyle)->data;
+    coeffRollFrict_ = registry.getMatrixProperty("coeffRollFrict", kStyle)->data;
+  }
+
+  void compute_force(PairGran *pg, int eflag, int vflag, int addflag)
+  {
+    if (!own_ || !own_loop_applies(pg, eflag, vflag, addflag)) {
+      StockLoop::compute_force(pg, eflag, vflag, addflag);
+      return;
+    }
+    pg->evflag = pg->vflag_fdotr = 0;  // as the stock loop sets them without tallies
+    own_loop(pg);
+  }
+
+private:
+  bool own_loop_applies(PairGran *pg, int eflag, int vflag, int addflag)
+  {
+    if (!stock_only_.empty() || eflag || vflag || (pg->cpl() && addflag) || !pg->computeflag()) return false;
+    if (pg->storeContactForces() || pg->storeContactForcesStress() || pg->storeSumDelta() ||
+        pg->store_sum_normal_force())
+      return false;
+    Atom *atom = lmp_->atom;
+    if (pg->fr_pair() || !atom->rmass || !atom->sphere_flag || !pg->listgranhistory) return false;
+    return lmp_->modify->n_fixes_style("insert/stream/predefined") == 0;
+  }
+
+  void read_coefficients(int ntypes)
+  {
+    const int n = ntypes + 1;
+    coefficients_.resize(n * n);
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; j < n; ++j) {
+        flexnet::HertzCoefficients &c = coefficients_[i * n + j];
+        c.Yeff = Yeff_[i][j];
+        c.Geff = Geff_[i][j];
+        c.betaeff = betaeff_[i][j];
+        c.mu_s = coeffFrict_[i][j];
+        c.mu_r = coeffRollFrict_[i][j];
+      }
+  }
+
+  void own_loop(PairGran *pg)
+  {
+    Atom *atom = lmp_->atom;
+    const int nlocal = atom->nlocal;
+    const int nall = nlocal + atom->nghost;
+    // per-atom arrays are contiguous rows (memory->create): index them from their first row
+    x_ = nall ? atom->x[0] : NULL;
+    v_ = nall ? atom->v[0] : NULL;
+    omega_ = nall ? atom->omega[0] : NULL;
+    f_ = nall ? atom->f[0] : NULL;
+    torque_ = nall ? atom->torque[0] : NULL;
+    pg_ = pg;
+    newton_ = lmp_->force->newton_pair;
+    nlocal_ = nlocal;
+    const double *const radius = atom->radius;
+    const double *const rmass = atom->rmass;
+    const int *const type = atom->type;
+    const int *const mask = atom->mask;
+    const int frozen = pg->freeze_group_bit();
+    const int stride = atom->ntypes + 1;
+    const int dnum = pg->dnum();
+    const double factor = lmp_->neighbor->contactDistanceFactor;
+    const double close_sq = factor * factor;
+    // the tangential spring's place among the history values the models added
+    if (shear_offset_ < 0) shear_offset_ = flexnet::history_offset(pg, "shearx");
+    if (shear_offset_ < 0) lmp_->error->all(FLERR, flexnet::format("%s: no tangential history", kStyle).c_str());
+
+    contact_.dt = lmp_->update->dt;
+    contact_.nktv2p = lmp_->force->nktv2p;
+    contact_.update_history = pg->shearupdate();
+    read_coefficients(atom->ntypes);
+    // each particle's spin state once for all its contacts (Eq. (3) of the paper)
+    spins_.resize(nall);
+    if (nall) flexnet::spin_states(nall, omega_, rmass, radius, lmp_->update->dt, stop_limit_, &spins_[0]);
+
+    NeighList *const list = pg->list;
+    const int inum = list->inum;
+    int **const first_flags = pg->listgranhistory->firstneigh;
+    double **const first_history = pg->listgranhistory->firstdouble;
+    flexnet::ContactBatch &b = batch_;
+    b.n = 0;
+    for (int ii = 0; ii < inum; ++ii) {
+      const int i = list->ilist[ii];
+      const double xi = x_[3 * i], yi = x_[3 * i + 1], zi = x_[3 * i + 2];
+      const double radi = radius[i];
+      const flexnet::SpinState &spin_i = spins_[i];
+      const flexnet::HertzCoefficients *const row = &coefficients_[type[i] * stride];
+      const int *const jlist = list->firstneigh[i];
+      int *const flags = first_flags[i];
+      double *const history = first_history[i];
+      const int jnum = list->numneigh[i];
+      for (int jj = 0; jj < jnum; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - x_[3 * j], dy = yi - x_[3 * j + 1], dz = zi - x_[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double radsum = radi + radius[j];
+        double *const shear = &history[dnum * jj + shear_offset_];
+        if (rsq >= radsum * radsum) {
+          // the models' surfacesClose, within the contact distance factor (1: never)
+          if (rsq < close_sq * radsum * radsum) {
+            flags[jj] |= CONTACT_NORMAL_MODEL;
+            flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
+            shear[0] = shear[1] = shear[2] = 0.0;
+          }
+          continue;
+        }
+        flags[jj] |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
+        // the contact into the batch, side by side with the others
+        const int k = b.n++;
+        b.dx[k] = dx;
+        b.dy[k] = dy;
+        b.dz[k] = dz;
+        b.rsq[k] = rsq;
+        b.radi[k] = radi;
+        b.radj[k] = radius[j];
+        b.vrx[k] = v_[3 * i] - v_[3 * j];
+        b.vry[k] = v_[3 * i + 1] - v_[3 * j + 1];
+        b.vrz[k] = v_[3 * i + 2] - v_[3 * j + 2];
+        b.wix[k] = omega_[3 * i];
+        b.wiy[k] = omega_[3 * i + 1];
+        b.wiz[k] = omega_[3 * i + 2];
+        b.wjx[k] = omega_[3 * j];
+        b.wjy[k] = omega_[3 * j + 1];
+        b.wjz[k] = omega_[3 * j + 2];
+        const double mi = rmass[i], mj = rmass[j];
+        double meff = mi * mj / (mi + mj);
+        if (mask[i] & frozen) meff = mj;
+        if (mask[j] & frozen) meff = mi;
+        b.meff[k] = meff;
+        const flexnet::HertzCoefficients &c = row[type[j]];
+        b.Yeff[k] = c.Yeff;
+        b.Geff[k] = c.Geff;
+        b.betaeff[k] = c.betaeff;
+        b.mu_s[k] = c.mu_s;
+        b.mu_r[k] = c.mu_r;
+        const flexnet::SpinState &spin_j = spins_[j];
+        b.aix[k] = spin_i.against[0];
+        b.aiy[k] = spin_i.against[1];
+        b.aiz[k] = spin_i.against[2];
+        b.capi[k] = spin_i.cap;
+        b.ajx[k] = spin_j.against[0];
+        b.ajy[k] = spin_j.against[1];
+        b.ajz[k] = spin_j.against[2];
+        b.capj[k] = spin_j.cap;
+        b.shx[k] = shear[0];
+        b.shy[k] = shear[1];
+        b.shz[k] = shear[2];
+        atoms_i_[k] = i;
+        atoms_j_[k] = j;
+        springs_[k] = shear;
+        if (b.n == flexnet::kContactBatch) flush();
+      }
+    }
+    flush();
+  }
+
+  // the batch's contact law, then its results added to the atoms in the contacts' order (the
+  // stock loop's order, so that the sums are the same)
+  void flush()
+  {
+    flexnet::ContactBatch &b = batch_;
+    if (!b.n) return;
+    flexnet::hertz_history_batch(b, contact_);
+    for (int k = 0; k < b.n; ++k) {
+      double *const shear = springs_[k];
+      shear[0] = b.shx[k];
+      shear[1] = b.shy[k];
+      shear[2] = b.shz[k];
+      const int i = atoms_i_[k], j = atoms_j_[k];
+      const double relax_i = pg_->relax(i);
+      f_[3 * i] += relax_i * b.fx[k];
+      f_[3 * i + 1] += relax_i * b.fy[k];
+      f_[3 * i + 2] += relax_i * b.fz[k];
+      torque_[3 * i] += relax_i * b.tix[k];
+      torque_[3 * i + 1] += relax_i * b.tiy[k];
+      torque_[3 * i + 2] += relax_i * b.tiz[k];
+      if (newton_ || j < nlocal_) {
+        const double relax_j = pg_->relax(j);
+        f_[3 * j] += relax_j * -b.fx[k];
+        f_[3 * j + 1] += relax_j * -b.fy[k];
+        f_[3 * j + 2] += relax_j * -b.fz[k];
+        torque_[3 * j] += relax_j * b.tjx[k];
+        torque_[3 * j + 1] += relax_j * b.tjy[k];
+        torque_[3 * j + 2] += relax_j * b.tjz[k];
+      }
+    }
+    b.n = 0;
+  }
+
+  LAMMPS *lmp_;             // the library's template keeps its own pointers private
+  bool own_;                // contact_loop own (default) or stock
+  std::string stock_only_;  // a setting switched on that only the stock loop computes
+  flexnet::ContactSettings contact_;
+  bool stop_limit_;  // rolling_friction cdt/own's stopLimit
+  int shear_offset_;
+  double **Yeff_, **Geff_, **betaeff_, **coeffFrict_, **coeffRollFrict_;
+  // the matrices' values per pair of types, indexed itype * (ntypes + 1) + jtype
+  std::vector<flexnet::HertzCoefficients> coefficients_;
+  std::vector<flexnet::SpinState> spins_;  // of every local and ghost atom, per step
+  // the batch of contacts on its way through the contact law, with each contact's atoms and
+  // spring; and, for the pass, the atoms' arrays and the pair style
+  flexnet::ContactBatch batch_;
+  int atoms_i_[flexnet::kContactBatch], atoms_j_[flexnet::kContactBatch];
+  double *springs_[flexnet::kContactBatch];
+  const double *x_, *v_, *omega_;
+  double *f_, *torque_;
+  PairGran *pg_;
+  bool newton_;
+  int nlocal_;
+};
+
+}  // namespace
+
+PairStyles::IGranularPairStyle *flexnet::create_pair_gran_contact_loop(LAMMPS *lmp, PairGran *parent, int64_t hash)
+{
+  return new GranularContactLoop(lmp, parent, hash);
+}

@@ -1,0 +1,80 @@
+/* ----------------------------------------------------------------------
+   liggghts-flexnet: the grain-grain contacts of the package's own contact
+   loop for pair_style gran (contact_loop own) as pure functions with no
+   LIGGGHTS dependency: Hertz normal force with viscous damping, Mindlin
+   tangential spring with history and Coulomb limit (the physics of
+   LIGGGHTS's "model hertz tangential history" with its default surface
+   model) and each particle's own rolling torque, Eq. (3) of the paper
+   (rolling_model_cdt_own_kernel.h).
+
+   The contacts go in batches, one array per quantity, so that the contact
+   law runs over a batch in vector instructions (each branch of the law is
+   computed and the taken one selected). Every value is the library's
+   operations in the library's order, so the results are the library's to
+   the last bit (tests/verification/test_contact_loop.py).
+   Doc page: src_plugin/doc/pair_gran_contact_loop.md
+------------------------------------------------------------------------- */
+
+#ifndef FLEXNET_PAIR_GRAN_CONTACT_LOOP_KERNEL_H
+#define FLEXNET_PAIR_GRAN_CONTACT_LOOP_KERNEL_H
+
+#include "rolling_model_cdt_own_kernel.h"
+
+namespace flexnet {
+
+// The contact law's coefficients for one pair of atom types, as LIGGGHTS derives them from the
+// materials (fix property/global): effective Young's and shear moduli, the damping factor
+// beta = ln(e) / sqrt(ln(e)^2 + pi^2) of the restitution, sliding and rolling friction.
+struct HertzCoefficients {
+  double Yeff;     // Pa
+  double Geff;     // Pa
+  double betaeff;  // - (negative)
+  double mu_s;     // -
+  double mu_r;     // -
+};
+
+struct ContactSettings {
+  double dt;                // time step (s)
+  double nktv2p;            // LIGGGHTS's pressure-units factor (1 in SI)
+  bool update_history;      // advance the tangential spring (computeflag and shearupdate)
+  bool tangential_damping;  // "tangential_damping on" (LIGGGHTS's default)
+  bool limit_force;         // "limitForce on": no attractive normal force
+};
+
+const int kContactBatch = 128;
+
+/* A batch of n contacts between overlapping spheres i and j (rsq < (radi + radj)^2), one
+   array per quantity. Inputs: del = x_i - x_j (m), rsq = |del|^2, radii (m), relative
+   velocity v_i - v_j (m/s), angular velocities (rad/s), effective mass (kg), the pair's
+   coefficients, both particles' spin states (SpinState), the tangential spring (m; advanced
+   in place when the settings say so). Outputs: the force on i (N; j receives its opposite)
+   and the torques on i and j (N m: the tangential force's plus the rolling torque). */
+struct ContactBatch {
+  int n;
+  double dx[kContactBatch], dy[kContactBatch], dz[kContactBatch], rsq[kContactBatch];
+  double radi[kContactBatch], radj[kContactBatch];
+  double vrx[kContactBatch], vry[kContactBatch], vrz[kContactBatch];
+  double wix[kContactBatch], wiy[kContactBatch], wiz[kContactBatch];
+  double wjx[kContactBatch], wjy[kContactBatch], wjz[kContactBatch];
+  double meff[kContactBatch];
+  double Yeff[kContactBatch], Geff[kContactBatch], betaeff[kContactBatch], mu_s[kContactBatch], mu_r[kContactBatch];
+  double aix[kContactBatch], aiy[kContactBatch], aiz[kContactBatch], capi[kContactBatch];  // spin state of i
+  double ajx[kContactBatch], ajy[kContactBatch], ajz[kContactBatch], capj[kContactBatch];  // and of j
+  double shx[kContactBatch], shy[kContactBatch], shz[kContactBatch];
+  double fx[kContactBatch], fy[kContactBatch], fz[kContactBatch];
+  double tix[kContactBatch], tiy[kContactBatch], tiz[kContactBatch];
+  double tjx[kContactBatch], tjy[kContactBatch], tjz[kContactBatch];
+};
+
+/* The contact law over the batch:
+   Hertz (Di Renzo & Di Maio 2004, as LIGGGHTS implements it): with R* = radi radj/(radi + radj)
+   and the overlap delta_n, k_n = 4/3 Y* sqrt(R* delta_n), k_t = 8 G* sqrt(R* delta_n), damping
+   -2 sqrt(5/6) beta sqrt(S m*) with S_n = 2 Y* sqrt(R* delta_n), S_t = k_t; the tangential
+   spring advanced by the sliding velocity, kept in the tangent plane, and slipping back to
+   mu_s |F_n| (Coulomb); the rolling torque -mu_r k_n delta_n r_c omega/|omega| of each
+   particle, at its lever r_c = radius - delta_n/2 (Eq. (3) of the paper). */
+void hertz_history_batch(ContactBatch &b, const ContactSettings &s);
+
+}  // namespace flexnet
+
+#endif

@@ -1,0 +1,175 @@
+// Unit tests of the own contact loop's contact law
+// (src_plugin/pair_gran_contact_loop_kernel.h) against the closed forms it
+// implements, without a LIGGGHTS run; and a batch of mixed contacts against the
+// same contacts one at a time (the vector loop's body and its scalar
+// remainder).
+#include "pair_gran_contact_loop_kernel.h"
+#include <cmath>
+#include <cstring>
+#include <gtest/gtest.h>
+
+namespace {
+
+const double kY = 2.0e7, kG = 8.0e6, kBeta = -0.07, kMuS = 0.5, kMuR = 0.1, kDt = 2e-5;
+const double kRi = 0.02, kRj = 0.03, kDelta = 1e-4, kMeff = 0.05;
+
+flexnet::ContactSettings settings()
+{
+  flexnet::ContactSettings s;
+  s.dt = kDt;
+  s.nktv2p = 1.0;
+  s.update_history = true;
+  s.tangential_damping = true;
+  s.limit_force = false;
+  return s;
+}
+
+// One contact along z (i above j, overlap kDelta), i moving with v, no spin,
+// spring sh.
+void set_contact(flexnet::ContactBatch &b, int k, const double v[3], const double sh[3], const double wi[3])
+{
+  const double d = kRi + kRj - kDelta;
+  b.dx[k] = 0.0;
+  b.dy[k] = 0.0;
+  b.dz[k] = d;
+  b.rsq[k] = d * d;
+  b.radi[k] = kRi;
+  b.radj[k] = kRj;
+  b.vrx[k] = v[0];
+  b.vry[k] = v[1];
+  b.vrz[k] = v[2];
+  b.wix[k] = wi[0];
+  b.wiy[k] = wi[1];
+  b.wiz[k] = wi[2];
+  b.wjx[k] = b.wjy[k] = b.wjz[k] = 0.0;
+  b.meff[k] = kMeff;
+  b.Yeff[k] = kY;
+  b.Geff[k] = kG;
+  b.betaeff[k] = kBeta;
+  b.mu_s[k] = kMuS;
+  b.mu_r[k] = kMuR;
+  const double wmag = std::sqrt(wi[0] * wi[0] + wi[1] * wi[1] + wi[2] * wi[2]);
+  b.aix[k] = wmag > 0 ? -wi[0] / wmag : 0.0;
+  b.aiy[k] = wmag > 0 ? -wi[1] / wmag : 0.0;
+  b.aiz[k] = wmag > 0 ? -wi[2] / wmag : 0.0;
+  b.capi[k] = wmag > 0 ? HUGE_VAL : 0.0;
+  b.ajx[k] = b.ajy[k] = b.ajz[k] = b.capj[k] = 0.0;
+  b.shx[k] = sh[0];
+  b.shy[k] = sh[1];
+  b.shz[k] = sh[2];
+}
+
+const double kZero[3] = {0.0, 0.0, 0.0};
+const double kReff = kRi * kRj / (kRi + kRj);
+const double kKn = 4.0 / 3.0 * kY * std::sqrt(kReff * kDelta);
+const double kKt = 8.0 * kG * std::sqrt(kReff * kDelta);
+
+TEST(HertzHistoryBatch, StaticOverlapGivesTheHertzForce)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  set_contact(b, 0, kZero, kZero, kZero);
+  flexnet::hertz_history_batch(b, settings());
+  // F = 4/3 Y* sqrt(R*) delta^1.5, along the line of centres, pushing i away
+  // from j
+  EXPECT_NEAR(b.fz[0], 4.0 / 3.0 * kY * std::sqrt(kReff) * std::pow(kDelta, 1.5), 1e-12 * b.fz[0]);
+  EXPECT_EQ(b.fx[0], 0.0);
+  EXPECT_EQ(b.fy[0], 0.0);
+  EXPECT_EQ(b.tix[0], 0.0);
+}
+
+TEST(HertzHistoryBatch, ApproachAddsTheViscousForce)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  const double v[3] = {0.0, 0.0, -0.3};  // i approaching j
+  set_contact(b, 0, v, kZero, kZero);
+  flexnet::hertz_history_batch(b, settings());
+  const double sn = 2.0 * kY * std::sqrt(kReff * kDelta);
+  const double damping = -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(sn * kMeff) * 0.3;
+  EXPECT_GT(damping, 0.0);
+  EXPECT_NEAR(b.fz[0], kKn * kDelta + damping, 1e-12 * b.fz[0]);
+}
+
+TEST(HertzHistoryBatch, StretchedSpringSlipsToTheCoulombLimit)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  const double sh[3] = {1e-3, 0.0, 0.0};  // kt * 1 mm is far above mu_s * F_n
+  set_contact(b, 0, kZero, sh, kZero);
+  flexnet::hertz_history_batch(b, settings());
+  const double fn = kKn * kDelta;
+  EXPECT_NEAR(b.fx[0], -kMuS * fn, 1e-12 * kMuS * fn);
+  EXPECT_NEAR(b.shx[0], kMuS * fn / kKt,
+              1e-12 * kMuS * fn / kKt);  // the spring at the limit
+  // the tangential force's torque on i: r_c e_n x F_t with r_c = r_i - delta/2
+  // toward j
+  EXPECT_NEAR(b.tiy[0], (kRi - 0.5 * kDelta) * kMuS * fn, 1e-12 * kRi * kMuS * fn);
+}
+
+TEST(HertzHistoryBatch, SmallSpringSticksWithItsDamping)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  const double sh[3] = {0.0, 1e-8, 0.0}, v[3] = {0.0, 0.01, 0.0};
+  set_contact(b, 0, v, sh, kZero);
+  flexnet::ContactSettings s = settings();
+  flexnet::hertz_history_batch(b, s);
+  const double spring = 1e-8 + 0.01 * kDt;  // advanced by the sliding velocity
+  const double gammat = -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(kKt * kMeff);
+  EXPECT_NEAR(b.shy[0], spring, 1e-12 * spring);
+  EXPECT_NEAR(b.fy[0], -kKt * spring + gammat * 0.01 * -1.0, 1e-10 * kKt * spring);
+  s.update_history = false;  // the spring held: the force from the spring as it was
+  set_contact(b, 0, v, sh, kZero);
+  flexnet::hertz_history_batch(b, s);
+  EXPECT_EQ(b.shy[0], 1e-8);
+}
+
+TEST(HertzHistoryBatch, SpinGivesTheRollingTorqueOfEq3)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  const double w[3] = {0.0, 0.0, 5.0};
+  set_contact(b, 0, kZero, kZero, w);
+  flexnet::hertz_history_batch(b, settings());
+  // -mu_r F_n r_c omega/|omega| about z, r_c = r_i - delta/2 (no tangential
+  // torque about z)
+  EXPECT_NEAR(b.tiz[0], -kMuR * kKn * kDelta * (kRi - 0.5 * kDelta), 1e-12 * kMuR * kKn * kDelta * kRi);
+  EXPECT_EQ(b.tjz[0], 0.0);  // j does not spin
+}
+
+TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits)
+{
+  // 37 contacts of every kind (stick, slip, spin, approach, separation): a
+  // vector body and a remainder; each must equal the same contact computed
+  // alone
+  flexnet::ContactBatch all, one;
+  all.n = 37;
+  for (int k = 0; k < all.n; ++k) {
+    const double v[3] = {0.01 * (k % 5), -0.02 * (k % 3), 0.3 * ((k % 7) - 3)};
+    const double sh[3] = {1e-6 * (k % 4) * (k % 2 ? 100.0 : 1.0), 2e-7 * k, 0.0};
+    const double w[3] = {0.5 * (k % 3), 0.0, 2.0 * (k % 2)};
+    set_contact(all, k, v, sh, w);
+  }
+  std::memcpy(&one, &all, sizeof(one));
+  flexnet::hertz_history_batch(all, settings());
+  for (int k = 0; k < all.n; ++k) {
+    flexnet::ContactBatch single;
+    std::memcpy(&single, &one, sizeof(single));
+    single.n = 1;
+    const double *src[] = {one.dx,  one.dy,  one.dz,  one.rsq, one.radi, one.radj, one.vrx, one.vry, one.vrz, one.wix,
+                           one.wiy, one.wiz, one.shx, one.shy, one.shz,  one.aix,  one.aiy, one.aiz, one.capi};
+    double *dst[] = {single.dx,  single.dy,  single.dz,  single.rsq, single.radi, single.radj, single.vrx,
+                     single.vry, single.vrz, single.wix, single.wiy, single.wiz,  single.shx,  single.shy,
+                     single.shz, single.aix, single.aiy, single.aiz, single.capi};
+    for (size_t q = 0; q < sizeof(src) / sizeof(src[0]); ++q) dst[q][0] = src[q][k];
+    flexnet::hertz_history_batch(single, settings());
+    EXPECT_EQ(single.fx[0], all.fx[k]);
+    EXPECT_EQ(single.fz[0], all.fz[k]);
+    EXPECT_EQ(single.tiy[0], all.tiy[k]);
+    EXPECT_EQ(single.tiz[0], all.tiz[k]);
+    EXPECT_EQ(single.shx[0], all.shx[k]);
+  }
+}
+
+}  // namespace
