@@ -52,8 +52,8 @@ flexnet::BondParallelSettings settings_from(LAMMPS *lmp, int narg, char **arg)
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond), list(lmp, settings, store),
-      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, ghosts, breaks), nsub(1), max_length0(0.0),
-      dt_critical(0.0), stats_step(-1)
+      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, ghosts, breaks), idle(lmp, list), idle_now(false),
+      nsub(1), max_length0(0.0), dt_critical(0.0), stats_step(-1)
 {
   for (size_t w = 0; w < settings.warnings.size(); ++w) flexnet::warn(lmp, settings.warnings[w]);
 
@@ -230,6 +230,9 @@ double FixBondParallel::step_end_time() const
 
 void FixBondParallel::initial_integrate(int)
 {
+  // an idle net stays where it is, its bonds' forces those of its last sub-step (post_force)
+  idle_now = settings.idle_v > 0.0 && idle.may_skip(groupbit, settings.idle_v, settings.idle_a);
+  if (idle_now) return;
   substeps.first_half(nsub, step_end_time(), update->ntimestep == output->next_dump_any);
   publish_rows();
   report_breaks();
@@ -237,7 +240,7 @@ void FixBondParallel::initial_integrate(int)
 
 void FixBondParallel::final_integrate()
 {
-  substeps.second_half(nsub);
+  if (!idle_now) substeps.second_half(nsub);
 }
 
 void FixBondParallel::post_force(int)
@@ -296,6 +299,10 @@ void FixBondParallel::pre_exchange()
 void FixBondParallel::post_run()
 {
   list.flush_states();
+  if (settings.idle_v > 0.0 && idle.steps > 0)
+    flexnet::print_line(lmp, flexnet::format("fix bond/parallel: the net idled in %ld of this run's %ld steps\n",
+                                             static_cast<long>(idle.idle_steps), static_cast<long>(idle.steps)));
+  idle.idle_steps = idle.steps = 0;
 }
 
 int FixBondParallel::pack_comm(int n, int *list_, double *buf, int pbc_flag, int *pbc)

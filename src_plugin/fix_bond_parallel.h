@@ -8,6 +8,7 @@
      fix_bond_parallel_create     the bonds from a fix wirenet or a file of pairs
      fix_bond_parallel_list       the bonds this rank computes, as a batch
      fix_bond_parallel_substep    the net's own r-RESPA integration ('substep')
+     fix_bond_parallel_idle       the net that skips its sub-steps while at rest ('idle')
      fix_bond_parallel_comm       the forward communication of the net's ghosts
      fix_bond_parallel_critical_dt  the bonds' critical time step
      fix_bond_parallel_breaks     the break records and their log
@@ -22,6 +23,7 @@
 #include "fix_bond_parallel_args.h"
 #include "fix_bond_parallel_breaks.h"
 #include "fix_bond_parallel_comm.h"
+#include "fix_bond_parallel_idle.h"
 #include "fix_bond_parallel_list.h"
 #include "fix_bond_parallel_store.h"
 #include "fix_bond_parallel_substep.h"
@@ -69,6 +71,8 @@ private:
   flexnet::NetGhostComm ghosts;
   flexnet::BondBreakLog breaks;
   flexnet::NetSubsteps substeps;
+  flexnet::NetIdle idle;
+  bool idle_now;       // this step's sub-steps skipped ('idle')
   int nsub;            // sub-steps of this run (1 without sub-stepping)
   double max_length0;  // longest reference length of any bond (m)
   double dt_critical;  // from setup (s)

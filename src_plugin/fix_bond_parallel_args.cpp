@@ -19,11 +19,12 @@ const double kMinWireModulus = 1e6;
 // More sub-steps than this in 'substep n' is a typing error, not a run.
 const long kMaxSubsteps = 100000;
 
-// The fix's keywords: a word after 'from' or 'file' that is one of them means the value was left out.
+// The fix's keywords: a word after 'from', 'file' or substep's count that is one of them means
+// the value was left out.
 bool is_keyword(const std::string &word)
 {
-  static const char *const keywords[] = {"kn",       "ks",        "youngs",  "shear",   "radius", "damping",
-                                         "strength", "max_bonds", "dtcheck", "substep", "from",   "file"};
+  static const char *const keywords[] = {"kn",        "ks",      "youngs",  "shear", "radius", "damping", "strength",
+                                         "max_bonds", "dtcheck", "substep", "from",  "file",   "idle"};
   for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
     if (word == keywords[k]) return true;
   return false;
@@ -33,7 +34,7 @@ bool is_keyword(const std::string &word)
 
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
-      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0)
+      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0)
 {
 }
 
@@ -80,8 +81,12 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
           in.fail("'substep' expects auto or a positive integer, got '" + value + "'");
         s.substep_request = static_cast<int>(n);
       }
-      if (in.done()) in.fail("'substep' needs the group of atoms to integrate after its count");
+      if (in.done() || is_keyword(*in.peek()))
+        in.fail("'substep' needs the group of atoms to integrate after its count");
       s.substep_group = in.word();
+    } else if (key == "idle") {
+      s.idle_v = in.number("idle", NON_NEGATIVE);  // 0: never idle
+      s.idle_a = in.number("idle", NON_NEGATIVE);
     } else if (key == "from" || key == "file") {
       if (in.done() || is_keyword(*in.peek())) in.fail("missing value for '" + key + "'");
       (key == "from" ? s.source_fix : s.source_file) = in.word();
@@ -97,6 +102,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     in.fail(have_moduli ? "'shear' (Pa) is required with 'youngs'"
                         : "shear stiffness 'ks' (Pa/m) is required with 'kn'");
   if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
+  if (s.idle_v > 0.0 && s.substep_request == 0)
+    in.fail("'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
   s.modulus_mode = have_moduli;
   const std::string me = "fix bond/parallel: ";
   if (have_moduli && (s.kn_or_e < kMinWireModulus || s.ks_or_g < kMinWireModulus))

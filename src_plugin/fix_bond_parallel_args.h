@@ -25,6 +25,7 @@ struct BondParallelSettings {
   std::string source_file;            // 'file': the file of atom ID pairs
   int substep_request;                // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
   std::string substep_group;          // the atoms the fix integrates with sub-stepping
+  double idle_v, idle_a;              // 'idle': the net at rest below these (m/s, m/s^2); 0: never idle
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 
   BondParallelSettings();

@@ -40,7 +40,7 @@ TEST(BondParallelArgs, EveryKeyword)
 {
   const flexnet::BondParallelSettings s =
       parse("from net youngs 2e11 shear 8e10 radius 0.8 damping 0.05 0.1 0.2 strength 3e8 2e8 max_bonds 6 "
-            "dtcheck warn substep auto net_free");
+            "dtcheck warn substep auto net_free idle 1e-3 0.01");
   EXPECT_TRUE(s.modulus_mode);
   EXPECT_EQ(s.kn_or_e, 2e11);
   EXPECT_EQ(s.ks_or_g, 8e10);
@@ -54,6 +54,8 @@ TEST(BondParallelArgs, EveryKeyword)
   EXPECT_FALSE(s.dt_error);
   EXPECT_EQ(s.substep_request, -1);
   EXPECT_EQ(s.substep_group, "net_free");
+  EXPECT_EQ(s.idle_v, 1e-3);
+  EXPECT_EQ(s.idle_a, 0.01);
   EXPECT_EQ(s.source_fix, "net");
   EXPECT_TRUE(s.source_file.empty());
   EXPECT_TRUE(s.damped());
@@ -69,6 +71,7 @@ TEST(BondParallelArgs, Defaults)
   EXPECT_EQ(s.maxbond, 4);
   EXPECT_TRUE(s.dt_error);
   EXPECT_EQ(s.substep_request, 0);
+  EXPECT_EQ(s.idle_v, 0.0);
   EXPECT_FALSE(s.damped());
   EXPECT_FALSE(s.breakable());
   EXPECT_EQ(s.source_file, "pairs.txt");
@@ -88,6 +91,8 @@ TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
             p + "'substep' expects auto or a positive integer, got '0'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 4"),
             p + "'substep' needs the group of atoms to integrate after its count");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep 4 idle 1e-3 0.01"),
+            p + "'substep' needs the group of atoms to integrate after its count");
   EXPECT_EQ(error_of("from youngs 2e9 shear 1e9"), p + "missing value for 'from'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 stiffness 3"), p + "unknown keyword 'stiffness'");
   EXPECT_EQ(error_of("from net kn 1 youngs 2e9 shear 1e9"),
@@ -95,6 +100,9 @@ TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
   EXPECT_EQ(error_of("from net shear 1e9"), p + "'youngs' (Pa) is required with 'shear'");
   EXPECT_EQ(error_of("from net kn 1e12"), p + "shear stiffness 'ks' (Pa/m) is required with 'kn'");
   EXPECT_EQ(error_of("from net file f youngs 2e9 shear 1e9"), p + "give 'from' or 'file', not both");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 idle 1e-3 0.01"),
+            p + "'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep auto g idle -1 0.01"), p + "'idle' must be >= 0, got -1");
 }
 
 TEST(BondParallelArgs, WarningsForLikelyMistakes)
