@@ -124,7 +124,7 @@ NET_CASES = [
     ("anchor-word", "net", "anchor", 4, ["middle"], "error", [W, "'anchor' expects none, all, or edges"]),
     ("anchor-number", "net", "anchor", 4, ["0"], "error", [W, "'anchor' expects none, all, or edges"]),
     # fix bond/parallel (deck: from net youngs 2e9 shear 0.8e9 damping 0.05 0.05 0.05 strength 0 0
-    # dtcheck error, at dt 5e-6 s; critical step of the softened net about 5.2e-6 s)
+    # dtcheck error idle 0 0, at dt 5e-6 s; critical step of the softened net about 5.2e-6 s)
     ("from-missing", "bonds", "from", 1, None, "error", [B, "missing value for 'from'"]),
     ("from-unknown", "bonds", "from", 1, ["nonet"], "error", [B, "'from nonet' is not a fix wirenet"]),
     ("file-with-from", "bonds", "file", 1, ["no_such.txt"], "error", [B, "give 'from' or 'file', not both"]),
@@ -161,8 +161,11 @@ NET_CASES = [
     ("max_bonds-word", "bonds", "max_bonds", 1, ["four"], "error", [B, "'max_bonds'", "'four'"]),
     ("max_bonds-too-few", "bonds", "max_bonds", 1, ["2"], "error", [B, "has more than 2 bonds (raise max_bonds)"]),
     ("max_bonds-huge", "bonds", "max_bonds", 1, ["4e12"], "error", [B, "'max_bonds'", "'4e12'"]),
-    ("dtcheck-missing", "bonds", "dtcheck", 1, None, "error", [B, "'dtcheck' expects error or warn, got ''"]),
+    ("dtcheck-missing", "bonds", "dtcheck", 1, None, "error", [B, "'dtcheck' expects error or warn, got 'idle'"]),
     ("dtcheck-word", "bonds", "dtcheck", 1, ["0"], "error", [B, "'dtcheck' expects error or warn, got '0'"]),
+    ("idle-missing", "bonds", "idle", 2, None, "error", [B, "missing value for 'idle'"]),
+    ("idle-negative", "bonds", "idle", 2, ["-1e-3", "0"], "error", [B, "'idle' must be >= 0, got -1e-3"]),
+    ("idle-word", "bonds", "idle", 2, ["slow", "0"], "error", [B, "'idle' expects a number", "'slow'"]),
     ("substep-missing", "bonds", "substep", 2, None, "error", [B, "'substep' expects auto or a positive integer, got ''"]),
     ("substep-zero", "bonds", "substep", 2, ["0", "net_free"], "error", [B, "'substep'", "got '0'"]),
     ("substep-negative", "bonds", "substep", 2, ["-3", "net_free"], "error", [B, "'substep'", "got '-3'"]),
