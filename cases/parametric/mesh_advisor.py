@@ -30,6 +30,7 @@ advice printed.
 """
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -110,7 +111,9 @@ def main(argv=None):
     parser.add_argument("--meshes", nargs="+", type=float, default=[75, 105, 135, 150],
                         help="mesh sizes to try (mm, multiples of 15; default 75 105 135 150)")
     parser.add_argument("--label", default="custom", help="name of this study's output folder")
-    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--np", type=int, default=os.cpu_count() or 1,
+                        help="MPI ranks per run (default: all cores; one run on 2 ranks "
+                             "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md)")
     parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="another deck variable for every run (repeatable; ${test} in VALUE "

@@ -22,7 +22,7 @@ later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end
 deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the run's wall time over all
 the calls that ran it, see wall_seconds), finished (at the end of the flow or at rest).
 
-  /usr/bin/python3 cases/parametric/run_sweep.py                    # all, 1 rank each
+  /usr/bin/python3 cases/parametric/run_sweep.py                    # all, each on all cores
   /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
   /usr/bin/python3 cases/parametric/run_sweep.py --slurm --np 16    # one sbatch job per case
   /usr/bin/python3 cases/parametric/run_sweep.py --summary-only     # collect what is there
@@ -280,7 +280,9 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("cases", nargs="*", default=CASES,
                         help="cases to run (default: all of Table 5); 2-1 means 1-2")
-    parser.add_argument("--np", type=int, default=1, help="MPI ranks per case (default 1)")
+    parser.add_argument("--np", type=int, default=os.cpu_count() or 1,
+                        help="MPI ranks per case (default: all cores; one case on 2 ranks "
+                             "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md)")
     parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every case (repeatable; ${test} in VALUE "
