@@ -147,9 +147,26 @@ def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
                 [figures["deposit_final_m"]], float("nan"), source)]
 
 
+def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv"):
+    """The full-scale case with the calibrated material phi30: one row per quantity over its
+    runs to rest (postprocess/run_statistics.py's rows, one per grain seed)."""
+    runs = pd.read_csv(path)
+    source = relative(path)
+    quantity = "full-scale {} with phi30 ({})"
+    return [row(quantity.format("final P", "%"), 1.7, runs["P_final_percent"], P_TOLERANCE, source),
+            row(quantity.format("time from first contact to a stable deposit", "s; the project's criterion"), 2.0,
+                runs["t_stable_s"], STABLE_TOLERANCE, source),
+            row(quantity.format("time from first contact until P reaches 95 % of its final value", "s"), 2.0,
+                runs["t_P95_s"], STABLE_TOLERANCE, source),
+            row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"), float("nan"),
+                runs["deflection_max_m"], float("nan"), source),
+            row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"), float("nan"),
+                runs["deposit_final_m"], float("nan"), source)]
+
+
 def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
-            + full_scale_rows())
+            + full_scale_rows() + calibrated_full_scale_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

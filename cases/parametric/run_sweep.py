@@ -14,7 +14,11 @@ Cases (Table 5; 2-1 has the settings of 1-2 and is the same run):
   2-2 2-3 150_flexible Group 2: 105, 135, 150 mm flexible nets, 30 deg
   150_rnb              Group 2: 150 mm rigid netting barrier (RNB), 30 deg
 
-Summary columns: case, tests (Table 5 numbers), phi_deg, mu_s, mu_r, mesh_mm, rigid,
+With --seeds S1 S2 ... each case runs once per grain seed (seed_grains), in its own folder
+output/<case>_seed<seed>, resumable as one run is; the summary keeps one row per case and
+seed, those of earlier calls included, so that a later seed adds to the statistics.
+
+Summary columns: case, tests (Table 5 numbers), seed_grains, material, phi_deg, mu_s, mu_r, mesh_mm, rigid,
 d90_mm (of the grains the run generated), D_rm = d_m/d90 (Eq. 5) with that d90 and
 D_rm_paper with the paper's d90 of 43 mm, t_contact_s, P_final_percent, t_stable_s (time from
 first contact until P grows by less than STABLE_RATE percentage points per second over every
@@ -26,6 +30,7 @@ the calls that ran it, see wall_seconds), finished (at the end of the flow or at
   /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
   /usr/bin/python3 cases/parametric/run_sweep.py --slurm --np 16    # one sbatch job per case
   /usr/bin/python3 cases/parametric/run_sweep.py --summary-only     # collect what is there
+  /usr/bin/python3 cases/parametric/run_sweep.py 1-2 --seeds 1000003 1000033 1000037 --var rest_v 0.02
 """
 import argparse
 import os
@@ -53,6 +58,16 @@ TESTS = {c.case: c.tests for c in paper.TABLE5}   # Table 5 numbers of a case
 def case_variables(case, variables):
     """The --var settings for one case: ${test} in a value stands for the case's name."""
     return [(key, str(value).replace("${test}", case)) for key, value in variables]
+
+
+def seed_variables(variables, seed):
+    """The --var settings of one grain seed of a case: seed_grains, and its own output folder
+    (the default cases/parametric/output/<case>_seed<seed>, or --var out's with _seed<seed>)."""
+    variables = list(variables)
+    if seed is None:
+        return variables
+    out = dict(variables).get("out", "cases/parametric/output/${test}")
+    return [(k, v) for k, v in variables if k != "out"] + [("out", f"{out}_seed{seed}"), ("seed_grains", str(seed))]
 
 
 def output_dir(case, values):
@@ -205,7 +220,8 @@ def d90_of_run(out, values):
 def summary_row(case, values, frame, d90, wall, at_rest=False):
     mesh = float(values["mesh"])
     basic = barrier_plots.summary_row(case, frame)
-    return {"case": case, "tests": TESTS.get(case, case), "phi_deg": float(values["phi_deg"]),
+    return {"case": case, "tests": TESTS.get(case, case), "seed_grains": int(values["seed_grains"]),
+            "material": values.get("material", ""), "phi_deg": float(values["phi_deg"]),
             "mu_s": float(values["mu_s"]), "mu_r": float(values["mu_r"]), "mesh_mm": 1e3 * mesh,
             "rigid": int(values["rigid"]), "d90_mm": 1e3 * d90, "D_rm": mesh / d90,
             "D_rm_paper": mesh / paper.D90_M, "t_contact_s": basic["t_contact_s"],
@@ -246,27 +262,43 @@ def case_row(case, variables, d90=None):
     return row
 
 
+def row_key(row):
+    """A summary row's run: its case and grain seed (None in summaries written before seeds)."""
+    seed = row.get("seed_grains")
+    return row["case"], (None if seed is None or pd.isna(seed) else int(seed))
+
+
 def earlier_rows(path):
-    """The rows of an earlier summary at path, by case ({} if there is none)."""
+    """The rows of an earlier summary at path, by (case, seed) ({} if there is none)."""
     if not Path(path).exists():
         return {}
     table = pd.read_csv(path, dtype={"case": str})
-    return {row["case"]: row for row in table.to_dict("records")}
+    return {row_key(row): row for row in table.to_dict("records")}
 
 
-def summary(variables, path):
-    """Every Table 5 case with a run (not only the ones this call ran: a sweep done in several
-    calls keeps all its rows), as summary.csv at path. A case whose output folder has gone
-    (moved, cleaned, a new machine) keeps its row from the summary already at path."""
+def summary(variables, path, seeds=()):
+    """One row per run (case and grain seed) that has an output folder, or a row in the summary
+    already at path (a run whose folder has gone: moved, cleaned, another machine), as
+    summary.csv at path: not only the runs this call made, so that a sweep done in several
+    calls, or seeds added later, keep all their rows. seeds: the grain seeds of this call
+    (their folders <case>_seed<seed>); without, the deck's own seed in the case's folder."""
     kept = earlier_rows(path)
     rows = []
     for case in CASES:
-        row = case_row(case, variables)
-        if row is None and case in kept:
-            print(f"{case}: no output folder; its row is kept from {path}")
-            row = kept[case]
-        if row is not None:
-            rows.append(row)
+        seeds_here = list(seeds) or [None]
+        seeds_here += [seed for (c, seed) in kept if c == case and seed is not None and seed not in seeds_here]
+        done = set()
+        for seed in seeds_here:
+            row = case_row(case, seed_variables(variables, seed))
+            key = row_key(row) if row is not None else (case, seed)
+            if row is None:
+                row = kept.get((case, seed))
+                if row is not None:
+                    print(f"{case}{'' if seed is None else f' seed {seed}'}: no output folder; its row is kept from {path}")
+                    key = row_key(row)
+            if row is not None and key not in done:
+                rows.append(row)
+                done.add(key)
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
@@ -287,6 +319,9 @@ def main(argv=None):
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every case (repeatable; ${test} in VALUE "
                              "is the case's name)")
+    parser.add_argument("--seeds", nargs="+", type=int, default=[],
+                        help="grain seeds (seed_grains): each case once per seed, in its own folder "
+                             "<case>_seed<seed>, a summary row each (default: the deck's seed)")
     parser.add_argument("--redo", action="store_true", help="start finished cases again")
     parser.add_argument("--slurm", action="store_true",
                         help="submit one sbatch job per case instead of running here")
@@ -314,17 +349,20 @@ def main(argv=None):
         if args.slurm:
             jobs = {}
             for case in cases:
-                job = submit_slurm(case, args.np, args.exe, args.redo, args.var)
-                if job:
-                    jobs[case] = (job, deck_variables(case_deck(case),
-                                                      case_variables(case, args.var)))
+                for seed in args.seeds or [None]:
+                    variables = seed_variables(args.var, seed)
+                    job = submit_slurm(case, args.np, args.exe, args.redo, variables)
+                    if job:
+                        label = case if seed is None else f"{case}_seed{seed}"
+                        jobs[label] = (job, deck_variables(case_deck(case), case_variables(case, variables)))
             if args.no_wait:
                 return 0
             wait_slurm(jobs, args.every)
         else:
             for case in cases:
-                run_local(case, args.np, args.exe, args.redo, args.var, args.every)
-    summary(args.var, args.summary)
+                for seed in args.seeds or [None]:
+                    run_local(case, args.np, args.exe, args.redo, seed_variables(args.var, seed), args.every)
+    summary(args.var, args.summary, args.seeds)
     return 0
 
 

@@ -213,6 +213,28 @@ def test_summary_keeps_rows_whose_output_has_gone(tmp_path, monkeypatch):
     assert list(table["P_final_percent"]) == [4.1, 9.3, 12.0]
 
 
+def test_seeds_get_their_own_folders_and_rows(tmp_path, monkeypatch):
+    # seed 11 ran in an earlier call (its row in the summary, its folder gone), seed 12 in
+    # this one: both rows are kept, one per case and seed, with their own output folders
+    assert rs.seed_variables([("rest_v", "0.02")], 12) == [
+        ("rest_v", "0.02"), ("out", "cases/parametric/output/${test}_seed12"), ("seed_grains", "12")]
+    assert rs.seed_variables([("out", "runs/${test}")], 5)[0] == ("out", "runs/${test}_seed5")
+    path = tmp_path / "summary.csv"
+    pd.DataFrame({"case": ["1-2"], "seed_grains": [11], "P_final_percent": [4.0]}).to_csv(path, index=False)
+
+    def case_row(case, variables):
+        values = dict(variables)
+        if case == "1-2" and values.get("seed_grains") == "12":
+            assert values["out"] == "cases/parametric/output/${test}_seed12"
+            return {"case": case, "seed_grains": 12, "P_final_percent": 5.0}
+        return None
+
+    monkeypatch.setattr(rs, "case_row", case_row)
+    rs.main(["1-2", "--summary-only", "--seeds", "12", "--summary", str(path)])
+    table = pd.read_csv(path, dtype={"case": str})
+    assert list(zip(table["seed_grains"], table["P_final_percent"])) == [(12, 5.0), (11, 4.0)]
+
+
 def test_an_out_folder_without_the_case_name_is_refused(capsys):
     with pytest.raises(SystemExit):
         rs.main(["1-2", "--var", "out", "/somewhere/1-2"])
