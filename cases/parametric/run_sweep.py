@@ -312,9 +312,10 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("cases", nargs="*", default=CASES,
                         help="cases to run (default: all of Table 5); 2-1 means 1-2")
-    parser.add_argument("--np", type=int, default=os.cpu_count() or 1,
-                        help="MPI ranks per case (default: all cores; one case on 2 ranks "
-                             "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md)")
+    parser.add_argument("--np", type=int, default=None,
+                        help="MPI ranks per case (default: here all cores, as one case on 2 ranks "
+                             "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md; "
+                             "with --slurm 1)")
     parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every case (repeatable; ${test} in VALUE "
@@ -333,6 +334,8 @@ def main(argv=None):
     parser.add_argument("--summary", default=str(HERE / "output" / "summary.csv"),
                         help="summary CSV (default cases/parametric/output/summary.csv)")
     args = parser.parse_args(argv)
+    if args.np is None:
+        args.np = 1 if args.slurm else (os.cpu_count() or 1)
     for key, value in args.var:
         if key == "out" and "${test}" not in value:
             parser.error("--var out needs ${test} in its value, so that each case has its own "
