@@ -6,7 +6,8 @@ quantity, paper, ours, ci_low, ci_high, runs, tolerance, verdict, source.
 ours is the mean over the runs (seeds) and [ci_low, ci_high] its 95 % Student's t interval
 (flexnet.stats). The verdict: "agrees" when the interval lies within paper +- tolerance,
 "disagrees" when it lies wholly outside, "not resolved" otherwise (more seeds narrow it) or with
-one run only; "not measured" where the committed data have no run yet (the row says which file
+one run only. A quantity the paper bounds ("a stable deposit within 2 s") agrees when the
+interval lies below the bound plus the tolerance and disagrees when it lies wholly above; "not measured" where the committed data have no run yet (the row says which file
 will hold it); "no number in the paper" where the paper shows the quantity only in a figure.
 
   /usr/bin/python3 postprocess/paper_vs_ours.py              # writes cases/paper_vs_ours.csv
@@ -35,14 +36,19 @@ STABLE_TOLERANCE = 0.5      # s: "within 2 seconds"
 MATERIALS = ROOT / "calibration/sand_pile/reference/material_piles.csv"
 
 
-def verdict(paper_value, ci_low, ci_high, tolerance, runs):
-    """agrees / disagrees / not resolved / not measured / no number in the paper (see above)."""
+def verdict(paper_value, ci_low, ci_high, tolerance, runs, upper_bound=False):
+    """agrees / disagrees / not resolved / not measured / no number in the paper (see above);
+    with upper_bound the paper's value is a bound the quantity stays below."""
     if runs == 0:
         return "not measured"
     if paper_value is None or (isinstance(paper_value, float) and math.isnan(paper_value)):
         return "no number in the paper"
     if runs < 2 or math.isnan(ci_low):
         return "not resolved"
+    if upper_bound:
+        if ci_high <= paper_value + tolerance:
+            return "agrees"
+        return "disagrees" if ci_low > paper_value + tolerance else "not resolved"
     if paper_value - tolerance <= ci_low and ci_high <= paper_value + tolerance:
         return "agrees"
     if ci_high < paper_value - tolerance or ci_low > paper_value + tolerance:
@@ -50,13 +56,13 @@ def verdict(paper_value, ci_low, ci_high, tolerance, runs):
     return "not resolved"
 
 
-def row(quantity, paper_value, values, tolerance, source):
-    """A row from the runs' values of one quantity."""
+def row(quantity, paper_value, values, tolerance, source, upper_bound=False):
+    """A row from the runs' values of one quantity (upper_bound: see verdict)."""
     values = [v for v in values if not pd.isna(v)]
     mean, low, high = stats.mean_interval(values) if values else (float("nan"),) * 3
     return {"quantity": quantity, "paper": paper_value, "ours": mean, "ci_low": low, "ci_high": high,
             "runs": len(values), "tolerance": tolerance,
-            "verdict": verdict(paper_value, low, high, tolerance, len(values)), "source": source}
+            "verdict": verdict(paper_value, low, high, tolerance, len(values), upper_bound), "source": source}
 
 
 def relative(path):
@@ -139,8 +145,8 @@ def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
     source = relative(folder / "timeseries.csv")
     figures = barrier_plots.summary_row("full scale", frame)
     return [row("full-scale final P (%)", 1.7, [figures["P_final_percent"]], P_TOLERANCE, source),
-            row("full-scale time from first contact to a stable deposit (s)", 2.0,
-                [barrier_plots.stabilisation_time(frame)], STABLE_TOLERANCE, source),
+            row("full-scale time from first contact to a stable deposit (s; the paper: within 2 s)", 2.0,
+                [barrier_plots.stabilisation_time(frame)], STABLE_TOLERANCE, source, upper_bound=True),
             row("full-scale peak net deflection (m; the paper: Fig. 9a only)", float("nan"),
                 [figures["deflection_max_m"]], float("nan"), source),
             row("full-scale final deposit height at the net (m; the paper: Fig. 9b only)", float("nan"),
@@ -154,10 +160,12 @@ def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/run
     source = relative(path)
     quantity = "full-scale {} with phi30 ({})"
     return [row(quantity.format("final P", "%"), 1.7, runs["P_final_percent"], P_TOLERANCE, source),
-            row(quantity.format("time from first contact to a stable deposit", "s; the project's criterion"), 2.0,
-                runs["t_stable_s"], STABLE_TOLERANCE, source),
-            row(quantity.format("time from first contact until P reaches 95 % of its final value", "s"), 2.0,
-                runs["t_P95_s"], STABLE_TOLERANCE, source),
+            row(quantity.format("time from first contact to a stable deposit",
+                                "s; the project's criterion; the paper: within 2 s"), 2.0,
+                runs["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True),
+            row(quantity.format("time from first contact until P reaches 95 % of its final value",
+                                "s; the paper: within 2 s"), 2.0, runs["t_P95_s"], STABLE_TOLERANCE, source,
+                upper_bound=True),
             row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"), float("nan"),
                 runs["deflection_max_m"], float("nan"), source),
             row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"), float("nan"),

@@ -19,6 +19,13 @@ def test_verdict(low, high, runs, expected):
     assert pvo.verdict(30.0, low, high, 1.0, runs) == expected
 
 
+@pytest.mark.parametrize("low, high, expected", [(1.2, 1.6, "agrees"), (2.1, 2.4, "agrees"),
+                                                 (2.3, 2.7, "not resolved"), (2.6, 3.0, "disagrees")])
+def test_verdict_against_a_bound(low, high, expected):
+    # "within 2 s", tolerance 0.5: below 2.5 s agrees, however much faster
+    assert pvo.verdict(2.0, low, high, 0.5, 3, upper_bound=True) == expected
+
+
 def test_no_number_in_the_paper():
     assert pvo.verdict(float("nan"), 0.1, 0.2, float("nan"), 3) == "no number in the paper"
 
