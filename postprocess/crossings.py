@@ -81,6 +81,13 @@ def route_shares(crossings, total_kg):
     return table
 
 
+def route_percentages(path, x_pass, net_bottom, net_top, density, total_kg):
+    """P split by route from a crossings dump: {"P_under_percent": ..., "P_through_percent": ...,
+    "P_over_percent": ...}, each in % of the total grain mass."""
+    shares = route_shares(routed_crossings(path, x_pass, net_bottom, net_top, density), total_kg).set_index("route")
+    return {f"P_{route}_percent": float(shares.loc[route, "percent_of_total"]) for route in ROUTES}
+
+
 def cumulative_by_time(crossings, total_kg, interval):
     """The mass that has crossed by each route up to each multiple of `interval` (s), as a
     share of the total grain mass (%): P(t) split by route."""

@@ -100,13 +100,10 @@ def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
            "deflection_max_m": basic["deflection_max_m"], "deposit_final_m": basic["deposit_final_m"]}
     total_kg = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
     if (folder / "crossings.dump").exists():
-        routed = crossings.routed_crossings(folder / "crossings.dump", description["x_pass_m"],
-                                            run_description.value(description, "net_bottom_m"),
-                                            run_description.value(description, "net_top_m"),
-                                            description["rho_grain_kg_per_m3"])
-        shares = crossings.route_shares(routed, total_kg).set_index("route")
-        row.update({f"P_{route}_percent": float(shares.loc[route, "percent_of_total"])
-                    for route in crossings.ROUTES})
+        row.update(crossings.route_percentages(folder / "crossings.dump", description["x_pass_m"],
+                                               run_description.value(description, "net_bottom_m"),
+                                               run_description.value(description, "net_top_m"),
+                                               description["rho_grain_kg_per_m3"], total_kg))
     if (folder / "grains.final.dump").exists():
         atoms = deposit_profile.at_rest(read_last(folder / "grains.final.dump"), v_rest)
         x_net = description["x_net_m"]

@@ -236,13 +236,9 @@ def summary_row(case, values, frame, d90, wall, at_rest=False):
 def route_percentages(path, values, total_kg):
     """P split by where the grains passed (postprocess/crossings.py: under the net, through it,
     over its top), in % of the total grain mass, from a run's crossings.dump."""
-    x_pass = float(values["x_net"]) + float(values["pass_margin"])
     bottom = float(values["gap"])
-    routed = crossings.routed_crossings(path, x_pass, bottom, bottom + float(values["net_h"]),
-                                        float(values["rho_grain"]))
-    shares = crossings.route_shares(routed, total_kg).set_index("route")
-    return {f"P_{route}_percent": float(shares.loc[route, "percent_of_total"])
-            for route in crossings.ROUTES}
+    return crossings.route_percentages(path, float(values["x_net"]) + float(values["pass_margin"]), bottom,
+                                       bottom + float(values["net_h"]), float(values["rho_grain"]), total_kg)
 
 
 def case_row(case, variables, d90=None):

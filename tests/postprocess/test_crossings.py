@@ -79,6 +79,15 @@ def test_routes_and_their_shares():
         (mass(0.02) + 2 * mass(0.03) + mass(0.04)) / 100.0 * 100.0)
 
 
+def test_route_percentages_of_a_dump(tmp_path):
+    write_dump(tmp_path / "crossings.dump")
+    shares = crossings.route_shares(crossings.routed_crossings(tmp_path / "crossings.dump", X_PASS, 0.05, 1.5, 2650.0),
+                                    10.0).set_index("route")
+    found = crossings.route_percentages(tmp_path / "crossings.dump", X_PASS, 0.05, 1.5, 2650.0, 10.0)
+    assert found == {f"P_{r}_percent": shares.loc[r, "percent_of_total"] for r in crossings.ROUTES}
+    assert found["P_over_percent"] > 0 and found["P_under_percent"] > 0
+
+
 def test_cumulative_shares_by_time():
     frames = crossings.pd.DataFrame({"time_s": [0.05, 0.12, 0.18, 0.31], "mass_kg": [1.0, 2.0, 3.0, 4.0],
                                      "route": ["through", "over", "through", "under"]})
