@@ -54,20 +54,20 @@ bool NetIdle::may_skip(int groupbit, double v_max, double a_max)
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
-  double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};  // lo, -hi
-  double rmax = 0.0;
+  // lo, -hi and -(largest radius), all reduced by one minimum
+  double box[7] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, 0.0};
   for (int i = 0; i < nlocal; ++i) {
-    rmax = std::max(rmax, atom->radius[i]);
+    box[6] = std::min(box[6], -atom->radius[i]);
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; ++k) {
       box[k] = std::min(box[k], x[i][k]);
       box[3 + k] = std::min(box[3 + k], -x[i][k]);
     }
   }
-  double global[6], global_rmax = 0.0;
-  MPI_Allreduce(box, global, 6, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(&rmax, &global_rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  double global[7];
+  MPI_Allreduce(box, global, 7, MPI_DOUBLE, MPI_MIN, world);
   const double lo[3] = {global[0], global[1], global[2]}, hi[3] = {-global[3], -global[4], -global[5]};
+  const double global_rmax = -global[6];
   const int near = any_inside(nlocal, mask, groupbit, x, lo, hi, 4.0 * global_rmax + neighbor->skin);
   int any_near = 0;
   MPI_Allreduce(&near, &any_near, 1, MPI_INT, MPI_MAX, world);
