@@ -35,8 +35,8 @@ class GranularContactLoop : public StockLoop {
 public:
   GranularContactLoop(LAMMPS *lmp, PairGran *parent, int64_t hash)
       : StockLoop(lmp, parent, hash), lmp_(lmp), own_(true), stop_limit_(true), shear_offset_(-1), Yeff_(NULL),
-        Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), x_(NULL), v_(NULL), omega_(NULL),
-        f_(NULL), torque_(NULL), pg_(NULL), newton_(false), nlocal_(0)
+        Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), f_(NULL), torque_(NULL), pg_(NULL),
+        newton_(false), nlocal_(0)
   {
     batch_.n = 0;
     contact_.dt = 0.0;
@@ -64,18 +64,18 @@ public:
       ++i;
     }
     StockLoop::settings(static_cast<int>(rest.size()), rest.empty() ? NULL : &rest[0], hsetup);
-    for (size_t i = 0; i + 1 < rest.size(); ++i) {
-      if (std::strcmp(rest[i], "tangential_damping") == 0) contact_.tangential_damping = is_on(rest[i + 1]);
-      if (std::strcmp(rest[i], "limitForce") == 0) contact_.limit_force = is_on(rest[i + 1]);
-      if (std::strcmp(rest[i], "stopLimit") == 0) stop_limit_ = is_on(rest[i + 1]);
-    }
     // settings of the models that the own loop does not have: the stock loop computes them
     static const char *const kStockOnly[] = {"heating_normal_hertz",    "heating_tangential_history",
                                              "heating_tracking",        "computeElasticPotential",
                                              "computeDissipatedEnergy", "disableNormalWhenBonded"};
-    for (size_t i = 0; i + 1 < rest.size(); ++i)
+    for (size_t i = 0; i + 1 < rest.size(); ++i) {
+      const bool on = is_on(rest[i + 1]);
+      if (std::strcmp(rest[i], "tangential_damping") == 0) contact_.tangential_damping = on;
+      if (std::strcmp(rest[i], "limitForce") == 0) contact_.limit_force = on;
+      if (std::strcmp(rest[i], "stopLimit") == 0) stop_limit_ = on;
       for (const char *key : kStockOnly)
-        if (std::strcmp(rest[i], key) == 0 && is_on(rest[i + 1])) stock_only_ = key;
+        if (std::strcmp(rest[i], key) == 0 && on) stock_only_ = key;
+    }
   }
 
   void init_granular()
@@ -133,9 +133,9 @@ private:
     const int nlocal = atom->nlocal;
     const int nall = nlocal + atom->nghost;
     // per-atom arrays are contiguous rows (memory->create): index them from their first row
-    x_ = nall ? atom->x[0] : NULL;
-    v_ = nall ? atom->v[0] : NULL;
-    omega_ = nall ? atom->omega[0] : NULL;
+    const double *const x = nall ? atom->x[0] : NULL;
+    const double *const v = nall ? atom->v[0] : NULL;
+    const double *const omega = nall ? atom->omega[0] : NULL;
     f_ = nall ? atom->f[0] : NULL;
     torque_ = nall ? atom->torque[0] : NULL;
     pg_ = pg;
@@ -160,7 +160,7 @@ private:
     read_coefficients(atom->ntypes);
     // each particle's spin state once for all its contacts (Eq. (3) of the paper)
     spins_.resize(nall);
-    if (nall) flexnet::spin_states(nall, omega_, rmass, radius, lmp_->update->dt, stop_limit_, &spins_[0]);
+    if (nall) flexnet::spin_states(nall, omega, rmass, radius, lmp_->update->dt, stop_limit_, &spins_[0]);
 
     NeighList *const list = pg->list;
     const int inum = list->inum;
@@ -170,7 +170,7 @@ private:
     b.n = 0;
     for (int ii = 0; ii < inum; ++ii) {
       const int i = list->ilist[ii];
-      const double xi = x_[3 * i], yi = x_[3 * i + 1], zi = x_[3 * i + 2];
+      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
       const double radi = radius[i];
       const flexnet::SpinState &spin_i = spins_[i];
       const flexnet::HertzCoefficients *const row = &coefficients_[type[i] * stride];
@@ -180,7 +180,7 @@ private:
       const int jnum = list->numneigh[i];
       for (int jj = 0; jj < jnum; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - x_[3 * j], dy = yi - x_[3 * j + 1], dz = zi - x_[3 * j + 2];
+        const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
         const double rsq = dx * dx + dy * dy + dz * dz;
         const double radsum = radi + radius[j];
         double *const shear = &history[dnum * jj + shear_offset_];
@@ -202,15 +202,15 @@ private:
         b.rsq[k] = rsq;
         b.radi[k] = radi;
         b.radj[k] = radius[j];
-        b.vrx[k] = v_[3 * i] - v_[3 * j];
-        b.vry[k] = v_[3 * i + 1] - v_[3 * j + 1];
-        b.vrz[k] = v_[3 * i + 2] - v_[3 * j + 2];
-        b.wix[k] = omega_[3 * i];
-        b.wiy[k] = omega_[3 * i + 1];
-        b.wiz[k] = omega_[3 * i + 2];
-        b.wjx[k] = omega_[3 * j];
-        b.wjy[k] = omega_[3 * j + 1];
-        b.wjz[k] = omega_[3 * j + 2];
+        b.vrx[k] = v[3 * i] - v[3 * j];
+        b.vry[k] = v[3 * i + 1] - v[3 * j + 1];
+        b.vrz[k] = v[3 * i + 2] - v[3 * j + 2];
+        b.wix[k] = omega[3 * i];
+        b.wiy[k] = omega[3 * i + 1];
+        b.wiz[k] = omega[3 * i + 2];
+        b.wjx[k] = omega[3 * j];
+        b.wjy[k] = omega[3 * j + 1];
+        b.wjz[k] = omega[3 * j + 2];
         const double mi = rmass[i], mj = rmass[j];
         double meff = mi * mj / (mi + mj);
         if (mask[i] & frozen) meff = mj;
@@ -287,11 +287,10 @@ private:
   std::vector<flexnet::HertzCoefficients> coefficients_;
   std::vector<flexnet::SpinState> spins_;  // of every local and ghost atom, per step
   // the batch of contacts on its way through the contact law, with each contact's atoms and
-  // spring; and, for the pass, the atoms' arrays and the pair style
+  // spring; and, for the pass, what flush() adds the results to
   flexnet::ContactBatch batch_;
   int atoms_i_[flexnet::kContactBatch], atoms_j_[flexnet::kContactBatch];
   double *springs_[flexnet::kContactBatch];
-  const double *x_, *v_, *omega_;
   double *f_, *torque_;
   PairGran *pg_;
   bool newton_;
