@@ -286,15 +286,12 @@ def summary(variables, path, seeds=()):
         done = set()
         for seed in seeds_here:
             row = case_row(case, seed_variables(variables, seed))
-            key = row_key(row) if row is not None else (case, seed)
-            if row is None:
-                row = kept.get((case, seed))
-                if row is not None:
-                    print(f"{case}{'' if seed is None else f' seed {seed}'}: no output folder; its row is kept from {path}")
-                    key = row_key(row)
-            if row is not None and key not in done:
+            if row is None and (case, seed) in kept:
+                row = kept[(case, seed)]
+                print(f"{case}{'' if seed is None else f' seed {seed}'}: no output folder; its row is kept from {path}")
+            if row is not None and row_key(row) not in done:
                 rows.append(row)
-                done.add(key)
+                done.add(row_key(row))
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
