@@ -52,8 +52,8 @@ flexnet::BondParallelSettings settings_from(LAMMPS *lmp, int narg, char **arg)
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond), list(lmp, settings, store),
-      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, ghosts, breaks), idle(lmp, list), idle_now(false),
-      nsub(1), max_length0(0.0), dt_critical(0.0), stats_step(-1)
+      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, store, ghosts, breaks, settings.linear_coupling),
+      idle(lmp, list), idle_now(false), nsub(1), max_length0(0.0), dt_critical(0.0), stats_step(-1)
 {
   for (size_t w = 0; w < settings.warnings.size(); ++w) flexnet::warn(lmp, settings.warnings[w]);
 
@@ -421,10 +421,13 @@ void FixBondParallel::unpack_restart(int i, int nth)
     flexnet::error_one(lmp,
                        flexnet::format("fix bond/parallel: atom %d has %d bonds in the restart file; max_bonds is %d",
                                        atom->tag[i], bonds, store.maxbond()));
-  // Restart files written before the peaks were kept have a record 4 values shorter; their
-  // peaks start again from the displacement at the restart.
-  const bool with_peaks = length == flexnet::BondStore::record_length(bonds);
-  store.unpack(i, &extra[i][m + 1], with_peaks);
+  // Older restart files have shorter records (BondStore::record_length): without the held
+  // forces, the atom holds its forces at the first step; without the peaks too, its peaks start
+  // again from the displacement at the restart.
+  const int full = flexnet::BondStore::record_length(bonds);
+  const bool with_held = length == full;
+  const bool with_peaks = with_held || length == full - flexnet::BondStore::kHeldValues;
+  store.unpack(i, &extra[i][m + 1], with_peaks, with_held);
   if (!with_peaks) store.restart_peaks(i, atom->x[i]);
   double *kept = store.bond_force(i);
   for (int k = 0; k < flexnet::BondStore::kForceValues; ++k) kept[k] = 0.0;  // setup evaluates the bonds

@@ -24,7 +24,7 @@ const long kMaxSubsteps = 100000;
 bool is_keyword(const std::string &word)
 {
   static const char *const keywords[] = {"kn",        "ks",      "youngs",  "shear", "radius", "damping", "strength",
-                                         "max_bonds", "dtcheck", "substep", "from",  "file",   "idle"};
+                                         "max_bonds", "dtcheck", "substep", "from",  "file",   "idle",    "coupling"};
   for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
     if (word == keywords[k]) return true;
   return false;
@@ -34,7 +34,8 @@ bool is_keyword(const std::string &word)
 
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
-      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0)
+      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0),
+      linear_coupling(true)
 {
 }
 
@@ -42,7 +43,7 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 {
   BondParallelSettings s;
   ArgReader in("bond/parallel", args);
-  bool have_k = false, have_moduli = false;
+  bool have_k = false, have_moduli = false, have_coupling = false;
   while (!in.done()) {
     const std::string key = in.word();
     if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
@@ -87,6 +88,11 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     } else if (key == "idle") {
       s.idle_v = in.number("idle", NON_NEGATIVE);  // 0: never idle
       s.idle_a = in.number("idle", NON_NEGATIVE);
+    } else if (key == "coupling") {
+      const std::string value = in.word();
+      if (value != "linear" && value != "held") in.fail("'coupling' expects linear or held, got '" + value + "'");
+      s.linear_coupling = value == "linear";
+      have_coupling = true;
     } else if (key == "from" || key == "file") {
       if (in.done() || is_keyword(*in.peek())) in.fail("missing value for '" + key + "'");
       (key == "from" ? s.source_fix : s.source_file) = in.word();
@@ -104,6 +110,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
   if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
   if (s.idle_v > 0.0 && s.substep_request == 0)
     in.fail("'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
+  if (have_coupling && s.substep_request == 0)
+    in.fail("'coupling' needs 'substep': it is how the sub-steps see the other forces");
   s.modulus_mode = have_moduli;
   const std::string me = "fix bond/parallel: ";
   if (have_moduli && (s.kn_or_e < kMinWireModulus || s.ks_or_g < kMinWireModulus))

@@ -21,6 +21,8 @@ void BondStore::grow(int nmax)
   x0_.resize(nmax, 3);
   disp_.resize(nmax, kDispColumns);
   bond_ft_.resize(nmax, kForceValues);
+  held_ft_.resize(nmax, kForceValues);
+  held_step_.resize(nmax);
 }
 
 void BondStore::clear(int i, const double x[3])
@@ -28,7 +30,8 @@ void BondStore::clear(int i, const double x[3])
   nbond_[i] = 0;
   for (int k = 0; k < 3; ++k) x0_[i][k] = x[k];
   for (int k = 0; k < kDispColumns; ++k) disp_[i][k] = 0.0;
-  for (int k = 0; k < kForceValues; ++k) bond_ft_[i][k] = 0.0;
+  for (int k = 0; k < kForceValues; ++k) bond_ft_[i][k] = held_ft_[i][k] = 0.0;
+  held_step_[i] = -1;
 }
 
 void BondStore::copy(int from, int to)
@@ -40,7 +43,11 @@ void BondStore::copy(int from, int to)
   }
   for (int k = 0; k < 3; ++k) x0_[to][k] = x0_[from][k];
   for (int k = 0; k < kDispColumns; ++k) disp_[to][k] = disp_[from][k];
-  for (int k = 0; k < kForceValues; ++k) bond_ft_[to][k] = bond_ft_[from][k];
+  for (int k = 0; k < kForceValues; ++k) {
+    bond_ft_[to][k] = bond_ft_[from][k];
+    held_ft_[to][k] = held_ft_[from][k];
+  }
+  held_step_[to] = held_step_[from];
 }
 
 int BondStore::find_slot(int i, int partner_tag) const
@@ -78,7 +85,7 @@ void BondStore::track_displacement(int i, const double x[3])
 
 int BondStore::record_length(int bonds)
 {
-  return 1 + 1 + bonds * (1 + kBondStateValues) + 3 + kPeakValues;
+  return 1 + 1 + bonds * (1 + kBondStateValues) + 3 + kPeakValues + kHeldValues;
 }
 
 int BondStore::pack(int i, double *buf) const
@@ -92,10 +99,12 @@ int BondStore::pack(int i, double *buf) const
   }
   for (int k = 0; k < 3; ++k) buf[m++] = x0_[i][k];
   for (int k = kDispColumns - kPeakValues; k < kDispColumns; ++k) buf[m++] = disp_[i][k];
+  for (int k = 0; k < kForceValues; ++k) buf[m++] = held_ft_[i][k];
+  buf[m++] = static_cast<double>(held_step_[i]);
   return m;
 }
 
-int BondStore::unpack(int i, const double *buf, bool with_peaks)
+int BondStore::unpack(int i, const double *buf, bool with_peaks, bool with_held)
 {
   int m = 0;
   nbond_[i] = static_cast<int>(buf[m++]);
@@ -108,6 +117,8 @@ int BondStore::unpack(int i, const double *buf, bool with_peaks)
   // the current displacement is set in the step
   for (int k = 0; k < kDispColumns - kPeakValues; ++k) disp_[i][k] = 0.0;
   for (int k = kDispColumns - kPeakValues; k < kDispColumns; ++k) disp_[i][k] = with_peaks ? buf[m++] : 0.0;
+  for (int k = 0; k < kForceValues; ++k) held_ft_[i][k] = with_held ? buf[m++] : 0.0;
+  held_step_[i] = with_held ? static_cast<long long>(buf[m++]) : -1;
   return m;
 }
 
@@ -123,7 +134,7 @@ void BondStore::restart_peaks(int i, const double x[3])
 size_t BondStore::bytes() const
 {
   return nbond_.capacity() * sizeof(int) + partner_.bytes() + state_.bytes() + x0_.bytes() + disp_.bytes() +
-         bond_ft_.bytes();
+         bond_ft_.bytes() + held_ft_.bytes() + held_step_.capacity() * sizeof(long long);
 }
 
 }  // namespace flexnet

@@ -7,7 +7,9 @@
    a copy of the bond's state (the bond between two atoms is stored twice,
    identically); its position when the bonds were made (x0) and its
    displacement from there with the peaks reached so far (the fix's per-atom
-   output); and the bonds' force and torque on it at their last evaluation.
+   output); the bonds' force and torque on it at their last evaluation; and,
+   for the sub-steps' linear coupling, its other forces and torques at the
+   start of the last step it was sub-stepped in, with that step's number.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_FIX_BOND_PARALLEL_STORE_H
@@ -62,7 +64,8 @@ public:
   // |z| and length it has reached (columns 4-7, carried by exchange and restart)
   static const int kDispColumns = 8;
   static const int kPeakValues = 4;
-  static const int kForceValues = 6;  // bond force and torque (N, N m)
+  static const int kForceValues = 6;                // bond force and torque (N, N m)
+  static const int kHeldValues = kForceValues + 1;  // the held forces and their step, in a record
 
   explicit BondStore(int maxbond);
   int maxbond() const { return maxbond_; }
@@ -84,6 +87,9 @@ public:
   double *x0(int i) { return x0_[i]; }
   double **disp_rows() { return disp_.rows(); }
   double *bond_force(int i) { return bond_ft_[i]; }  // force, then torque
+  // the other forces and torques held over the sub-steps of step held_step(i) (-1: none yet)
+  double *held_force(int i) { return held_ft_[i]; }
+  long long &held_step(int i) { return held_step_[i]; }
   /* The displacement of atom i, now at x, from x0 (columns 0-2, its length in 3) and the peaks
      of their magnitudes so far (4-7). Peaks over every step: a net's largest deflection lasts
      a few milliseconds, shorter than a time series' output interval, so sampling the current
@@ -91,12 +97,13 @@ public:
   void track_displacement(int i, const double x[3]);
 
   /* An atom's record for atom migration and restart files: nbond, (partner, state) per bond,
-     x0, the displacement's peaks. record_length counts it with its own length field (as
-     restart files store it); records written before the peaks were kept are kPeakValues
-     shorter. */
+     x0, the displacement's peaks, the held forces and their step. record_length counts it with
+     its own length field (as restart files store it); records written before the held forces
+     were kept are kHeldValues shorter (their atoms hold at the first step), and those written
+     before the peaks were kept a further kPeakValues. */
   static int record_length(int bonds);
   int pack(int i, double *buf) const;
-  int unpack(int i, const double *buf, bool with_peaks = true);
+  int unpack(int i, const double *buf, bool with_peaks = true, bool with_held = true);
   // for a record without peaks: the peaks start from atom i's displacement at x
   void restart_peaks(int i, const double x[3]);
 
@@ -110,6 +117,8 @@ private:
   RowTable<double> x0_;                // position at bonding (m)
   RowTable<double> disp_;              // kDispColumns (m)
   RowTable<double> bond_ft_;           // kForceValues
+  RowTable<double> held_ft_;           // kForceValues
+  std::vector<long long> held_step_;   // the step held_ft_ was held in
 };
 
 }  // namespace flexnet

@@ -29,11 +29,9 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
   double *const v = list_.net_v.empty() ? NULL : &list_.net_v[0];
   double *const omega = list_.net_omega.empty() ? NULL : &list_.net_omega[0];
 
-  // the other forces: this step's total less the bonds' share; and each atom's two kicks of
-  // the sub-steps after the first (dt/m and dt/I of a whole sub-step), once per component
+  // each atom's two kicks of the sub-steps after the first (dt/m and dt/I of a whole
+  // sub-step), once per component
   const size_t nvalues = 3 * static_cast<size_t>(nmove);
-  held_f_.resize(nvalues);
-  held_t_.resize(nvalues);
   kick_v_.resize(nvalues);
   kick_w_.resize(nvalues);
   for (int m = 0; m < nmove; ++m) {
@@ -41,12 +39,11 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
     const double kv = 2.0 * dtf / rmass[i];
     const double kw = 2.0 * dtfrotate / (radius[i] * radius[i] * rmass[i]);
     for (int k = 0; k < 3; ++k) {
-      held_f_[3 * m + k] = f[i][k] - list_.member_f[3 * m + k];
-      held_t_[3 * m + k] = torque[i][k] - list_.member_t[3 * m + k];
       kick_v_[3 * m + k] = kv;
       kick_w_[3 * m + k] = kw;
     }
   }
+  hold_forces(update->ntimestep, nsub);
 
   for (int sub = 0; sub < nsub; ++sub) {
     if (sub == 0) {
@@ -62,8 +59,8 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
       }
     } else if (nmove > 0) {
       // the closing half kick of the last sub-step and the opening one of this, then drift
-      substep_kick_drift(static_cast<int>(nvalues), h, &kick_v_[0], &kick_w_[0], &held_f_[0], &held_t_[0],
-                         &list_.member_f[0], &list_.member_t[0], x, v, omega);
+      substep_kick_drift(static_cast<int>(nvalues), h, &kick_v_[0], &kick_w_[0], &held_f_[0], &held_t_[0], &rate_f_[0],
+                         &rate_t_[0], sub, &list_.member_f[0], &list_.member_t[0], x, v, omega);
     }
     comm_.forward();
     BondPass pass;
@@ -74,6 +71,40 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
     list_.compute(pass, breaks_);
   }
   list_.copy_net_out(false);
+}
+
+void NetSubsteps::hold_forces(long long step, int nsub)
+{
+  double **f = atom->f, **torque = atom->torque;
+  const int nmove = list_.nmoving;
+  const size_t nvalues = 3 * static_cast<size_t>(nmove);
+  held_f_.resize(nvalues);
+  held_t_.resize(nvalues);
+  rate_f_.assign(nvalues, 0.0);
+  rate_t_.assign(nvalues, 0.0);
+  // the change over a step, F0 - F(t0 - dt), in nsub equal parts
+  const double per_substep = 1.0 / nsub;
+  for (int m = 0; m < nmove; ++m) {
+    const int i = list_.members[m];
+    double *last = store_.held_force(i);
+    // the step before was sub-stepped: its held forces give the rate (a restart file keeps
+    // them, so a restarted run continues as the uninterrupted one)
+    const bool rate = linear_ && store_.held_step(i) == step - 1;
+    for (int k = 0; k < 3; ++k) {
+      // the other forces: this step's total less the bonds' share
+      const double fk = f[i][k] - list_.member_f[3 * m + k];
+      const double tk = torque[i][k] - list_.member_t[3 * m + k];
+      held_f_[3 * m + k] = fk;
+      held_t_[3 * m + k] = tk;
+      if (rate) {
+        rate_f_[3 * m + k] = (fk - last[k]) * per_substep;
+        rate_t_[3 * m + k] = (tk - last[3 + k]) * per_substep;
+      }
+      last[k] = fk;
+      last[3 + k] = tk;
+    }
+    store_.held_step(i) = step;
+  }
 }
 
 void NetSubsteps::second_half(int nsub)

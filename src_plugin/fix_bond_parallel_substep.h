@@ -3,9 +3,18 @@
    for the bonded forces (Tuckerman, Berne & Martyna 1992): n velocity Verlet
    sub-steps of h = dt / n for the atoms of the substep group, the bonds
    evaluated at every sub-step and every other force (contacts, walls,
-   gravity) held at its value of the step before; the last half kick (at the
-   step's end) takes this step's forces. With n = 1 the arithmetic is that of
-   fix nve/sphere, so the run is the unsubstepped one bit for bit.
+   gravity) known only at the step's start (t0) and end (t1): the first half
+   kick takes the forces at t0, the last one (at the step's end) those at t1.
+   In between, 'coupling held' keeps the other forces at their value at t0,
+   so a contact's force reaches the net half a step late (an error of first
+   order in dt); 'coupling linear' (the default) extrapolates them in time
+   from their values at t0 and at the step before, F(t0 + s) = F0 + s (F0 -
+   F(t0 - dt)) / dt, an error of second order (the rate from the last step,
+   as Adams-Bashforth's second-order formula takes it), with no impulse on
+   the net. An atom whose step before was not sub-stepped (the first step,
+   or after an idle net's steps) holds its forces for a step. With n = 1
+   the arithmetic is that of fix nve/sphere, so the run is the unsubstepped
+   one bit for bit.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_FIX_BOND_PARALLEL_SUBSTEP_H
@@ -18,12 +27,14 @@ namespace flexnet {
 
 class BondBreakLog;
 class BondList;
+class BondStore;
 class NetGhostComm;
 
 class NetSubsteps : protected LAMMPS_NS::Pointers {
 public:
-  NetSubsteps(LAMMPS_NS::LAMMPS *lmp, BondList &list, NetGhostComm &comm, BondBreakLog &breaks)
-      : Pointers(lmp), list_(list), comm_(comm), breaks_(breaks)
+  NetSubsteps(LAMMPS_NS::LAMMPS *lmp, BondList &list, BondStore &store, NetGhostComm &comm, BondBreakLog &breaks,
+              bool linear)
+      : Pointers(lmp), list_(list), store_(store), comm_(comm), breaks_(breaks), linear_(linear)
   {
   }
   /* The step's first half: nsub sub-steps of the step ending at t_end (s), the last one
@@ -33,12 +44,20 @@ public:
   void second_half(int nsub);
 
 private:
+  // the other forces at the start of step (of nsub sub-steps) in held_f_, held_t_, their
+  // change per sub-step in rate_f_, rate_t_ (zero where held), and the store's copy of them
+  // for the next step
+  void hold_forces(long long step, int nsub);
+
   BondList &list_;
+  BondStore &store_;
   NetGhostComm &comm_;
   BondBreakLog &breaks_;
-  // per moving member, three values each (x, y, z): its other forces and torques, held over
-  // the sub-steps, and its two kick factors (h / m, h / I), for substep_kick_drift
-  std::vector<double> held_f_, held_t_, kick_v_, kick_w_;
+  bool linear_;  // 'coupling linear'
+  // per moving member, three values each (x, y, z): its other forces and torques at the step's
+  // start, their change per sub-step, and its two kick factors (h / m, h / I), for
+  // substep_kick_drift
+  std::vector<double> held_f_, held_t_, rate_f_, rate_t_, kick_v_, kick_w_;
 };
 
 }  // namespace flexnet

@@ -1,5 +1,6 @@
 // Unit tests of the net's sub-step loop (src_plugin/bond_parallel_substep_kernel.h): velocity Verlet under a
-// constant force against the closed-form uniform acceleration, and the vector loop against the
+// constant force against the closed-form uniform acceleration, under a force growing linearly
+// in time (the linear coupling's) against its exact impulse, and the vector loop against the
 // same arithmetic one atom at a time, bit for bit.
 #include <gtest/gtest.h>
 #include <cmath>
@@ -30,7 +31,7 @@ TEST(NetKernels, ConstantForceIsUniformAcceleration)
     x[k] += h * v[k];
   }
   for (int sub = 1; sub < nsub; ++sub)
-    flexnet::substep_kick_drift(3, h, kick_v, kick_w, held_f, held_t, zero, zero, x, v, w);
+    flexnet::substep_kick_drift(3, h, kick_v, kick_w, held_f, held_t, zero, zero, sub, zero, zero, x, v, w);
   for (int k = 0; k < 3; ++k) {
     v[k] += 0.5 * kick_v[k] * held_f[k];
     w[k] += 0.5 * kick_w[k] * held_t[k];
@@ -44,6 +45,48 @@ TEST(NetKernels, ConstantForceIsUniformAcceleration)
   }
 }
 
+// A force F0 + r t over one step of nsub sub-steps, given as its value at the step's start and
+// its change per sub-step, r h, the last half kick taking its value at the step's end (as the
+// step's end forces are): the trapezoidal kicks integrate a linear force exactly, so the
+// velocity is v0 + (F0 t + r t^2 / 2) / m to round-off; each drift, which sees the force at
+// its sub-step's start only, falls r h^3 / (6 m) short, so the position is x0 + v0 t +
+// (F0 t^2 / 2 + r t^3 / 6) / m - t h^2 r / (6 m).
+TEST(NetKernels, LinearForceIsIntegratedExactlyInVelocity)
+{
+  const double m = 4.0e-3, inertia = 4.0e-8, h = 6.9e-7;
+  const int nsub = 29;
+  const double f0[3] = {0.3, -1.2, 39.24}, rate[3] = {2e5, -4e4, -1.5e6};  // N, N/s
+  const double t0_[3] = {1e-4, 0.0, -2e-4}, trate[3] = {3.0, -1.0, 0.5};   // N m, N m/s
+  double df[3], dt_[3], kick_v[3], kick_w[3];
+  double x[3] = {6.5, 0.1, 0.7}, v[3] = {-0.4, 0.2, 2.5}, w[3] = {3.0, -1.0, 0.5};
+  const double x0[3] = {x[0], x[1], x[2]}, v0[3] = {v[0], v[1], v[2]}, w0[3] = {w[0], w[1], w[2]};
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    df[k] = rate[k] * h;
+    dt_[k] = trate[k] * h;
+    kick_v[k] = h / m;
+    kick_w[k] = h / inertia;
+    v[k] += 0.5 * kick_v[k] * f0[k];
+    w[k] += 0.5 * kick_w[k] * t0_[k];
+    x[k] += h * v[k];
+  }
+  for (int sub = 1; sub < nsub; ++sub)
+    flexnet::substep_kick_drift(3, h, kick_v, kick_w, f0, t0_, df, dt_, sub, zero, zero, x, v, w);
+  const double t = nsub * h;
+  for (int k = 0; k < 3; ++k) {
+    v[k] += 0.5 * kick_v[k] * (f0[k] + rate[k] * t);
+    w[k] += 0.5 * kick_w[k] * (t0_[k] + trate[k] * t);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double dv = (f0[k] * t + 0.5 * rate[k] * t * t) / m;
+    const double dw = (t0_[k] * t + 0.5 * trate[k] * t * t) / inertia;
+    EXPECT_NEAR(v[k], v0[k] + dv, 1e-12 * (1.0 + std::fabs(dv)));
+    EXPECT_NEAR(w[k], w0[k] + dw, 1e-12 * (1.0 + std::fabs(dw)));
+    const double exact = x0[k] + v0[k] * t + (0.5 * f0[k] * t * t + rate[k] * t * t * t / 6.0) / m;
+    EXPECT_NEAR(x[k], exact - t * h * h * rate[k] / (6.0 * m), 1e-13 * (1.0 + std::fabs(x0[k])));
+  }
+}
+
 // 37 atoms (111 values: the vector loop's remainder too) with random data: the result of each
 // value is the bits of the formula evaluated by itself.
 TEST(NetKernels, VectorLoopGivesTheScalarBits)
@@ -52,12 +95,15 @@ TEST(NetKernels, VectorLoopGivesTheScalarBits)
   const double h = 5.0e-7;
   std::mt19937_64 gen(15485863);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> kv(n), kw(n), hf(n), ht(n), bf(n), bt(n), x(n), v(n), w(n);
+  const int sub = 7;
+  std::vector<double> kv(n), kw(n), hf(n), ht(n), rf(n), rt(n), bf(n), bt(n), x(n), v(n), w(n);
   for (int j = 0; j < n; ++j) {
     kv[j] = 1e-4 * (1.5 + u(gen));
     kw[j] = 10.0 * (1.5 + u(gen));
     hf[j] = 40.0 * u(gen);
     ht[j] = 1e-3 * u(gen);
+    rf[j] = 0.5 * u(gen);
+    rt[j] = 1e-5 * u(gen);
     bf[j] = 1e3 * u(gen);
     bt[j] = 0.1 * u(gen);
     x[j] = 6.0 + u(gen);
@@ -66,13 +112,16 @@ TEST(NetKernels, VectorLoopGivesTheScalarBits)
   }
   std::vector<double> xe(x), ve(v), we(w);
   for (int j = 0; j < n; ++j) {
-    volatile double dv = kv[j] * (hf[j] + bf[j]), dw = kw[j] * (ht[j] + bt[j]);
+    volatile double sf = sub * rf[j], st = sub * rt[j];
+    volatile double of = hf[j] + sf, ot = ht[j] + st;
+    volatile double dv = kv[j] * (of + bf[j]), dw = kw[j] * (ot + bt[j]);
     ve[j] = ve[j] + dv;
     we[j] = we[j] + dw;
     volatile double dx = h * ve[j];
     xe[j] = xe[j] + dx;
   }
-  flexnet::substep_kick_drift(n, h, &kv[0], &kw[0], &hf[0], &ht[0], &bf[0], &bt[0], &x[0], &v[0], &w[0]);
+  flexnet::substep_kick_drift(n, h, &kv[0], &kw[0], &hf[0], &ht[0], &rf[0], &rt[0], sub, &bf[0], &bt[0], &x[0], &v[0],
+                              &w[0]);
   EXPECT_EQ(0, std::memcmp(&x[0], &xe[0], n * sizeof(double)));
   EXPECT_EQ(0, std::memcmp(&v[0], &ve[0], n * sizeof(double)));
   EXPECT_EQ(0, std::memcmp(&w[0], &we[0], n * sizeof(double)));

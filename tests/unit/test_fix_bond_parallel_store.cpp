@@ -1,6 +1,6 @@
 // Unit tests of fix bond/parallel's per-atom store (src_plugin/fix_bond_parallel_store.h):
-// a record packed for migration or a restart file unpacks to the same bonds, states and
-// peaks; removing a bond moves the last one into its slot; the displacement's peaks only grow.
+// a record packed for migration or a restart file unpacks to the same bonds, states, peaks
+// and held forces, and an older record without the held forces leaves none; removing a bond moves the last one into its slot; the displacement's peaks only grow.
 #include <gtest/gtest.h>
 #include <cmath>
 #include <vector>
@@ -51,6 +51,8 @@ TEST(BondStore, RecordRoundTrip)
   store.state(0, 1) = some_state(2.0);
   const double moved[3] = {1.0, 2.5, 2.0};
   store.track_displacement(0, moved);
+  for (int k = 0; k < flexnet::BondStore::kForceValues; ++k) store.held_force(0)[k] = 0.25 * (k + 1);
+  store.held_step(0) = 123456789012LL;
   std::vector<double> buf(flexnet::BondStore::record_length(4));
   const int m = store.pack(0, &buf[0]);
   EXPECT_EQ(m + 1, flexnet::BondStore::record_length(2));  // the restart record adds its length
@@ -64,6 +66,14 @@ TEST(BondStore, RecordRoundTrip)
   EXPECT_EQ(disp[2][5], 0.5);  // the peak |y|
   EXPECT_EQ(disp[2][6], 1.0);  // the peak |z|
   EXPECT_EQ(disp[2][1], 0.0);  // the current displacement is set in the next step
+  for (int k = 0; k < flexnet::BondStore::kForceValues; ++k) EXPECT_EQ(store.held_force(2)[k], 0.25 * (k + 1));
+  EXPECT_EQ(store.held_step(2), 123456789012LL);
+  // the record of a restart file written before the held forces were kept
+  EXPECT_EQ(store.unpack(1, &buf[0], true, false), m - flexnet::BondStore::kHeldValues);
+  EXPECT_EQ(store.count(1), 2);
+  EXPECT_EQ(disp[1][6], 1.0);
+  EXPECT_EQ(store.held_step(1), -1);
+  EXPECT_EQ(store.held_force(1)[0], 0.0);
 }
 
 TEST(BondStore, RemoveMovesTheLastSlot)

@@ -1,6 +1,7 @@
 """fix bond/parallel's sub-stepped integration of the net (keyword substep): the net's atoms and
-bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force held
-from the step before.
+bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force known
+at the step's ends and extrapolated over the sub-steps from the last two steps (coupling
+linear, the default) or held at its value at the step's start (coupling held).
 
 - n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net, or one falling away under it,
   which puts the net's atoms after it in LIGGGHTS's arrays; on 2 ranks to round-off).
@@ -10,20 +11,24 @@ from the step before.
   cos(omega_h h) = 1 - (omega h)^2 / 2; tolerance 1e-4, at a time step 7.7 times the bonds'
   critical one (1 and 2 ranks: bonds across ranks need their ghosts in every sub-step).
 - A net hanging from its top edge, sub-stepped at 5.8 times the critical step with gravity and
-  viscous damping held over the sub-steps, comes to rest carrying its weight (1e-5).
+  viscous damping over the sub-steps, comes to rest carrying its weight (1e-5).
 - A 1.4 kg ball dropped at 2 m/s onto a steel-wire net (critical step 8.8e-7 s): sub-stepped
   at dt = 5e-6 s (8 sub-steps) against the single-step run at dt = 5e-7 s, on 1 and 2 ranks.
-  The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %
-  (measured on this machine: 0.012 %, 0.002 % and 0.05 %). The same with the barrier decks'
-  contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact and their steps, 2e-5 s in 29
-  sub-steps (full scale, parametric) and 1e-5 s in 15 (demo): the deepest point and the
-  ball's lowest within 0.5 %, the rebound within 1.5 % (0.50 and 1.04 % short: the contact
-  forces, held over the sub-steps at their value at the step's start, reach the net half a
-  step late, an error of first order in the step). The decks' shortest grain-net impact,
-  their smallest grain (36.8 mm) at 5 m/s, at 2e-5 s: the same within 0.5 %, its rebound
-  within 3 % and the largest bond tension within 4 %.
+  The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %.
+  The same with the barrier decks' contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact
+  and their steps, 2e-5 s in 29 sub-steps (full scale, parametric) and 1e-5 s in 15 (demo), and
+  for the decks' shortest grain-net impact, their smallest grain (36.8 mm) at 5 m/s at 2e-5 s:
+  the deepest point, the grain's lowest point, its rebound speed and the largest bond tension
+  within 0.5 %, the deepest point along the way within 1 % of its largest excursion (measured
+  on this machine, 1 rank: rebound +0.003 and +0.013 % at 1e-5 and 2e-5 s, the small grain
+  -0.079 %; its largest tension +0.006 %).
+- With coupling held the contact forces reach the net half a step late, an error of first
+  order in the step: the rebound falls short by 0.50 % at 1e-5 s and 1.04 % at 2e-5 s, twice
+  as much at twice the step (the test: a ratio of 1.7 to 2.4).
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
-  1e-8 of the net's sag: round-off)."""
+  1e-8 of the net's sag: round-off); restarted in the middle of an impact, it continues within
+  2e-7 m (measured 5.9e-8 m; 1.0e-6 m when the restart file did not keep the held forces, whose
+  change the first step after the restart needs)."""
 import math
 
 import numpy as np
@@ -152,12 +157,13 @@ def substepped_ball(path, grid, dt, steps_line, time=BALL_TIME, sample=SAMPLE, *
     return ball_history(run, dt)
 
 
-def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_rel=1e-2):
+def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_rel=1e-2,
+                        path_rel=2e-2):
     """The sub-stepped ball (sub_run) against the single step (ref_run): the net's deepest
     point, the ball's lowest point within 0.5 %, its rebound speed within rebound_rel, the
-    largest bond tension within tension_rel, and the deepest point along the way within 2 % of
-    its largest excursion; the reference bulged below depth (m) and threw the ball back faster
-    than rebound (m/s)."""
+    largest bond tension within tension_rel, and the deepest point along the way within
+    path_rel of its largest excursion; the reference bulged below depth (m) and threw the ball
+    back faster than rebound (m/s)."""
     (t, sub), (t_ref, ref) = sub_run, ref_run
     np.testing.assert_allclose(t, t_ref, rtol=1e-12)
     assert ref["nzmin"].min() < depth
@@ -166,7 +172,7 @@ def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_r
     assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
     assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=rebound_rel)
     assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=tension_rel)
-    assert_close(sub["nzmin"], ref["nzmin"], 0.02 * abs(ref["nzmin"].min()))
+    assert_close(sub["nzmin"], ref["nzmin"], path_rel * abs(ref["nzmin"].min()))
 
 
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
@@ -192,12 +198,26 @@ def single_step_barrier_ball(tmp_path_factory):
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
 def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid, dt,
                                                                       single_step_barrier_ball):
-    # measured on this machine (1 rank), at 1e-5 and 2e-5 s: deepest point -0.036 and +0.011 %,
-    # ball's lowest point +0.016 and +0.033 %, rebound speed -0.50 and -1.04 % (first order in
-    # the step: the held contact forces), largest bond tension -0.14 and -0.37 %, the deepest
-    # point along the way within 0.65 and 1.43 % of its largest excursion
+    # measured on this machine (1 rank), at 1e-5 and 2e-5 s: deepest point +0.011 and +0.026 %,
+    # ball's lowest point +0.001 and +0.001 %, rebound speed +0.003 and +0.013 %, largest bond
+    # tension +0.066 and +0.004 %, the deepest point along the way within 0.06 and 0.20 % of its
+    # largest excursion
     sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], **BARRIER)
-    assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 1.5e-2)
+    assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 5e-3, 5e-3, 1e-2)
+
+
+def test_held_coupling_is_first_order_in_the_step(tmp_path, single_step_barrier_ball):
+    # measured: rebound -0.502 % at 1e-5 s and -1.039 % at 2e-5 s (ratio 2.07); the linear
+    # coupling's +0.003 and +0.013 % above
+    ref = single_step_barrier_ball[1]["bvz"][-1]
+    short = {}
+    for dt in sorted(BARRIER_STEPS):
+        path = tmp_path / f"dt{dt}"
+        path.mkdir()
+        sub = substepped_ball(path, (1, 1, 1), dt, BARRIER_STEPS[dt], coupling="held", **BARRIER)
+        short[dt] = 1.0 - sub[1]["bvz"][-1] / ref
+    assert 2e-3 < short[1e-5] < 1e-2
+    assert 1.7 < short[2e-5] / short[1e-5] < 2.4
 
 
 # The barrier decks' shortest grain-net impact: their smallest grain (the first size group
@@ -216,12 +236,13 @@ def single_step_small_grain(tmp_path_factory):
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
 def test_smallest_grain_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
                                                                           single_step_small_grain):
-    # measured on this machine (1 rank): deepest point -0.016 %, grain's lowest point 16 um
-    # higher, rebound speed -2.1 %, largest bond tension +3.0 % (at 1e-5 s: +0.13 %, 7 um,
-    # -0.96 %, +1.0 %)
+    # measured on this machine (1 rank): deepest point -0.214 %, grain's lowest point +0.017 %,
+    # rebound speed -0.079 %, largest bond tension +0.006 %, the deepest point along the way
+    # within 0.47 % of its largest excursion (with coupling held: +0.016 %, +0.071 %, -2.1 %,
+    # +3.0 %, 1.59 %)
     sub = substepped_ball(tmp_path, grid, 2e-5, BARRIER_STEPS[2e-5], SMALL_TIME, SMALL_SAMPLE,
                           **SMALL_GRAIN)
-    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 3e-2, tension_rel=4e-2)
+    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 5e-3, 5e-3, 1e-2)
 
 
 def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
@@ -240,3 +261,23 @@ def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
     assert sag > 1e-6
     # round-off only: the held forces are totals less the bonds' share, re-evaluated at setup
     assert_close(b[:, 1:4], a[:, 1:4], 1e-8 * sag)
+
+
+def test_restart_in_an_impact_continues_the_run(tmp_path):
+    # The barrier decks' 1.4 kg grain at 4 m/s, 2e-5 s in 29 sub-steps: it strikes the net from
+    # step 550 to 780; the run restarted at step 650 ends (step 1300) with every atom within
+    # 2e-7 m of the uninterrupted run (measured 5.9e-8 m, the same with coupling held: the
+    # restarted setup's contact damping sees full-step velocities); a restart file without the
+    # held forces left 1.0e-6 m.
+    whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
+    for path in (whole, first, second):
+        path.mkdir()
+    common = dict(STEEL, ball=1, nsub=-1, dt=2e-5, every=650, **BARRIER)
+    run_deck("in.net_gravity", whole, dict(common, nsteps=1300))
+    run = run_deck("in.net_gravity", first, dict(common, nsteps=650, restart=1))
+    assert run.blocks[-1][-1]["fnmax"] > 100.0      # N: the grain is on the net at the restart
+    (second / "restart.net").write_bytes((first / "restart.net").read_bytes())
+    run_deck("in.net_gravity_restart", second, dict(common, nsteps=650))
+    a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
+    np.testing.assert_array_equal(a[:, 0], b[:, 0])
+    assert_close(b[:, 1:4], a[:, 1:4], 2e-7)
