@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 import barrier_plots
+import parametric_plots
 from flexnet import paper, stats
 from flexnet.decks import ROOT, deck_variables
 from plotting import command_line
@@ -172,9 +173,20 @@ def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/run
                 runs["deposit_final_m"], float("nan"), source)]
 
 
+def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
+    """Section 5's statements, one row per comparison they need (parametric_plots
+    .paper_statements_parts, judged by 95 % intervals over each case's seeds) from the
+    parametric sweep's committed summary (one row per run)."""
+    parts = parametric_plots.paper_statements_parts(pd.read_csv(path))
+    source = relative(path)
+    return [{"quantity": f"Section 5, {p.statement}: {p.comparison}", "paper": p.paper, "ours": p.mean,
+             "ci_low": p.ci_low, "ci_high": p.ci_high, "runs": p.runs, "tolerance": p.tolerance, "verdict": p.verdict,
+             "source": source} for p in parts.itertuples()]
+
+
 def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
-            + full_scale_rows() + calibrated_full_scale_rows())
+            + full_scale_rows() + calibrated_full_scale_rows() + statement_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

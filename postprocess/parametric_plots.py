@@ -8,10 +8,14 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        flexible and the 150 mm RNB (Fig. 11)
   design_charts.png    final P against the angle of repose (group 1), final P against the
                        relative mesh size D_rm and stabilisation time against D_rm (group 2),
-                       flexible nets as a line, the RNB as a separate marker
+                       flexible nets as a line, the RNB as a separate marker; each point the
+                       mean over the case's runs (seeds) with its 95 % interval
   design_table.csv     the rows the charts are drawn from
   statements.md        the paper's seven statements of Section 5 next to what the runs show,
-                       each with the numbers and a verdict (paper_statements)
+                       each with the numbers, a verdict judged by 95 % intervals over the
+                       seeds (agrees, disagrees, not resolved) and, where not resolved, the
+                       seeds per case that the measured spread says would resolve it
+  statements.csv       every comparison behind them, one row each (paper_statements_parts)
 
   /usr/bin/python3 postprocess/parametric_plots.py cases/parametric/output/summary.csv \
       --out-dir cases/parametric/output [--d-rm paper]
@@ -28,6 +32,7 @@ import numpy as np
 import pandas as pd
 
 from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
+from flexnet import stats
 from plotting import command_line, pyplot, save
 
 GROUP1 = ["1-1", "1-2", "1-3", "1-4"]
@@ -45,18 +50,42 @@ def curve_label(row):
     return f"{row['case']}: phi {row['phi_deg']:g} deg, {row['mesh_mm']:g} mm {net}"
 
 
+def _mean_interval(values):
+    """(mean, low, high) of the values; NaN when any is NaN (a run that never stabilised) or
+    the interval where there is one value."""
+    values = np.asarray(values, dtype=float)
+    if np.isnan(values).any():
+        return np.nan, np.nan, np.nan
+    if len(values) < 2:
+        return float(values[0]), np.nan, np.nan
+    return stats.mean_interval(values)
+
+
 def design_table(summary, d_rm="grains"):
-    """One row per finished case of either group with the chart quantities: group, case, phi,
-    D_rm (the chosen one), final P, stabilisation time, rigid. A run still going (summary
-    column finished false) is left out: its P and stabilisation are not final yet."""
+    """One row per finished case of either group with the chart quantities over its runs
+    (seeds): group, case, phi, D_rm (the chosen one), runs, the final P's and the stabilisation
+    time's mean and 95 % interval (the time NaN where a run never stabilised), rigid. A run
+    still going (summary column finished false) is left out: its P and stabilisation are not
+    final yet."""
     column = {"grains": "D_rm", "paper": "D_rm_paper"}[d_rm]
-    parts = []
+    rows = []
     for name, cases in (("1", GROUP1), ("2", GROUP2)):
-        rows = _cases(summary, cases)[0].reset_index()
-        parts.append(pd.DataFrame({"group": name, "case": rows["case"], "phi_deg": rows["phi_deg"],
-                                   "D_rm": rows[column], "P_final_percent": rows["P_final_percent"],
-                                   "t_stable_s": rows["t_stable_s"], "rigid": rows["rigid"]}))
-    return pd.concat(parts, ignore_index=True)
+        finished = _cases(summary, cases)[0]
+        for case in dict.fromkeys(finished.index):
+            runs = finished.loc[[case]]
+            p, p_low, p_high = _mean_interval(runs["P_final_percent"])
+            t, t_low, t_high = _mean_interval(runs["t_stable_s"])
+            rows.append({"group": name, "case": case, "phi_deg": runs["phi_deg"].iloc[0],
+                         "D_rm": runs[column].mean(), "runs": len(runs), "P_final_percent": p,
+                         "P_ci_low": p_low, "P_ci_high": p_high, "t_stable_s": t, "t_ci_low": t_low,
+                         "t_ci_high": t_high, "never_stable": int(runs["t_stable_s"].isna().sum()),
+                         "rigid": int(runs["rigid"].iloc[0])})
+    return pd.DataFrame(rows)
+
+
+def _errors(frame, column, low, high):
+    """matplotlib's yerr (distances below and above) of intervals, 0 where there is none."""
+    return np.nan_to_num(np.vstack([frame[column] - frame[low], frame[high] - frame[column]]))
 
 
 def plot_design_charts(table, path, d_rm_label):
@@ -65,16 +94,20 @@ def plot_design_charts(table, path, d_rm_label):
     g1 = table[table["group"] == "1"].sort_values("phi_deg")
     g2 = table[table["group"] == "2"].sort_values("D_rm")
     flexible, rigid = g2[g2["rigid"] == 0], g2[g2["rigid"] == 1]
-    axes[0].plot(g1["phi_deg"], g1["P_final_percent"], "o-", color="k")
+    axes[0].errorbar(g1["phi_deg"], g1["P_final_percent"], _errors(g1, "P_final_percent", "P_ci_low", "P_ci_high"),
+                     fmt="o-", color="k", capsize=3)
     axes[0].set_xlabel("angle of repose phi (deg)")
     axes[0].set_ylabel("final passing ratio P (%)")
-    axes[1].plot(flexible["D_rm"], flexible["P_final_percent"], "o-", color="k", label="flexible net")
-    axes[1].plot(rigid["D_rm"], rigid["P_final_percent"], "s", color="tab:red", label="RNB")
+    for frame, style, colour, label in ((flexible, "o-", "k", "flexible net"), (rigid, "s", "tab:red", "RNB")):
+        axes[1].errorbar(frame["D_rm"], frame["P_final_percent"],
+                         _errors(frame, "P_final_percent", "P_ci_low", "P_ci_high"), fmt=style, color=colour,
+                         capsize=3, label=label)
     axes[1].set_ylabel("final passing ratio P (%)")
     stable = g2["t_stable_s"]
     top = 1.15 * np.nanmax(stable) if stable.notna().any() else 1.0
     for frame, style, colour in ((flexible, "o-", "k"), (rigid, "s", "tab:red")):
-        axes[2].plot(frame["D_rm"], frame["t_stable_s"], style, color=colour)
+        axes[2].errorbar(frame["D_rm"], frame["t_stable_s"], _errors(frame, "t_stable_s", "t_ci_low", "t_ci_high"),
+                         fmt=style, color=colour, capsize=3)
         leaking = frame[frame["t_stable_s"].isna()]
         axes[2].plot(leaking["D_rm"], np.full(len(leaking), top), "^", color=colour,
                      markerfacecolor="none", label="never stable (leaks)" if len(leaking) else None)
@@ -94,11 +127,25 @@ def plot_design_charts(table, path, d_rm_label):
 # AROUND_5 percentage points of 5 %; "about 4 s" as within ABOUT_4 s of 4 s.
 AROUND_5 = 2.0
 ABOUT_4 = 1.0
+# a comparison is resolved when its 95 % interval lies on one side of the statement's bound;
+# the seeds per case that would resolve one follow from its measured spread (searched up to
+# MAX_SEEDS)
+MAX_SEEDS = 1000
+
+
+def _seeds_needed(spread2, distance):
+    """The fewest seeds per case n (at least 3) whose 95 % interval, of half-width
+    t(n - 1) sqrt(spread2 / n) at the measured spread, is narrower than distance; inf beyond
+    MAX_SEEDS."""
+    for n in range(3, MAX_SEEDS + 1):
+        if stats.t_quantile(n - 1) * np.sqrt(spread2 / n) < distance:
+            return float(n)
+    return float("inf")
 
 
 def _cases(summary, cases):
-    """The finished runs among these cases, indexed by case, and what keeps the others out
-    ("1-2 unfinished", "2-3 not run")."""
+    """The finished runs among these cases, indexed by case (one row per run), and what keeps
+    the others out ("1-2 unfinished", "2-3 not run")."""
     rows = group_rows(summary, cases).set_index("case")
     started = set(rows.index)
     if "finished" in rows:
@@ -107,76 +154,184 @@ def _cases(summary, cases):
                   for c in cases if c not in rows.index]
 
 
-def _stable(rows, case):
-    t = rows.loc[case, "t_stable_s"]
-    return "never (leaks to the end)" if np.isnan(t) else f"{t:.2f} s"
+def case_values(runs, case, column):
+    """A case's finished runs' values of one column (NaN kept: a stabilisation that never came)."""
+    rows, _ = _cases(runs, [case])
+    if case not in rows.index:
+        return np.array([])
+    return np.atleast_1d(rows.loc[[case], column].to_numpy(dtype=float))
 
 
-def paper_statements(summary):
-    """One row per statement of the paper's Section 5: statement, the cases it needs, what the
-    runs show (numbers), verdict: 'agrees', 'disagrees' or 'not run' (some case has no
-    finished run; "ours" then says which are unfinished and which not run). Only finished runs
-    count."""
-    def row(text, cases, judge):
-        rows, missing = _cases(summary, cases)
-        if missing:
-            return {"statement": text, "cases": " ".join(cases),
-                    "ours": ", ".join(missing), "verdict": "not run"}
-        ours, agrees = judge(rows)
-        return {"statement": text, "cases": " ".join(cases), "ours": ours,
-                "verdict": "agrees" if agrees else "disagrees"}
+def _judged(low, high, lo, hi):
+    """The verdict of an interval [low, high] for a statement that the quantity lies in [lo, hi]
+    (either end may be infinite)."""
+    if lo <= low and high <= hi:
+        return "agrees"
+    if high < lo or low > hi:
+        return "disagrees"
+    return "not resolved"
 
-    def friction(rows):
-        by_phi = rows.sort_values("phi_deg")
-        p = by_phi["P_final_percent"].to_numpy()
-        ours = ", ".join(f"{phi:g} deg: {v:.2f} %" for phi, v in zip(by_phi["phi_deg"], p))
-        return ours, bool(np.all(np.diff(p) < 0))
 
-    def within(cases, limit):
-        def judge(rows):
-            t = rows.loc[cases, "t_stable_s"].to_numpy()
-            ours = ", ".join(f"{c}: {_stable(rows, c)}" for c in cases)
-            return ours, bool(np.all(t <= limit))  # NaN (never stable) compares False
-        return judge
+def _part(statement, comparison, cases, values, mean, low, high, verdict, seeds, bound=(np.nan, np.nan)):
+    """A comparison's row; bound (the paper's value, tolerance) says what the statement asks of
+    the mean: within value +- tolerance, at most value (tolerance 0, a bound from above), or
+    above value (a difference, 0 and 0)."""
+    return {"statement": statement, "comparison": comparison, "cases": " ".join(cases), "ours": values,
+            "mean": mean, "ci_low": low, "ci_high": high,
+            "runs": min(len(v) for v in seeds[0]) if seeds[0] else 0, "verdict": verdict,
+            "seeds_to_resolve": seeds[1], "paper": bound[0], "tolerance": bound[1]}
 
-    def around_5(rows):
-        p = rows.loc[["1-3", "1-4"], "P_final_percent"].to_numpy()
-        return (f"24 deg: {p[0]:.2f} %, 19 deg: {p[1]:.2f} %",
-                bool(np.all(np.abs(p - 5.0) <= AROUND_5)))
 
-    def about_4(rows):
-        t = rows.loc["2-3", "t_stable_s"]
-        return f"2-3: {_stable(rows, '2-3')}", bool(abs(t - 4.0) <= ABOUT_4)
+def _missing(runs, cases):
+    return [f"{c} {'unfinished' if c in set(runs['case']) else 'not run'}" for c in cases
+            if len(case_values(runs, c, "P_final_percent")) == 0]
 
-    def leaks(rows):
-        return f"150_flexible: stable {_stable(rows, '150_flexible')}", \
-            bool(np.isnan(rows.loc["150_flexible", "t_stable_s"]))
 
-    def rnb(rows):
-        p_rnb = rows.loc["150_rnb", "P_final_percent"]
-        p_small = rows.loc[["1-2", "2-2", "2-3"], "P_final_percent"]
-        t = rows.loc["150_rnb", "t_stable_s"]
-        ours = (f"RNB P {p_rnb:.2f} % against {p_small.max():.2f} % at most for 75-135 mm; "
-                f"stable {_stable(rows, '150_rnb')}")
-        return ours, bool(p_rnb > p_small.max() and t <= 3.0)
+def _fmt(values, unit):
+    return ", ".join("never" if np.isnan(v) else f"{v:.2f}" for v in values) + f" {unit}"
 
-    return pd.DataFrame([
-        row("lower friction gives a higher P", GROUP1, friction),
-        row("phi >= 30 deg forms a stable dam within 2 s of first contact", ["1-1", "1-2"],
-            within(["1-1", "1-2"], 2.0)),
-        row(f"19-24 deg give P around 5 % (within {AROUND_5:g} points)", ["1-3", "1-4"], around_5),
-        row("75 and 105 mm clog within 2.5 s of first contact", ["1-2", "2-2"],
-            within(["1-2", "2-2"], 2.5)),
-        row(f"135 mm needs about 4 s (within {ABOUT_4:g} s)", ["2-3"], about_4),
-        row("the 150 mm flexible net never stabilises: it leaks continuously", ["150_flexible"], leaks),
-        row("the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s",
-            ["1-2", "2-2", "2-3", "150_rnb"], rnb),
-    ])
+
+def band_part(runs, statement, case, column, lo, hi, unit, label):
+    """The statement that a case's mean of column lies in [lo, hi], judged by its interval; a
+    stabilisation time that never came counts as beyond any bound."""
+    bound = (hi, 0.0) if np.isinf(lo) else (0.5 * (lo + hi), 0.5 * (hi - lo))
+    missing = _missing(runs, [case])
+    if missing:
+        return _part(statement, label, [case], ", ".join(missing), np.nan, np.nan, np.nan, "not run", ([], np.nan),
+                     bound)
+    v = case_values(runs, case, column)
+    text = f"{case}: {_fmt(v, unit)}"
+    never = np.isnan(v)
+    if never.all():
+        verdict = "disagrees" if np.isfinite(hi) and len(v) >= 2 else "not resolved"
+        return _part(statement, label, [case], text, np.inf, np.inf, np.inf, verdict, ([v], np.nan), bound)
+    if never.any() or len(v) < 2:
+        return _part(statement, label, [case], text, np.nanmean(v), np.nan, np.nan, "not resolved", ([v], np.nan),
+                     bound)
+    mean, low, high = stats.mean_interval(v)
+    verdict = _judged(low, high, lo, hi)
+    seeds = np.nan
+    if verdict == "not resolved":
+        seeds = _seeds_needed(np.var(v, ddof=1), min(abs(mean - lo), abs(mean - hi)))
+    return _part(statement, label, [case], text, mean, low, high, verdict, ([v], seeds), bound)
+
+
+def difference_part(runs, statement, case_a, case_b, label, cases=None, column="P_final_percent", unit="%"):
+    """The statement that case_b's mean exceeds case_a's, judged by the Welch interval of the
+    difference b - a (cases: those the comparison stands for, if more than the two)."""
+    cases = cases or [case_a, case_b]
+    missing = _missing(runs, cases)
+    if missing:
+        return _part(statement, label, cases, ", ".join(missing), np.nan, np.nan, np.nan, "not run", ([], np.nan),
+                     (0.0, 0.0))
+    a, b = case_values(runs, case_a, column), case_values(runs, case_b, column)
+    text = f"{case_a}: {_fmt(a, unit)}; {case_b}: {_fmt(b, unit)}"
+    if min(len(a), len(b)) < 2:
+        return _part(statement, label, cases, text, b.mean() - a.mean(), np.nan, np.nan, "not resolved",
+                     ([a, b], np.nan), (0.0, 0.0))
+    diff, _, _, low, high = stats.welch_difference(a.mean(), a.std(ddof=1), len(a), b.mean(), b.std(ddof=1), len(b))
+    verdict = _judged(low, high, 0.0, np.inf)
+    seeds = np.nan
+    if verdict == "not resolved":
+        seeds = _seeds_needed(np.var(a, ddof=1) + np.var(b, ddof=1), abs(diff))
+    return _part(statement, label, cases, text, diff, low, high, verdict, ([a, b], seeds), (0.0, 0.0))
+
+
+def never_part(runs, statement, case):
+    """The statement that a case never stabilises: agrees when none of its runs (two or more)
+    stabilised, disagrees when all did."""
+    label = f"{case}: runs that never stabilise"
+    missing = _missing(runs, [case])
+    if missing:
+        return _part(statement, label, [case], ", ".join(missing), np.nan, np.nan, np.nan, "not run", ([], np.nan))
+    v = case_values(runs, case, "t_stable_s")
+    never = int(np.isnan(v).sum())
+    verdict = "not resolved"
+    if len(v) >= 2 and never == len(v):
+        verdict = "agrees"
+    elif len(v) >= 2 and never == 0:
+        verdict = "disagrees"
+    return _part(statement, label, [case], f"{case}: stable after {_fmt(v, 's')}; {never} of {len(v)} never",
+                 float(never), np.nan, np.nan, verdict, ([v], np.nan))
+
+
+def paper_statements_parts(runs):
+    """Every comparison that Section 5's seven statements need, one row each, judged by 95 %
+    intervals over the seeds of each case (finished runs only): statement, comparison, cases,
+    ours (the runs' values), mean (of the quantity or of the difference), ci_low, ci_high, runs
+    (seeds of the case with fewest), verdict (agrees, disagrees, not resolved, not run),
+    seeds_to_resolve (per case, from the measured spread, where not resolved), and what the
+    statement asks (paper, tolerance: _part)."""
+    s1 = "lower friction gives a higher P"
+    s2 = "phi >= 30 deg forms a stable dam within 2 s of first contact"
+    s3 = f"19-24 deg give P around 5 % (within {AROUND_5:g} points)"
+    s4 = "75 and 105 mm clog within 2.5 s of first contact"
+    s5 = f"135 mm needs about 4 s (within {ABOUT_4:g} s)"
+    s6 = "the 150 mm flexible net never stabilises: it leaks continuously"
+    s7 = "the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s"
+    parts = []
+    for high, low in zip(GROUP1, GROUP1[1:]):   # 35 > 30 > 24 > 19 deg
+        parts.append(difference_part(runs, s1, high, low, f"P({low}) - P({high}) > 0"))
+    for case in ("1-1", "1-2"):
+        parts.append(band_part(runs, s2, case, "t_stable_s", -np.inf, 2.0, "s", f"t_stable({case}) <= 2 s"))
+    for case in ("1-3", "1-4"):
+        parts.append(band_part(runs, s3, case, "P_final_percent", 5.0 - AROUND_5, 5.0 + AROUND_5, "%",
+                               f"P({case}) in 5 +- {AROUND_5:g} %"))
+    for case in ("1-2", "2-2"):
+        parts.append(band_part(runs, s4, case, "t_stable_s", -np.inf, 2.5, "s", f"t_stable({case}) <= 2.5 s"))
+    parts.append(band_part(runs, s5, "2-3", "t_stable_s", 4.0 - ABOUT_4, 4.0 + ABOUT_4, "s",
+                           f"t_stable(2-3) in 4 +- {ABOUT_4:g} s"))
+    parts.append(never_part(runs, s6, "150_flexible"))
+    smaller = ["1-2", "2-2", "2-3"]
+    means = {c: np.nanmean(case_values(runs, c, "P_final_percent")) for c in smaller
+             if len(case_values(runs, c, "P_final_percent"))}
+    largest = max(means, key=means.get) if len(means) == len(smaller) else "2-3"
+    parts.append(difference_part(runs, s7, largest, "150_rnb", f"P(150_rnb) - P({largest}, the largest of 75-135 mm) > 0",
+                                 smaller + ["150_rnb"]))
+    parts.append(band_part(runs, s7, "150_rnb", "t_stable_s", -np.inf, 3.0, "s", "t_stable(150_rnb) <= 3 s"))
+    return pd.DataFrame(parts)
+
+
+def combined_verdict(verdicts):
+    """A statement's verdict from its comparisons': disagrees if any does, agrees if all do,
+    not run if any has no run, else not resolved."""
+    verdicts = list(verdicts)
+    if "disagrees" in verdicts:
+        return "disagrees"
+    if all(v == "agrees" for v in verdicts):
+        return "agrees"
+    return "not run" if "not run" in verdicts else "not resolved"
+
+
+def paper_statements(runs):
+    """One row per statement of Section 5: statement, cases, ours (its comparisons with their
+    intervals), verdict (combined_verdict) and the seeds per case that would resolve it."""
+    parts = paper_statements_parts(runs)
+    rows = []
+    for statement, group in parts.groupby("statement", sort=False):
+        ours = "; ".join(_part_text(r) for r in group.itertuples())
+        cases = " ".join(dict.fromkeys(" ".join(group["cases"]).split()))
+        seeds = group["seeds_to_resolve"].max()
+        rows.append({"statement": statement, "cases": cases, "ours": ours,
+                     "verdict": combined_verdict(group["verdict"]), "seeds_to_resolve": seeds})
+    return pd.DataFrame(rows)
+
+
+def _part_text(r):
+    if r.verdict == "not run":
+        return f"{r.comparison}: {r.ours}"
+    interval = "" if np.isnan(r.ci_low) else f" [{r.ci_low:.2f}, {r.ci_high:.2f}]"
+    mean = "" if np.isnan(r.mean) or r.comparison.endswith("never stabilise") else f", mean {r.mean:.2f}{interval}"
+    return f"{r.comparison}: {r.verdict} ({r.ours}{mean})"
 
 
 def statements_markdown(table):
-    lines = ["| the paper (Section 5) | cases | our runs | verdict |", "|---|---|---|---|"]
-    lines += [f"| {r.statement} | {r.cases} | {r.ours} | {r.verdict} |" for r in table.itertuples()]
+    lines = ["| the paper (Section 5) | cases | our runs (mean [95 % interval]) | verdict | seeds per case to resolve |",
+             "|---|---|---|---|---|"]
+    for r in table.itertuples():
+        seeds = "" if np.isnan(r.seeds_to_resolve) else (
+            "more than 100" if np.isinf(r.seeds_to_resolve) or r.seeds_to_resolve > 100 else f"{r.seeds_to_resolve:.0f}")
+        lines.append(f"| {r.statement} | {r.cases} | {r.ours} | {r.verdict} | {seeds} |")
     return "\n".join(lines) + "\n"
 
 
@@ -207,6 +362,7 @@ def main(argv=None):
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
     print(table.to_string(index=False))
+    paper_statements_parts(summary).to_csv(args.out_dir / "statements.csv", index=False)
     statements = statements_markdown(paper_statements(summary))
     (args.out_dir / "statements.md").write_text(statements)
     print(statements)

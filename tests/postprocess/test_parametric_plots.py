@@ -1,8 +1,9 @@
 """postprocess/parametric_plots.py on a synthetic sweep: eight cases with known final P and
-stabilisation times (one never stable, one without a run); the design table groups them as
-Table 5 does, takes the D_rm asked for, and the command line writes the three plots; the
-paper's Section 5 statements are judged against the synthetic numbers (agrees, disagrees, not
-run)."""
+stabilisation times (one never stable, one without a run), each run with three seeds whose
+values spread by +-SPREAD around the case's; the design table groups them as Table 5 does,
+gives each case's mean and 95 % interval and takes the D_rm asked for, and the command line
+writes the three plots; the paper's Section 5 statements are judged by the intervals (agrees,
+disagrees, not resolved with the seeds that would resolve it, not run)."""
 import subprocess
 import sys
 from pathlib import Path
@@ -18,18 +19,25 @@ ROOT = Path(__file__).resolve().parents[2]
 # case: (phi, mesh mm, rigid, final P, stabilisation time)
 CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.0, 2.5),
          "1-4": (19, 75, 0, 5.5, 3.0), "2-2": (30, 105, 0, 2.5, 2.2), "2-3": (30, 135, 0, 6.0, 4.0),
-         "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.8)}
+         "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.5)}
 
 
-def sweep(tmp_path, leave_out=()):
+# the seeds' offsets from a case's value, times SPREAD: mean 0, standard deviation SPREAD
+OFFSETS = (-1.0, 0.0, 1.0)
+SPREAD = 0.1
+
+
+def sweep(tmp_path, leave_out=(), seeds=OFFSETS):
     rows = []
     t = np.round(np.arange(0.0, 6.0, 0.01), 10)
     for case, (phi, mesh, rigid, p_final, t_stable) in CASES.items():
         if case in leave_out:
             continue
-        rows.append({"case": case, "phi_deg": phi, "mesh_mm": mesh, "rigid": rigid,
-                     "D_rm": mesh / 77.0, "D_rm_paper": mesh / 43.0, "P_final_percent": p_final,
-                     "t_stable_s": t_stable})
+        for k, offset in enumerate(seeds):
+            rows.append({"case": case, "seed_grains": 1000003 + k, "phi_deg": phi, "mesh_mm": mesh,
+                         "rigid": rigid, "D_rm": mesh / 77.0, "D_rm_paper": mesh / 43.0,
+                         "P_final_percent": p_final + SPREAD * offset,
+                         "t_stable_s": t_stable + SPREAD * offset})
         folder = tmp_path / case
         folder.mkdir()
         p = p_final * np.clip((t - 2.0) / 2.0, 0.0, 1.0)
@@ -51,6 +59,12 @@ def test_design_table_groups_and_d_rm(tmp_path):
     g2 = table[table["group"] == "2"].set_index("case")
     assert g2.loc["2-3", "D_rm"] == pytest.approx(135 / 77.0)
     assert np.isnan(g2.loc["150_flexible", "t_stable_s"]) and g2.loc["150_rnb", "rigid"] == 1
+    assert g2.loc["150_flexible", "never_stable"] == 3 and set(table["runs"]) == {3}
+    # three values m - s, m, m + s: mean m, interval m +- t(2 dof) s / sqrt(3) = m +- 4.303 s / sqrt(3)
+    half = 4.302653 * SPREAD / np.sqrt(3.0)
+    assert g2.loc["2-3", "P_final_percent"] == pytest.approx(6.0)
+    assert g2.loc["2-3", "P_ci_high"] == pytest.approx(6.0 + half, rel=1e-6)
+    assert g2.loc["2-3", "t_ci_low"] == pytest.approx(4.0 - half, rel=1e-6)
     paper = pp.design_table(summary, "paper").set_index(["group", "case"])
     assert paper.loc[("2", "2-3"), "D_rm"] == pytest.approx(3.14, abs=0.01)
 
@@ -81,6 +95,7 @@ def test_command_line(tmp_path):
     table = pd.read_csv(out / "design_table.csv")
     assert len(table) == 9 and table["P_final_percent"].max() == 15.0
     assert (out / "statements.md").read_text().count("| agrees |") == 7
+    assert len(pd.read_csv(out / "statements.csv")) == 13
     assert "--d-rm" in subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"),
                                        "--help"], capture_output=True, text=True).stdout
 
@@ -90,15 +105,39 @@ def test_paper_statements_verdicts(tmp_path):
     # the synthetic sweep is built to agree with every statement of Section 5
     table = pp.paper_statements(summary)
     assert len(table) == 7 and set(table["verdict"]) == {"agrees"}
-    assert "19 deg: 5.50 %" in table.loc[2, "ours"]
-    assert "never" in table.loc[5, "ours"]
+    assert "1-4: 5.40, 5.50, 5.60 %" in table.loc[2, "ours"]
+    assert "3 of 3 never" in table.loc[5, "ours"]
+    parts = pp.paper_statements_parts(summary).set_index("comparison")
+    # P(19) - P(24): 1.5 points, Welch's interval with sd 0.1 on both sides (4 dof)
+    friction = parts.loc["P(1-4) - P(1-3) > 0"]
+    assert friction["mean"] == pytest.approx(1.5)
+    half = 2.776445 * np.sqrt(2 * SPREAD ** 2 / 3)
+    assert friction["ci_low"] == pytest.approx(1.5 - half, rel=1e-6) and friction["runs"] == 3
+    # the largest P of 75-135 mm is 2-3's
+    assert "P(150_rnb) - P(2-3, the largest of 75-135 mm) > 0" in parts.index
     # 24 deg passing more than 19 deg breaks the friction trend and "around 5 %" (9 - 5 > 2)
-    summary.loc[summary["case"] == "1-3", "P_final_percent"] = 9.0
+    summary.loc[summary["case"] == "1-3", "P_final_percent"] += 5.0
     # a 150 mm flexible net that stabilises at 3.5 s contradicts "leaks continuously"
     summary.loc[summary["case"] == "150_flexible", "t_stable_s"] = 3.5
     verdicts = list(pp.paper_statements(summary)["verdict"])
     assert verdicts == ["disagrees", "agrees", "disagrees", "agrees", "agrees", "disagrees",
                         "agrees"]
+
+
+def test_paper_statements_not_resolved_says_how_many_seeds(tmp_path):
+    summary = pd.read_csv(sweep(tmp_path))
+    # 1-2's stabilisation at 1.95 s +- 0.1: its interval (1.70 to 2.20) straddles 2 s; resolving
+    # it needs the fewest n with t(n - 1) 0.1 / sqrt(n) < 0.05: n = 18 (t(17) = 2.110, 0.0497)
+    summary.loc[summary["case"] == "1-2", "t_stable_s"] += 1.95 - 1.6
+    table = pp.paper_statements(summary)
+    assert table.loc[1, "verdict"] == "not resolved" and table.loc[1, "seeds_to_resolve"] == 18
+    assert table.loc[3, "verdict"] == "agrees"      # 1.95 s is within 2.5 s
+    # one run of a case: nothing to judge it by
+    (tmp_path / "one").mkdir()
+    one = pd.read_csv(sweep(tmp_path / "one", seeds=(0.0,)))
+    assert set(pp.paper_statements(one)["verdict"]) == {"not resolved"}
+    text = pp.statements_markdown(table)
+    assert "| not resolved | 18 |" in text
 
 
 def test_paper_statements_need_finished_runs(tmp_path):
@@ -108,7 +147,7 @@ def test_paper_statements_need_finished_runs(tmp_path):
     table = pp.paper_statements(summary)
     assert list(table["verdict"]) == ["not run", "not run", "agrees", "agrees", "not run",
                                       "agrees", "not run"]
-    assert table.loc[0, "ours"] == "1-1 unfinished" and table.loc[4, "ours"] == "2-3 not run"
-    assert table.loc[6, "ours"] == "2-3 not run"
+    assert "1-1 unfinished" in table.loc[0, "ours"] and "2-3 not run" in table.loc[4, "ours"]
+    assert "2-3 not run" in table.loc[6, "ours"]
     text = pp.statements_markdown(table)
     assert text.count("\n") == 9 and "| lower friction gives a higher P |" in text
