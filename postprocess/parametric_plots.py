@@ -10,7 +10,11 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        relative mesh size D_rm and stabilisation time against D_rm (group 2),
                        flexible nets as a line, the RNB as a separate marker; each point the
                        mean over the case's runs (seeds) with its 95 % interval
-  design_table.csv     the rows the charts are drawn from
+  drm_chart.png        final P and stabilisation time against D_rm for Group 2 (the paper's
+                       meshes) and the D_rm family (the paper's D_rm for our grains), and P
+                       against the mesh: does clogging follow D_rm or the mesh alone? (drawn
+                       once a D_rm family case has a finished run)
+  design_table.csv     the rows the charts are drawn from (group 1, 2 or drm)
   statements.md        the paper's seven statements of Section 5 next to what the runs show,
                        each with the numbers, a verdict judged by 95 % intervals over the
                        seeds (agrees, disagrees, not resolved) and, where not resolved, the
@@ -32,11 +36,12 @@ import numpy as np
 import pandas as pd
 
 from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
-from flexnet import stats
+from flexnet import paper, stats
 from plotting import command_line, pyplot, save
 
 GROUP1 = ["1-1", "1-2", "1-3", "1-4"]
 GROUP2 = ["1-2", "2-2", "2-3", "150_flexible", "150_rnb"]
+DRM = list(paper.DRM_FAMILY)
 
 
 def group_rows(summary, cases):
@@ -69,14 +74,14 @@ def design_table(summary, d_rm="grains"):
     final yet."""
     column = {"grains": "D_rm", "paper": "D_rm_paper"}[d_rm]
     rows = []
-    for name, cases in (("1", GROUP1), ("2", GROUP2)):
+    for name, cases in (("1", GROUP1), ("2", GROUP2), ("drm", DRM)):
         finished = _cases(summary, cases)[0]
         for case in dict.fromkeys(finished.index):
             runs = finished.loc[[case]]
             p, p_low, p_high = _mean_interval(runs["P_final_percent"])
             t, t_low, t_high = _mean_interval(runs["t_stable_s"])
             rows.append({"group": name, "case": case, "phi_deg": runs["phi_deg"].iloc[0],
-                         "D_rm": runs[column].mean(), "runs": len(runs), "P_final_percent": p,
+                         "D_rm": runs[column].mean(), "mesh_mm": runs["mesh_mm"].iloc[0], "runs": len(runs), "P_final_percent": p,
                          "P_ci_low": p_low, "P_ci_high": p_high, "t_stable_s": t, "t_ci_low": t_low,
                          "t_ci_high": t_high, "never_stable": int(runs["t_stable_s"].isna().sum()),
                          "rigid": int(runs["rigid"].iloc[0])})
@@ -118,6 +123,39 @@ def plot_design_charts(table, path, d_rm_label):
     axes[1].legend()
     if table["t_stable_s"].isna().any():
         axes[2].legend()
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    save(fig, path)
+
+
+def plot_drm_chart(table, path, d_rm_label):
+    """Does clogging follow the relative mesh size or the mesh alone? Final P and the
+    stabilisation time of Group 2 (the paper's meshes) and of the D_rm family (the paper's
+    D_rm for our grains) against D_rm, and P against the mesh, flexible nets as lines, the RNBs
+    as markers, each point a case's mean with its 95 % interval (a case with a run that never
+    stabilised has no point on the middle panel)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    families = (("2", "Group 2: the paper's meshes", "k", "o"), ("drm", "the paper's D_rm for our grains", "tab:blue", "D"))
+    for group, label, colour, marker in families:
+        rows = table[table["group"] == group].sort_values("mesh_mm")
+        for rigid, style, suffix in ((0, "-", ""), (1, "none", " (RNB)")):
+            part = rows[rows["rigid"] == rigid]
+            if part.empty:
+                continue
+            common = dict(color=colour, marker="s" if rigid else marker, linestyle=style, capsize=3)
+            p_err = _errors(part, "P_final_percent", "P_ci_low", "P_ci_high")
+            axes[0].errorbar(part["D_rm"], part["P_final_percent"], p_err, label=label + suffix, **common)
+            axes[1].errorbar(part["D_rm"], part["t_stable_s"], _errors(part, "t_stable_s", "t_ci_low", "t_ci_high"),
+                             **common)
+            axes[2].errorbar(part["mesh_mm"], part["P_final_percent"], p_err, **common)
+    axes[0].set_ylabel("final passing ratio P (%)")
+    axes[1].set_ylabel("stabilisation time after contact (s)")
+    axes[2].set_ylabel("final passing ratio P (%)")
+    for ax in axes[:2]:
+        ax.set_xlabel(f"relative mesh size D_rm ({d_rm_label})")
+    axes[2].set_xlabel("mesh size (mm)")
+    axes[0].legend(fontsize=8)
     for ax in axes:
         ax.grid(alpha=0.3)
     save(fig, path)
@@ -361,6 +399,8 @@ def main(argv=None):
     table.to_csv(args.out_dir / "design_table.csv", index=False)
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
+    if (table["group"] == "drm").any():
+        plot_drm_chart(table, args.out_dir / "drm_chart.png", label)
     print(table.to_string(index=False))
     paper_statements_parts(summary).to_csv(args.out_dir / "statements.csv", index=False)
     statements = statements_markdown(paper_statements(summary))

@@ -13,6 +13,9 @@ Cases (Table 5; 2-1 has the settings of 1-2 and is the same run):
   1-1 1-2 1-3 1-4      Group 1: angle of repose 35, 30, 24, 19 deg, 75 mm flexible net
   2-2 2-3 150_flexible Group 2: 105, 135, 150 mm flexible nets, 30 deg
   150_rnb              Group 2: 150 mm rigid netting barrier (RNB), 30 deg
+and the D_rm family (the paper's D_rm 1.74, 2.44, 3.14, 3.49 for our grains, DRM_FAMILY):
+  2-3 drm_195 drm_240 drm_270   135, 195, 240, 270 mm flexible nets, 30 deg
+  drm_270_rnb                   270 mm RNB, 30 deg
 
 With --seeds S1 S2 ... each case runs once per grain seed (seed_grains), in its own folder
 output/<case>_seed<seed>, resumable as one run is; the summary keeps one row per case and
@@ -51,8 +54,20 @@ from flexnet import paper, runs, slurm
 from flexnet.decks import ROOT, deck_variables, t_end
 
 HERE = Path(__file__).resolve().parent
-CASES = [c.case for c in paper.TABLE5]
+# The D_rm family (paper.DRM_FAMILY): the paper's D_rm values (paper.D_RM_OF_MESH) given to our
+# grains, whose d90 (77.4 mm, amplified) is 1.8 times the paper's, mesh = D_rm x d90 rounded to
+# a whole number of the net's 15 mm spacing (drm_mesh_mm); D_rm 1.74 gives 135 mm, case 2-3's
+# mesh, so 2-3 is also the family's first member.
+DRM_D90_MM = 77.4
+DRM_FAMILY = paper.DRM_FAMILY
+CASES = [c.case for c in paper.TABLE5] + [c for c in DRM_FAMILY if c not in {t.case for t in paper.TABLE5}]
 TESTS = {c.case: c.tests for c in paper.TABLE5}   # Table 5 numbers of a case
+
+
+def drm_mesh_mm(d_rm, d90_mm=DRM_D90_MM, spacing_mm=15.0):
+    """The mesh (mm) that gives grains of this d90 the relative mesh size d_rm, rounded to a
+    whole number of the net's particle spacings."""
+    return spacing_mm * round(d_rm * d90_mm / spacing_mm)
 
 
 def case_variables(case, variables):

@@ -40,6 +40,14 @@ TABLE5 = (ParametricCase("1-1", "1-1", 35.0, 75, 0), ParametricCase("1-2", "1-2 
           ParametricCase("150_flexible", "150_flexible", 30.0, 150, 0),
           ParametricCase("150_rnb", "150_rnb", 30.0, 150, 1))
 
+# Section 5.2's relative mesh sizes D_rm = mesh / d90 (Eq. 5, the paper's d90 of 43 mm) of
+# Group 2's meshes (mm)
+D_RM_OF_MESH = {75: 1.74, 105: 2.44, 135: 3.14, 150: 3.49}
+# Our cases that give our grains (d90 77.4 mm, 1.8 times the paper's) those D_rm values
+# (cases/parametric/run_sweep.py, drm_mesh_mm): 135, 195, 240, 270 mm flexible nets and the
+# 270 mm RNB; 135 mm is case 2-3's mesh
+DRM_FAMILY = ("2-3", "drm_195", "drm_240", "drm_270", "drm_270_rnb")
+
 # the measured values the calibration reproduces (Section 3)
 ANGLE_OF_REPOSE_DEG = 30.0          # the real material's pile
 INTERFACE_FRICTION_DEG = 21.0       # the column sliding test on the steel plate

@@ -17,11 +17,24 @@ from flexnet import runs, slurm
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# Table 5 and Table 1: case -> (phi, mu_s, mu_r, mesh, rigid)
-TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.068, 0.075, 0),
+# Table 5, with Table 1's pairs (printed) where no calibrated set exists yet and the set
+# calibrated to 30 deg (phi30) at 30 deg, and the D_rm family: case -> (phi, mu_s, mu_r, mesh,
+# rigid)
+TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.125, 0.075, 0),
           "1-3": (24, 0.364, 0.068, 0.075, 0), "1-4": (19, 0.233, 0.068, 0.075, 0),
-          "2-2": (30, 0.6, 0.068, 0.105, 0), "2-3": (30, 0.6, 0.068, 0.135, 0),
-          "150_flexible": (30, 0.6, 0.068, 0.150, 0), "150_rnb": (30, 0.6, 0.068, 0.150, 1)}
+          "2-2": (30, 0.6, 0.125, 0.105, 0), "2-3": (30, 0.6, 0.125, 0.135, 0),
+          "150_flexible": (30, 0.6, 0.125, 0.150, 0), "150_rnb": (30, 0.6, 0.125, 0.150, 1),
+          "drm_195": (30, 0.6, 0.125, 0.195, 0), "drm_240": (30, 0.6, 0.125, 0.240, 0),
+          "drm_270": (30, 0.6, 0.125, 0.270, 0), "drm_270_rnb": (30, 0.6, 0.125, 0.270, 1)}
+
+
+def test_the_drm_family_gives_our_grains_the_papers_d_rm():
+    # the paper's D_rm (mesh / 43 mm) of 75, 105, 135, 150 mm, times our d90, to 15 mm
+    meshes = [rs.drm_mesh_mm(d_rm) for d_rm in (1.74, 2.44, 3.14, 3.49)]
+    assert meshes == [135.0, 195.0, 240.0, 270.0]
+    for case, mesh in zip(rs.DRM_FAMILY, meshes + [270.0]):
+        assert 1e3 * float(rs.deck_variables(rs.HERE / f"in.{case}")["mesh"]) == pytest.approx(mesh)
+    assert [int(rs.deck_variables(rs.HERE / f"in.{c}")["rigid"]) for c in rs.DRM_FAMILY] == [0, 0, 0, 0, 1]
 
 
 @pytest.mark.parametrize("case", rs.CASES)
@@ -34,8 +47,10 @@ def test_case_decks_are_table_5(case):
     assert float(v["mass"]) == pytest.approx(6025 / 2)
     assert float(v["net_h"]) == pytest.approx(1.45 * 2 / 3, abs=1e-4)
     full = rs.deck_variables(ROOT / "cases/full_scale/in.barrier")
-    for key in ("slope_deg", "width", "x_net", "gap", "dt", "ampl", "mu_sc", "E_scale"):
+    for key in ("slope_deg", "width", "x_net", "gap", "dt", "ampl", "E_scale"):
         assert v[key] == full[key]
+    # the base and net friction is the material set's (phi30's 0.4, Table 4's 0.488 with paper*)
+    assert float(v["mu_sc"]) == (0.4 if v["material"] == "phi30" else 0.488)
     # every mesh is a whole number of particle spacings (the net generator's rule)
     assert abs(mesh / float(v["spacing"]) - round(mesh / float(v["spacing"]))) < 1e-9
     assert rs.output_dir(case, v) == ROOT / "cases/parametric/output" / case

@@ -61,8 +61,12 @@ def test_table5_is_what_the_case_decks_run(case):
     assert float(values["phi_deg"]) == case.phi_deg
     assert float(values["mesh"]) == pytest.approx(case.mesh_mm / 1e3)
     assert int(values["rigid"]) == case.rigid
-    pair = {p.phi_deg: p for p in paper.TABLE1}[case.phi_deg]
-    assert (float(values["mu_s"]), float(values["mu_r"])) == (pair.mu_s, pair.mu_r)
+    # the set calibrated to the case's angle where there is one (phi30), else Table 1's pair
+    if values["material"].startswith("phi"):
+        assert float(values["phi_deg"]) == float(values["material"][3:])
+    else:
+        pair = {p.phi_deg: p for p in paper.TABLE1}[case.phi_deg]
+        assert (float(values["mu_s"]), float(values["mu_r"])) == (pair.mu_s, pair.mu_r)
 
 
 def test_no_file_edits_sys_path():
@@ -75,15 +79,15 @@ def test_no_file_edits_sys_path():
     assert offenders == []
 
 
-@pytest.mark.parametrize("variables, expected", [((), ("paper30", "0.6", "0.068", "30")),
-                                                 ((("material", "paper19"),), ("paper19", "0.233", "0.068", "19")),
+@pytest.mark.parametrize("variables, expected", [((), ("phi30", "0.6", "0.125", "30", "0.4")),
+                                                 ((("material", "paper19"),),
+                                                  ("paper19", "0.233", "0.068", "19", "0.488")),
                                                  ((("material", "paper35"), ("mu_s", "0.5")),
-                                                  ("paper35", "0.5", "0.1", "35"))])
+                                                  ("paper35", "0.5", "0.1", "35", "0.488"))])
 def test_deck_variables_read_the_material_set(variables, expected):
     # cases/common/in.materials picks its set by a jump to the set's label; a -var wins over it
     values = deck_variables(ROOT / "cases/full_scale/in.barrier", variables)
-    assert (values["material"], values["mu_s"], values["mu_r"], values["phi_deg"]) == expected
-    assert values["mu_sc"] == "0.488"
+    assert (values["material"], values["mu_s"], values["mu_r"], values["phi_deg"], values["mu_sc"]) == expected
 
 
 def test_deck_variables_stop_at_an_unknown_set():

@@ -19,7 +19,8 @@ ROOT = Path(__file__).resolve().parents[2]
 # case: (phi, mesh mm, rigid, final P, stabilisation time)
 CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.0, 2.5),
          "1-4": (19, 75, 0, 5.5, 3.0), "2-2": (30, 105, 0, 2.5, 2.2), "2-3": (30, 135, 0, 6.0, 4.0),
-         "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.5)}
+         "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.5),
+         "drm_195": (30, 195, 0, 20.0, np.nan), "drm_270_rnb": (30, 270, 1, 25.0, 3.5)}
 
 
 # the seeds' offsets from a case's value, times SPREAD: mean 0, standard deviation SPREAD
@@ -56,6 +57,8 @@ def test_design_table_groups_and_d_rm(tmp_path):
     # 1-2 is also Table 5's 2-1: the 75 mm member of the mesh-size group
     assert list(table[table["group"] == "2"]["case"]) == ["1-2", "2-2", "2-3", "150_flexible",
                                                           "150_rnb"]
+    # the D_rm family: 2-3 (135 mm) and the cases run of it
+    assert list(table[table["group"] == "drm"]["case"]) == ["2-3", "drm_195", "drm_270_rnb"]
     g2 = table[table["group"] == "2"].set_index("case")
     assert g2.loc["2-3", "D_rm"] == pytest.approx(135 / 77.0)
     assert np.isnan(g2.loc["150_flexible", "t_stable_s"]) and g2.loc["150_rnb", "rigid"] == 1
@@ -73,7 +76,7 @@ def test_missing_cases_are_left_out(tmp_path):
     summary = pd.read_csv(sweep(tmp_path, leave_out=("1-4", "2-3")))
     table = pp.design_table(summary)
     assert "1-4" not in set(table["case"]) and "2-3" not in set(table["case"])
-    assert len(table) == 4 + 5 - 2
+    assert len(table) == 4 + 5 - 2 + 2
 
 
 def test_unfinished_runs_stay_off_the_charts(tmp_path):
@@ -81,7 +84,7 @@ def test_unfinished_runs_stay_off_the_charts(tmp_path):
     summary = pd.read_csv(path)
     summary["finished"] = summary["case"] != "1-4"
     table = pp.design_table(summary)
-    assert "1-4" not in set(table["case"]) and len(table) == 4 + 5 - 1
+    assert "1-4" not in set(table["case"]) and len(table) == 4 + 5 - 1 + 3
 
 
 def test_command_line(tmp_path):
@@ -90,10 +93,10 @@ def test_command_line(tmp_path):
     proc = subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"), str(path),
                            "--out-dir", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    for name in ("passing_group1.png", "passing_group2.png", "design_charts.png"):
+    for name in ("passing_group1.png", "passing_group2.png", "design_charts.png", "drm_chart.png"):
         assert (out / name).stat().st_size > 10000, name
     table = pd.read_csv(out / "design_table.csv")
-    assert len(table) == 9 and table["P_final_percent"].max() == 15.0
+    assert len(table) == 12 and table["P_final_percent"].max() == 25.0
     assert (out / "statements.md").read_text().count("| agrees |") == 7
     assert len(pd.read_csv(out / "statements.csv")) == 13
     assert "--d-rm" in subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"),
