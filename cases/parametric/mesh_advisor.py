@@ -6,7 +6,7 @@ asked for, and reports P and the stabilisation time of each and the largest mesh
 clogs (stable) with a final P at or below the target.
 
   /usr/bin/python3 cases/parametric/mesh_advisor.py my_gravel.csv --phi 30 --target 5 \
-      --meshes 75 105 135 150 --np 2 --label my_gravel
+      --meshes 75 105 135 150 --np 2 --label my_gravel --seeds 1000003 1000033 1000037
 
 The grading CSV has the columns diameter_mm and mass_fraction, four rows (the decks' four size
 groups; the diameters are those of the real material: the deck multiplies them by its
@@ -25,8 +25,14 @@ chaotic flow (the demo's P varied by about 2 points between seeds); mesh sizes m
 multiples of the net's particle spacing (15 mm); the geometry, slope and barrier height are the
 study's, not your site's.
 
-Output: cases/parametric/output/advisor_<label>/advice.csv (one row per mesh size) and the
-advice printed.
+How sure: with --seeds S1 S2 ... each mesh runs once per grain seed, and per mesh the final
+P's mean and 95 % interval decide whether it clogs with P at most the target: yes (every run
+stabilised and the interval lies at or below the target), no (a run never stabilised, or the
+interval lies above), or not sure. The advice names the largest mesh that is sure and, where
+it differs, the largest whose mean meets the target.
+
+Output: cases/parametric/output/advisor_<label>/advice.csv (one row per run),
+verdicts.csv (one row per mesh size) and the advice printed.
 """
 import argparse
 import math
@@ -37,7 +43,7 @@ from pathlib import Path
 import pandas as pd
 
 import run_sweep
-from flexnet import paper
+from flexnet import paper, stats
 
 HERE = Path(__file__).resolve().parent
 
@@ -84,12 +90,37 @@ def d90(grading, ampl):
     return ampl * grading[-1][0]
 
 
+def mesh_verdicts(rows, target):
+    """One row per mesh (mm) from its runs (one per grain seed): runs, P's mean and 95 %
+    interval, stabilised (how many runs reached their end and stabilised) and the verdict on
+    "it clogs with a final P at most target": "yes" when every run stabilised and the interval
+    lies at or below target, "no" when a run never stabilised or the interval lies above it,
+    "not sure" otherwise (one run, or an interval across target)."""
+    table = pd.DataFrame(rows)
+    out = []
+    for mesh, group in table.groupby("mesh_mm", sort=True):
+        p = group["P_final_percent"].to_numpy(dtype=float)
+        stable = int((group["finished"].astype(bool) & group["t_stable_s"].notna()).sum())
+        mean, low, high = stats.mean_interval(p) if len(p) > 1 else (float(p[0]), math.nan, math.nan)
+        if stable < len(p) or (len(p) > 1 and low > target):
+            verdict = "no"
+        elif len(p) > 1 and high <= target:
+            verdict = "yes"
+        else:
+            verdict = "not sure"
+        out.append({"mesh_mm": mesh, "runs": len(p), "P_mean_percent": mean, "P_ci_low": low, "P_ci_high": high,
+                    "stabilised": stable, "verdict": verdict})
+    return pd.DataFrame(out)
+
+
 def advice(rows, target):
-    """The largest mesh (mm) whose run reached its end, stabilised and passed at most target
-    percent; None if none did."""
-    good = [r for r in rows if r["finished"] and not math.isnan(r["t_stable_s"])
-            and r["P_final_percent"] <= target]
-    return max((r["mesh_mm"] for r in good), default=None)
+    """(sure, likely): the largest mesh (mm) that clogs with P at most target by the 95 %
+    interval over its seeds (mesh_verdicts "yes"), and the largest whose every run stabilised
+    with a mean P at most target (the best guess, "yes" or "not sure"); None where none does."""
+    verdicts = mesh_verdicts(rows, target)
+    sure = verdicts[verdicts["verdict"] == "yes"]["mesh_mm"]
+    likely = verdicts[(verdicts["verdict"] != "no") & (verdicts["P_mean_percent"] <= target)]["mesh_mm"]
+    return (float(sure.max()) if len(sure) else None, float(likely.max()) if len(likely) else None)
 
 
 def variables_for(grading, phi, mesh, label):
@@ -118,6 +149,10 @@ def main(argv=None):
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="another deck variable for every run (repeatable; ${test} in VALUE "
                              "is the run's name)")
+    parser.add_argument("--seeds", nargs="+", type=int, default=[],
+                        help="grain seeds (primes above 10000): each mesh is run once per seed, and the "
+                             "advice says how sure it is from the 95 %% interval over them (default: "
+                             "the deck's seed, one run per mesh, which cannot be sure)")
     parser.add_argument("--every", type=float, default=60.0, help="seconds between progress lines")
     args = parser.parse_args(argv)
     try:
@@ -135,20 +170,30 @@ def main(argv=None):
         user = [(key, value) for key, value in args.var]
         variables = user + [(k, v) for k, v in mine if k not in dict(user)]
         name = dict(variables)["test"]
-        run_sweep.run_local(name, args.np, args.exe, False, variables, args.every)
-        ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), variables)["ampl"])
-        rows.append(run_sweep.case_row(name, variables, d90(grading, ampl)))
+        for seed in args.seeds or [None]:
+            seeded = run_sweep.seed_variables(variables, seed)
+            run_sweep.run_local(name, args.np, args.exe, False, seeded, args.every)
+            ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), seeded)["ampl"])
+            rows.append(run_sweep.case_row(name, seeded, d90(grading, ampl)))
     table = pd.DataFrame(rows)
-    path = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}" / "advice.csv"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(path, index=False)
-    print(table[["mesh_mm", "D_rm", "P_final_percent", "t_stable_s", "deflection_max_m",
+    folder = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}"
+    folder.mkdir(parents=True, exist_ok=True)
+    table.to_csv(folder / "advice.csv", index=False)
+    verdicts = mesh_verdicts(rows, args.target)
+    verdicts.to_csv(folder / "verdicts.csv", index=False)
+    print(table[["mesh_mm", "seed_grains", "D_rm", "P_final_percent", "t_stable_s", "deflection_max_m",
                  "wall_s"]].to_string(index=False))
-    best = advice(rows, args.target)
-    if best is None:
+    print(verdicts.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
+    sure, likely = advice(rows, args.target)
+    if likely is None:
         print(f"advice: none of the meshes clogged with P <= {args.target} %")
+    elif sure == likely:
+        print(f"advice: the largest mesh that clogs with P <= {args.target} % is {likely:g} mm "
+              f"(sure: the 95 % interval over {len(args.seeds)} seeds lies below the target)")
     else:
-        print(f"advice: the largest mesh that clogged with P <= {args.target} % is {best:g} mm")
+        held = f"; sure at 95 %: {sure:g} mm" if sure is not None else "; no mesh is sure at 95 %"
+        print(f"advice: the largest mesh that clogs with P <= {args.target} % is {likely:g} mm by the mean, "
+              f"not sure{held} (more seeds with --seeds narrow the interval)")
     return 0
 
 

@@ -51,9 +51,22 @@ def test_d90_and_advice():
             {"mesh_mm": 105, "finished": True, "t_stable_s": 2.0, "P_final_percent": 4.0},
             {"mesh_mm": 135, "finished": True, "t_stable_s": 3.5, "P_final_percent": 7.0},
             {"mesh_mm": 150, "finished": True, "t_stable_s": math.nan, "P_final_percent": 3.0}]
-    assert ma.advice(rows, 5.0) == 105       # 150 mm never stabilised, 135 passed too much
-    assert ma.advice(rows, 10.0) == 135
-    assert ma.advice(rows, 1.0) is None
+    # one run per mesh: a best guess, never sure
+    assert ma.advice(rows, 5.0) == (None, 105)     # 150 mm never stabilised, 135 passed too much
+    assert ma.advice(rows, 10.0) == (None, 135)
+    assert ma.advice(rows, 1.0) == (None, None)
+
+
+def test_advice_says_how_sure_it_is():
+    # three seeds per mesh: 75 mm P 2.0 +- 0.1 (interval 1.75-2.25), 105 mm 4.8 +- 0.3 (4.05-5.55)
+    rows = [{"mesh_mm": m, "finished": True, "t_stable_s": 2.0, "P_final_percent": p + d}
+            for m, p, s in ((75, 2.0, 0.1), (105, 4.8, 0.3)) for d in (-s, 0.0, s)]
+    verdicts = ma.mesh_verdicts(rows, 5.0).set_index("mesh_mm")
+    assert verdicts.loc[75, "verdict"] == "yes" and verdicts.loc[105, "verdict"] == "not sure"
+    assert verdicts.loc[105, "P_ci_high"] == pytest.approx(4.8 + 4.302653 * 0.3 / math.sqrt(3), rel=1e-6)
+    assert ma.advice(rows, 5.0) == (75, 105)
+    assert ma.advice(rows, 6.0) == (105, 105)
+    assert ma.mesh_verdicts(rows, 1.0)["verdict"].tolist() == ["no", "no"]
 
 
 def test_tiny_advisor_run(tmp_path):
