@@ -16,8 +16,8 @@ mkdir -p "$out"
 nprocs="$(nproc)"
 read -r -a mpi <<< "$("$python" -m flexnet.runs mpirun-prefix "$nprocs")"
 echo "demo: running cases/demo/in.barrier on $nprocs rank(s); screen output in $out/screen.txt"
-# the film's frames: the grains every 0.1 s, 5000 steps of 2e-5 s (DEMO_FILM=0: no film, no dumps)
-film=("-var" "dump_every" "5000")
+# the film's frames: the grains every 0.1 s (DEMO_FILM=0: no film, no dumps)
+film=("-var" "dump_every" "10000")
 [ "${DEMO_FILM:-1}" = 0 ] && film=()
 "${mpi[@]}" "$lmp" -in cases/demo/in.barrier -var out "$out" "${film[@]}" "$@" > "$out/screen.txt" 2>&1 &
 run=$!

@@ -18,7 +18,7 @@ from flexnet import runs
 ROOT = Path(__file__).resolve().parents[2]
 DECK = "cases/demo/in.barrier"
 FLOW = {"mass": 30, "x_tank": 0.3, "x_net": 0.7, "x_catch": 1.5, "t_settle": 0.15, "t_flow": 0.35,
-        "mesh": 0.105, "snap_every": 0, "thermo_every": 50000, "out_every": 1000, "dt": 1e-5}
+        "mesh": 0.105, "snap_every": 0, "thermo_every": 50000, "out_every": 1000}
 COMPARED = ("timeseries.csv", "grains.final.dump", "restart.end")
 
 
