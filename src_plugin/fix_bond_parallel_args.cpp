@@ -35,7 +35,7 @@ bool is_keyword(const std::string &word)
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
       sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0),
-      linear_coupling(true)
+      linear_coupling(false)
 {
 }
 

@@ -40,7 +40,7 @@ TEST(BondParallelArgs, EveryKeyword)
 {
   const flexnet::BondParallelSettings s =
       parse("from net youngs 2e11 shear 8e10 radius 0.8 damping 0.05 0.1 0.2 strength 3e8 2e8 max_bonds 6 "
-            "dtcheck warn substep auto net_free idle 1e-3 0.01 coupling held");
+            "dtcheck warn substep auto net_free idle 1e-3 0.01 coupling linear");
   EXPECT_TRUE(s.modulus_mode);
   EXPECT_EQ(s.kn_or_e, 2e11);
   EXPECT_EQ(s.ks_or_g, 8e10);
@@ -56,7 +56,7 @@ TEST(BondParallelArgs, EveryKeyword)
   EXPECT_EQ(s.substep_group, "net_free");
   EXPECT_EQ(s.idle_v, 1e-3);
   EXPECT_EQ(s.idle_a, 0.01);
-  EXPECT_FALSE(s.linear_coupling);
+  EXPECT_TRUE(s.linear_coupling);
   EXPECT_EQ(s.source_fix, "net");
   EXPECT_TRUE(s.source_file.empty());
   EXPECT_TRUE(s.damped());
@@ -73,7 +73,7 @@ TEST(BondParallelArgs, Defaults)
   EXPECT_TRUE(s.dt_error);
   EXPECT_EQ(s.substep_request, 0);
   EXPECT_EQ(s.idle_v, 0.0);
-  EXPECT_TRUE(s.linear_coupling);
+  EXPECT_FALSE(s.linear_coupling);
   EXPECT_FALSE(s.damped());
   EXPECT_FALSE(s.breakable());
   EXPECT_EQ(s.source_file, "pairs.txt");

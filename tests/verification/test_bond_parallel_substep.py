@@ -1,7 +1,7 @@
 """fix bond/parallel's sub-stepped integration of the net (keyword substep): the net's atoms and
 bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force known
-at the step's ends and extrapolated over the sub-steps from the last two steps (coupling
-linear, the default) or held at its value at the step's start (coupling held).
+at the step's ends and held over the sub-steps at its value at the step's start (coupling
+held, the default) or extrapolated over them from the last two steps (coupling linear).
 
 - n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net, or one falling away under it,
   which puts the net's atoms after it in LIGGGHTS's arrays; on 2 ranks to round-off).
@@ -17,11 +17,13 @@ linear, the default) or held at its value at the step's start (coupling held).
   The net's deepest point, the ball's lowest point and its rebound speed agree within 0.5 %.
   The same with the barrier decks' contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact
   and their steps, 2e-5 s in 29 sub-steps (full scale, parametric) and 1e-5 s in 15 (demo), and
-  for the decks' shortest grain-net impact, their smallest grain (36.8 mm) at 5 m/s at 2e-5 s:
-  the deepest point, the grain's lowest point, its rebound speed and the largest bond tension
-  within 0.5 %, the deepest point along the way within 1 % of its largest excursion (measured
-  on this machine, 1 rank: rebound +0.003 and +0.013 % at 1e-5 and 2e-5 s, the small grain
-  -0.079 %; its largest tension +0.006 %).
+  for the decks' shortest grain-net impact, their smallest grain (36.8 mm) at 5 m/s at 2e-5 s,
+  with coupling linear: the deepest point, the grain's lowest point, its rebound speed and the
+  largest bond tension within 0.5 %, the deepest point along the way within 1 % of its largest
+  excursion (measured on this machine, 1 rank: rebound +0.003 and +0.013 % at 1e-5 and 2e-5 s,
+  the small grain -0.079 %; its largest tension +0.006 %). With coupling held (the decks'):
+  the deepest and lowest points within 0.5 %, the small grain's rebound within 3 % and its
+  largest bond tension within 4 % (measured -2.1 % and +3.0 %).
 - With coupling held the contact forces reach the net half a step late, an error of first
   order in the step: the rebound falls short by 0.50 % at 1e-5 s and 1.04 % at 2e-5 s, twice
   as much at twice the step (the test: a ratio of 1.7 to 2.4).
@@ -202,7 +204,7 @@ def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, 
     # ball's lowest point +0.001 and +0.001 %, rebound speed +0.003 and +0.013 %, largest bond
     # tension +0.066 and +0.004 %, the deepest point along the way within 0.06 and 0.20 % of its
     # largest excursion
-    sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], **BARRIER)
+    sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], coupling="linear", **BARRIER)
     assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 5e-3, 5e-3, 1e-2)
 
 
@@ -241,8 +243,16 @@ def test_smallest_grain_at_the_barrier_decks_step_matches_the_single_step(tmp_pa
     # within 0.47 % of its largest excursion (with coupling held: +0.016 %, +0.071 %, -2.1 %,
     # +3.0 %, 1.59 %)
     sub = substepped_ball(tmp_path, grid, 2e-5, BARRIER_STEPS[2e-5], SMALL_TIME, SMALL_SAMPLE,
-                          **SMALL_GRAIN)
+                          coupling="linear", **SMALL_GRAIN)
     assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 5e-3, 5e-3, 1e-2)
+
+
+def test_smallest_grain_with_the_held_coupling(tmp_path, single_step_small_grain):
+    # the decks' coupling: measured deepest point +0.016 %, lowest +0.071 %, rebound -2.1 %,
+    # largest bond tension +3.0 %, the path within 1.59 %
+    sub = substepped_ball(tmp_path, (1, 1, 1), 2e-5, BARRIER_STEPS[2e-5], SMALL_TIME, SMALL_SAMPLE,
+                          coupling="held", **SMALL_GRAIN)
+    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 3e-2, 4e-2)
 
 
 def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
@@ -264,15 +274,15 @@ def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
 
 
 def test_restart_in_an_impact_continues_the_run(tmp_path):
-    # The barrier decks' 1.4 kg grain at 4 m/s, 2e-5 s in 29 sub-steps: it strikes the net from
-    # step 550 to 780; the run restarted at step 650 ends (step 1300) with every atom within
-    # 2e-7 m of the uninterrupted run (measured 5.9e-8 m, the same with coupling held: the
-    # restarted setup's contact damping sees full-step velocities); a restart file without the
-    # held forces left 1.0e-6 m.
+    # With coupling linear, the barrier decks' 1.4 kg grain at 4 m/s, 2e-5 s in 29 sub-steps: it
+    # strikes the net from step 550 to 780; the run restarted at step 650 ends (step 1300) with
+    # every atom within 2e-7 m of the uninterrupted run (measured 5.9e-8 m, the same with
+    # coupling held: the restarted setup's contact damping sees full-step velocities); a restart
+    # file without the held forces left 1.0e-6 m.
     whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
     for path in (whole, first, second):
         path.mkdir()
-    common = dict(STEEL, ball=1, nsub=-1, dt=2e-5, every=650, **BARRIER)
+    common = dict(STEEL, ball=1, nsub=-1, dt=2e-5, every=650, coupling="linear", **BARRIER)
     run_deck("in.net_gravity", whole, dict(common, nsteps=1300))
     run = run_deck("in.net_gravity", first, dict(common, nsteps=650, restart=1))
     assert run.blocks[-1][-1]["fnmax"] > 100.0      # N: the grain is on the net at the restart
