@@ -94,6 +94,10 @@ def test_tiny_advisor_run(tmp_path):
         log = (tmp_path / f"advisor_{label}_mesh75" / "log.liggghts").read_text()
         assert "of 0.036, 0.045, 0.0558, 0.072 m" in log
         assert "advice:" in proc.stdout
+        # one seed per mesh: no verdict can be sure
+        verdicts = pd.read_csv(advice.parent / "verdicts.csv")
+        assert list(verdicts["runs"]) == [1, 1] and "yes" not in set(verdicts["verdict"])
     finally:
         advice.unlink(missing_ok=True)
+        (advice.parent / "verdicts.csv").unlink(missing_ok=True)
         advice.parent.rmdir()
