@@ -5,14 +5,17 @@
    evaluated at every sub-step and every other force (contacts, walls,
    gravity) known only at the step's start (t0) and end (t1): the first half
    kick takes the forces at t0, the last one (at the step's end) those at t1.
-   In between, 'coupling held' keeps the other forces at their value at t0,
-   so a contact's force reaches the net half a step late (an error of first
-   order in dt); 'coupling linear' (the default) extrapolates them in time
+   In between, 'coupling held' (the default) keeps the other forces at their
+   value at t0, so a contact's force reaches the net half a step late (an
+   error of first order in dt); 'coupling linear' extrapolates them in time
    from their values at t0 and at the step before, F(t0 + s) = F0 + s (F0 -
-   F(t0 - dt)) / dt, an error of second order (the rate from the last step,
-   as Adams-Bashforth's second-order formula takes it), with no impulse on
-   the net. An atom whose step before was not sub-stepped (the first step,
-   or after an idle net's steps) holds its forces for a step. With n = 1
+   F(t0 - dt)) / dt, an error of second order for an impact (the rate from
+   the last step, as Adams-Bashforth's second-order formula takes it), with
+   no impulse on the net, but it amplifies forces that alternate from step
+   to step and so drives a net loaded by a standing deposit
+   (doc/fix_bond_parallel.md). An atom whose step before was not sub-stepped
+   (the first step, or after an idle net's steps) holds its forces for a
+   step. With n = 1
    the arithmetic is that of fix nve/sphere, so the run is the unsubstepped
    one bit for bit.
 ------------------------------------------------------------------------- */
