@@ -17,11 +17,11 @@ from flexnet import runs, slurm
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# Table 5, with Table 1's pairs (printed) where no calibrated set exists yet and the set
-# calibrated to 30 deg (phi30) at 30 deg, and the D_rm family: case -> (phi, mu_s, mu_r, mesh,
-# rigid)
+# Table 5, with Table 1's pairs (printed) where no calibrated set exists yet and the sets
+# calibrated to 30 and 24 deg (phi30, phi24), and the D_rm family: case -> (phi, mu_s, mu_r,
+# mesh, rigid)
 TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.125, 0.075, 0),
-          "1-3": (24, 0.364, 0.068, 0.075, 0), "1-4": (19, 0.233, 0.068, 0.075, 0),
+          "1-3": (24, 0.364, 0.088, 0.075, 0), "1-4": (19, 0.233, 0.068, 0.075, 0),
           "2-2": (30, 0.6, 0.125, 0.105, 0), "2-3": (30, 0.6, 0.125, 0.135, 0),
           "150_flexible": (30, 0.6, 0.125, 0.150, 0), "150_rnb": (30, 0.6, 0.125, 0.150, 1),
           "drm_195": (30, 0.6, 0.125, 0.195, 0), "drm_240": (30, 0.6, 0.125, 0.240, 0),
@@ -50,7 +50,7 @@ def test_case_decks_are_table_5(case):
     for key in ("slope_deg", "width", "x_net", "gap", "dt", "ampl", "E_scale"):
         assert v[key] == full[key]
     # the base and net friction is the material set's (phi30's 0.4, Table 4's 0.488 with paper*)
-    assert float(v["mu_sc"]) == (0.4 if v["material"] == "phi30" else 0.488)
+    assert float(v["mu_sc"]) == (0.4 if v["material"].startswith("phi") else 0.488)
     # every mesh is a whole number of particle spacings (the net generator's rule)
     assert abs(mesh / float(v["spacing"]) - round(mesh / float(v["spacing"]))) < 1e-9
     assert rs.output_dir(case, v) == ROOT / "cases/parametric/output" / case
