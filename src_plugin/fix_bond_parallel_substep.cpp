@@ -100,10 +100,13 @@ void NetSubsteps::hold_forces(long long step, int nsub)
         rate_f_[3 * m + k] = (fk - last[k]) * per_substep;
         rate_t_[3 * m + k] = (tk - last[3 + k]) * per_substep;
       }
-      last[k] = fk;
-      last[3 + k] = tk;
+      if (linear_) {
+        last[k] = fk;
+        last[3 + k] = tk;
+      }
     }
-    store_.held_step(i) = step;
+    // only the linear coupling reads them at the next step
+    if (linear_) store_.held_step(i) = step;
   }
 }
 

@@ -11,6 +11,20 @@
 
 namespace {
 
+// The first sub-step's opening as fix bond/parallel takes it: each atom's kick factors (h / m,
+// h / I), the half kick with the forces f and torques t at the step's start, the drift.
+void open_substeps(double h, double m, double inertia, const double f[3], const double t[3], double kick_v[3],
+                   double kick_w[3], double x[3], double v[3], double w[3])
+{
+  for (int k = 0; k < 3; ++k) {
+    kick_v[k] = h / m;
+    kick_w[k] = h / inertia;
+    v[k] += 0.5 * kick_v[k] * f[k];
+    w[k] += 0.5 * kick_w[k] * t[k];
+    x[k] += h * v[k];
+  }
+}
+
 // n sub-steps of h as fix bond/parallel takes them: the first half kick and drift, the
 // kick-drift of the sub-steps after the first, the last half kick. With a constant force
 // velocity Verlet is exact: x = x0 + v0 t + a t^2 / 2, v = v0 + a t.
@@ -23,13 +37,7 @@ TEST(NetKernels, ConstantForceIsUniformAcceleration)
   double x[3] = {6.5, 0.1, 0.7}, v[3] = {-0.4, 0.2, 2.5}, w[3] = {3.0, -1.0, 0.5};
   const double x0[3] = {x[0], x[1], x[2]}, v0[3] = {v[0], v[1], v[2]}, w0[3] = {w[0], w[1], w[2]};
   double kick_v[3], kick_w[3];
-  for (int k = 0; k < 3; ++k) {
-    kick_v[k] = h / m;
-    kick_w[k] = h / inertia;
-    v[k] += 0.5 * kick_v[k] * held_f[k];
-    w[k] += 0.5 * kick_w[k] * held_t[k];
-    x[k] += h * v[k];
-  }
+  open_substeps(h, m, inertia, held_f, held_t, kick_v, kick_w, x, v, w);
   for (int sub = 1; sub < nsub; ++sub)
     flexnet::substep_kick_drift(3, h, kick_v, kick_w, held_f, held_t, zero, zero, sub, zero, zero, x, v, w);
   for (int k = 0; k < 3; ++k) {
@@ -64,12 +72,8 @@ TEST(NetKernels, LinearForceIsIntegratedExactlyInVelocity)
   for (int k = 0; k < 3; ++k) {
     df[k] = rate[k] * h;
     dt_[k] = trate[k] * h;
-    kick_v[k] = h / m;
-    kick_w[k] = h / inertia;
-    v[k] += 0.5 * kick_v[k] * f0[k];
-    w[k] += 0.5 * kick_w[k] * t0_[k];
-    x[k] += h * v[k];
   }
+  open_substeps(h, m, inertia, f0, t0_, kick_v, kick_w, x, v, w);
   for (int sub = 1; sub < nsub; ++sub)
     flexnet::substep_kick_drift(3, h, kick_v, kick_w, f0, t0_, df, dt_, sub, zero, zero, x, v, w);
   const double t = nsub * h;
