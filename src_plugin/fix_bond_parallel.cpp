@@ -14,6 +14,7 @@
 #include "error.h"
 #include "fix_bond_parallel_create.h"
 #include "fix_bond_parallel_critical_dt.h"
+#include "force.h"
 #include "group.h"
 #include "modify.h"
 #include "output.h"
@@ -52,7 +53,8 @@ flexnet::BondParallelSettings settings_from(LAMMPS *lmp, int narg, char **arg)
 
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond), list(lmp, settings, store),
-      ghosts(lmp, this, list), breaks(lmp), substeps(lmp, list, store, ghosts, breaks, settings.linear_coupling),
+      ghosts(lmp, this, list), breaks(lmp),
+      substeps(lmp, list, store, ghosts, breaks, settings.coupling == flexnet::kCouplingLinear, contact_records()),
       idle(lmp, list), idle_now(false), nsub(1), max_length0(0.0), dt_critical(0.0), stats_step(-1)
 {
   for (size_t w = 0; w < settings.warnings.size(); ++w) flexnet::warn(lmp, settings.warnings[w]);
@@ -132,6 +134,22 @@ void FixBondParallel::init()
   }
   list.set_masks(masks);
   if (substepping()) check_integrators();
+  if (settings.coupling == flexnet::kCouplingContact) check_contact_coupling(masks.substep_bit);
+}
+
+/* 'coupling contact' takes the contacts from the package's contact loop, which has connected
+   to this fix in its own init (the pair style's init comes before the fixes'). With newton
+   pair on, a contact between two ranks would be evaluated on one only, so the other rank's
+   net atom would miss it. */
+void FixBondParallel::check_contact_coupling(int substep_bit)
+{
+  if (!contacts.connected)
+    error->all(FLERR, "fix bond/parallel: 'coupling contact' needs pair_style gran model hertz tangential history "
+                      "rolling_friction cdt/own with contact_loop own (the loop that records the net's contacts)");
+  if (force->newton_pair)
+    error->all(FLERR, "fix bond/parallel: 'coupling contact' needs newton off for the pair style");
+  contacts.connected = false;  // the pair style connects again at the next init
+  contacts.groupbit = substep_bit;
 }
 
 /* With sub-stepping this fix integrates the atoms of its substep group and holds its other

@@ -9,6 +9,7 @@
      fix_bond_parallel_list       the bonds this rank computes, as a batch
      fix_bond_parallel_substep    the net's own r-RESPA integration ('substep')
      fix_bond_parallel_idle       the net that skips its sub-steps while at rest ('idle')
+     fix_bond_parallel_contacts   the net's contacts recorded for the sub-steps ('coupling contact')
      fix_bond_parallel_comm       the forward communication of the net's ghosts
      fix_bond_parallel_critical_dt  the bonds' critical time step
      fix_bond_parallel_breaks     the break records and their log
@@ -23,6 +24,7 @@
 #include "fix_bond_parallel_args.h"
 #include "fix_bond_parallel_breaks.h"
 #include "fix_bond_parallel_comm.h"
+#include "fix_bond_parallel_contacts.h"
 #include "fix_bond_parallel_idle.h"
 #include "fix_bond_parallel_list.h"
 #include "fix_bond_parallel_store.h"
@@ -64,12 +66,19 @@ public:
   int maxsize_restart();
   double memory_usage();
 
+  // where the contact loop records the net's contacts; NULL unless 'coupling contact'
+  flexnet::NetContactRecords *contact_records()
+  {
+    return settings.coupling == flexnet::kCouplingContact ? &contacts : NULL;
+  }
+
 private:
   flexnet::BondParallelSettings settings;
   flexnet::BondStore store;
   flexnet::BondList list;
   flexnet::NetGhostComm ghosts;
   flexnet::BondBreakLog breaks;
+  flexnet::NetContactRecords contacts;
   flexnet::NetSubsteps substeps;
   flexnet::NetIdle idle;
   bool idle_now;       // this step's sub-steps skipped ('idle')
@@ -81,6 +90,7 @@ private:
 
   bool substepping() const { return settings.substep_request != 0; }
   void check_integrators();
+  void check_contact_coupling(int substep_bit);
   double step_end_time() const;
   void check_time_step();
   void compute_stats();

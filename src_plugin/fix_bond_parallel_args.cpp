@@ -35,7 +35,7 @@ bool is_keyword(const std::string &word)
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
       sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0),
-      linear_coupling(false)
+      coupling(kCouplingHeld)
 {
 }
 
@@ -90,8 +90,14 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
       s.idle_a = in.number("idle", NON_NEGATIVE);
     } else if (key == "coupling") {
       const std::string value = in.word();
-      if (value != "linear" && value != "held") in.fail("'coupling' expects linear or held, got '" + value + "'");
-      s.linear_coupling = value == "linear";
+      if (value == "held")
+        s.coupling = kCouplingHeld;
+      else if (value == "linear")
+        s.coupling = kCouplingLinear;
+      else if (value == "contact")
+        s.coupling = kCouplingContact;
+      else
+        in.fail("'coupling' expects held, linear or contact, got '" + value + "'");
       have_coupling = true;
     } else if (key == "from" || key == "file") {
       if (in.done() || is_keyword(*in.peek())) in.fail("missing value for '" + key + "'");

@@ -13,6 +13,14 @@
 
 namespace flexnet {
 
+// 'coupling': the other forces (contacts, walls, gravity) over the net's sub-steps
+enum Coupling {
+  kCouplingHeld,     // held at their value at the step's start (the default)
+  kCouplingLinear,   // extrapolated in time from this step's and the last step's values
+  kCouplingContact,  // the grains' contacts re-evaluated at each sub-step from their state at
+                     // the step's start (NetContactRecords), the rest held
+};
+
 struct BondParallelSettings {
   bool modulus_mode;                  // stiffness from Young's and shear moduli (kn = E/L0, ks = G/L0)
   double kn_or_e, ks_or_g;            // Pa/m, or Pa in modulus mode
@@ -26,7 +34,7 @@ struct BondParallelSettings {
   int substep_request;                // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
   std::string substep_group;          // the atoms the fix integrates with sub-stepping
   double idle_v, idle_a;              // 'idle': the net at rest below these (m/s, m/s^2); 0: never idle
-  bool linear_coupling;               // 'coupling linear' (true) or 'held' (false, the default)
+  Coupling coupling;                  // 'coupling': how the sub-steps see the other forces
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 
   BondParallelSettings();

@@ -5,9 +5,13 @@
 
 #include "fix_bond_parallel_substep.h"
 
+#include <algorithm>
+#include <utility>
+
 #include "atom.h"
 #include "bond_parallel_substep_kernel.h"
 #include "fix_bond_parallel_comm.h"
+#include "fix_bond_parallel_contacts.h"
 #include "fix_bond_parallel_list.h"
 #include "force.h"
 #include "sphere.h"
@@ -44,6 +48,7 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
     }
   }
   hold_forces(update->ntimestep, nsub);
+  if (contacts_) gather_contacts(update->ntimestep - 1);
 
   for (int sub = 0; sub < nsub; ++sub) {
     if (sub == 0) {
@@ -58,6 +63,7 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
         for (int k = 0; k < 3; ++k) wp[k] += dtirotate * torque[i][k];
       }
     } else if (nmove > 0) {
+      if (!contact_m_.empty()) contact_forces(sub * h);
       // the closing half kick of the last sub-step and the opening one of this, then drift
       substep_kick_drift(static_cast<int>(nvalues), h, &kick_v_[0], &kick_w_[0], &held_f_[0], &held_t_[0], &rate_f_[0],
                          &rate_t_[0], sub, &list_.member_f[0], &list_.member_t[0], x, v, omega);
@@ -107,6 +113,53 @@ void NetSubsteps::hold_forces(long long step, int nsub)
     }
     // only the linear coupling reads them at the next step
     if (linear_) store_.held_step(i) = step;
+  }
+}
+
+void NetSubsteps::gather_contacts(long long step)
+{
+  contact_m_.clear();
+  contact_first_.clear();
+  contact_f0_.clear();
+  contact_x0_.clear();
+  contact_records_.clear();
+  const int nrecords = contacts_->count(step);
+  if (nrecords == 0) return;
+  // each moving member's place, by local atom
+  const int nmove = list_.nmoving;
+  member_place_.assign(atom->nlocal, -1);
+  for (int m = 0; m < nmove; ++m) member_place_[list_.members[m]] = m;
+  // the records of each member together, in the members' order
+  std::vector<std::pair<int, int>> order;
+  for (int r = 0; r < nrecords; ++r) {
+    const int i = contacts_->atom(r);
+    if (i < atom->nlocal && member_place_[i] >= 0) order.push_back(std::make_pair(member_place_[i], r));
+  }
+  std::sort(order.begin(), order.end());
+  for (size_t c = 0; c < order.size(); ++c) {
+    const int m = order[c].first;
+    if (contact_m_.empty() || contact_m_.back() != m) {
+      contact_m_.push_back(m);
+      contact_first_.push_back(static_cast<int>(c));
+      contact_f0_.insert(contact_f0_.end(), &held_f_[3 * m], &held_f_[3 * m] + 3);
+      contact_x0_.insert(contact_x0_.end(), &list_.net_x[3 * m], &list_.net_x[3 * m] + 3);
+    }
+    const double *record = contacts_->record(order[c].second);
+    contact_records_.insert(contact_records_.end(), record, record + kContactValues);
+  }
+  contact_first_.push_back(static_cast<int>(order.size()));
+}
+
+void NetSubsteps::contact_forces(double tau)
+{
+  for (size_t c = 0; c < contact_m_.size(); ++c) {
+    const int m = contact_m_[c];
+    const double *x = &list_.net_x[3 * m], *x0 = &contact_x0_[3 * c], *v = &list_.net_v[3 * m];
+    const double dx[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
+    double *f = &held_f_[3 * m];
+    for (int k = 0; k < 3; ++k) f[k] = contact_f0_[3 * c + k];
+    for (int r = contact_first_[c]; r < contact_first_[c + 1]; ++r)
+      add_contact_change(&contact_records_[static_cast<size_t>(kContactValues) * r], tau, dx, v, f);
   }
 }
 

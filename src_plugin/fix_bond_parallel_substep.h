@@ -15,6 +15,12 @@
    to step and so drives a net loaded by a standing deposit
    (doc/fix_bond_parallel.md). An atom whose step before was not sub-stepped
    (the first step, or after an idle net's steps) holds its forces for a
+   step. 'coupling contact' re-evaluates the grains' contacts at every
+   sub-step from their state at t0 (the atom's own motion since t0, the
+   grains moving on at their velocities; Hertz's normal force exact in the
+   overlap, the damping and tangential spring linear;
+   fix_bond_parallel_contacts.h), so the stiff contact of a light net
+   particle under a heavy grain is integrated at h, and holds the rest.
    step. With n = 1
    the arithmetic is that of fix nve/sphere, so the run is the unsubstepped
    one bit for bit.
@@ -30,14 +36,16 @@ namespace flexnet {
 
 class BondBreakLog;
 class BondList;
+class NetContactRecords;
 class BondStore;
 class NetGhostComm;
 
 class NetSubsteps : protected LAMMPS_NS::Pointers {
 public:
+  // contacts: the rows of 'coupling contact', NULL for the other couplings
   NetSubsteps(LAMMPS_NS::LAMMPS *lmp, BondList &list, BondStore &store, NetGhostComm &comm, BondBreakLog &breaks,
-              bool linear)
-      : Pointers(lmp), list_(list), store_(store), comm_(comm), breaks_(breaks), linear_(linear)
+              bool linear, const NetContactRecords *contacts)
+      : Pointers(lmp), list_(list), store_(store), comm_(comm), breaks_(breaks), linear_(linear), contacts_(contacts)
   {
   }
   /* The step's first half: nsub sub-steps of the step ending at t_end (s), the last one
@@ -51,16 +59,27 @@ private:
   // change per sub-step in rate_f_, rate_t_ (zero where held), and the store's copy of them
   // for the next step
   void hold_forces(long long step, int nsub);
+  // 'coupling contact': the moving members with contacts recorded at the last evaluation,
+  // with their other forces and positions then
+  void gather_contacts(long long step);
+  // their other forces at time tau after the step's start, into held_f_
+  void contact_forces(double tau);
 
   BondList &list_;
   BondStore &store_;
   NetGhostComm &comm_;
   BondBreakLog &breaks_;
   bool linear_;  // 'coupling linear'
+  const NetContactRecords *contacts_;
   // per moving member, three values each (x, y, z): its other forces and torques at the step's
   // start, their change per sub-step, and its two kick factors (h / m, h / I), for
   // substep_kick_drift
   std::vector<double> held_f_, held_t_, rate_f_, rate_t_, kick_v_, kick_w_;
+  // per member with contacts: its place m, its other forces F0 and position x0 at the step's
+  // start (3 values each), and where its records start in contact_records_ (one more entry
+  // closes the last member's)
+  std::vector<int> contact_m_, contact_first_, member_place_;
+  std::vector<double> contact_f0_, contact_x0_, contact_records_;
 };
 
 }  // namespace flexnet

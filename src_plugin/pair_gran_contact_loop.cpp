@@ -5,9 +5,13 @@
 
 #include "liggghts_granular_templates.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
+#include "bond_parallel_substep_kernel.h"
+#include "fix_bond_parallel.h"
+#include "fix_bond_parallel_contacts.h"
 #include "pair_gran_contact_loop.h"
 #include "pair_gran_contact_loop_kernel.h"
 #include "private_access.h"
@@ -35,8 +39,8 @@ class GranularContactLoop : public StockLoop {
 public:
   GranularContactLoop(LAMMPS *lmp, PairGran *parent, int64_t hash)
       : StockLoop(lmp, parent, hash), lmp_(lmp), own_(true), stop_limit_(true), shear_offset_(-1), Yeff_(NULL),
-        Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), f_(NULL), torque_(NULL), pg_(NULL),
-        newton_(false), nlocal_(0)
+        Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), f_(NULL), torque_(NULL), v_(NULL),
+        mask_(NULL), pg_(NULL), newton_(false), nlocal_(0)
   {
     batch_.n = 0;
     contact_.dt = 0.0;
@@ -88,6 +92,17 @@ public:
     betaeff_ = registry.getMatrixProperty("betaeff", kStyle)->data;
     coeffFrict_ = registry.getMatrixProperty("coeffFrict", kStyle)->data;
     coeffRollFrict_ = registry.getMatrixProperty("coeffRollFrict", kStyle)->data;
+    // the nets of fix bond/parallel ... coupling contact, whose contacts this loop linearises
+    nets_.clear();
+    if (!own_) return;
+    Modify *modify = lmp_->modify;
+    for (int f = 0; f < modify->nfix; ++f) {
+      if (std::strcmp(modify->fix[f]->style, "bond/parallel") != 0) continue;
+      flexnet::NetContactRecords *net = static_cast<FixBondParallel *>(modify->fix[f])->contact_records();
+      if (!net) continue;
+      net->connected = true;
+      nets_.push_back(net);
+    }
   }
 
   void compute_force(PairGran *pg, int eflag, int vflag, int addflag)
@@ -138,6 +153,9 @@ private:
     const double *const omega = nall ? atom->omega[0] : NULL;
     f_ = nall ? atom->f[0] : NULL;
     torque_ = nall ? atom->torque[0] : NULL;
+    v_ = v;
+    mask_ = atom->mask;
+    for (size_t n = 0; n < nets_.size(); ++n) nets_[n]->begin(lmp_->update->ntimestep);
     pg_ = pg;
     newton_ = lmp_->force->newton_pair;
     nlocal_ = nlocal;
@@ -273,7 +291,43 @@ private:
         torque_[3 * j + 2] += relax_j * b.tjz[k];
       }
     }
+    if (!nets_.empty()) record_net_contacts();
     b.n = 0;
+  }
+
+  // 'coupling contact': each contact of a net atom with an atom of no net, recorded for the net
+  // atom (newton off, so a local atom's contacts with ghosts are all on its own rank)
+  void record_net_contacts()
+  {
+    const flexnet::ContactBatch &b = batch_;
+    for (size_t n = 0; n < nets_.size(); ++n) {
+      flexnet::NetContactRecords &net = *nets_[n];
+      for (int k = 0; k < b.n; ++k) {
+        const int i = atoms_i_[k], j = atoms_j_[k];
+        const bool net_i = (mask_[i] & net.groupbit) != 0;
+        const bool net_j = (mask_[j] & net.groupbit) != 0;
+        if (net_i == net_j || (net_j && j >= nlocal_)) continue;
+        flexnet::HertzCoefficients c;
+        c.Yeff = b.Yeff[k];
+        c.Geff = b.Geff[k];
+        c.betaeff = b.betaeff[k];
+        c.mu_s = b.mu_s[k];
+        c.mu_r = b.mu_r[k];
+        const flexnet::ContactState state =
+            flexnet::hertz_contact_state(b.rsq[k], b.radi[k], b.radj[k], c, b.meff[k], contact_.nktv2p,
+                                         b.slip[k] != 0.0, contact_.tangential_damping);
+        // the normal from the grain to the net atom, and the contact's force on the net atom
+        const double sign = net_i ? 1.0 : -1.0;
+        const double rinv = sign / std::sqrt(b.rsq[k]);
+        const double e[3] = {b.dx[k] * rinv, b.dy[k] * rinv, b.dz[k] * rinv};
+        const double f0[3] = {sign * b.fx[k], sign * b.fy[k], sign * b.fz[k]};
+        // the grain moves on at its velocity of this evaluation, v(t - dt/2) (its change over
+        // the step, dt a, is left out: that drift's error is of second order in dt)
+        const int self = net_i ? i : j, other = net_i ? j : i;
+        flexnet::make_contact_record(net.add(self), e, state.deltan, state.hertz, state.cn, state.kt, state.ct,
+                                     v_ + 3 * other, v_ + 3 * self, f0);
+      }
+    }
   }
 
   LAMMPS *lmp_;             // the library's template keeps its own pointers private
@@ -292,6 +346,9 @@ private:
   int atoms_i_[flexnet::kContactBatch], atoms_j_[flexnet::kContactBatch];
   double *springs_[flexnet::kContactBatch];
   double *f_, *torque_;
+  const double *v_;
+  const int *mask_;
+  std::vector<flexnet::NetContactRecords *> nets_;
   PairGran *pg_;
   bool newton_;
   int nlocal_;

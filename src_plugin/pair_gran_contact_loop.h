@@ -14,6 +14,9 @@
    A step that needs what the own loop does not do (energy or virial
    tallies, compute pair/gran/local, stored contact forces, rigid bodies,
    multicontact, fix insert/stream/predefined) goes to the stock loop.
+   For a fix bond/parallel with 'coupling contact' it also records the
+   net's contacts with grains for the net's sub-steps
+   (fix_bond_parallel_contacts.h).
    Doc page: src_plugin/doc/pair_gran_contact_loop.md
 ------------------------------------------------------------------------- */
 

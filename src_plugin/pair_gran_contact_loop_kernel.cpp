@@ -98,6 +98,7 @@ __attribute__((always_inline)) inline void batch_loop(ContactBatch &b, double dt
     b.shx[k] = (UPDATE && Ft_shear > Ft_friction) ? n1 : sh1;
     b.shy[k] = (UPDATE && Ft_shear > Ft_friction) ? n2 : sh2;
     b.shz[k] = (UPDATE && Ft_shear > Ft_friction) ? n3 : sh3;
+    b.slip[k] = Ft_shear > Ft_friction ? 1.0 : 0.0;
 
     // forces and torques; each particle's rolling torque at its lever (Eq. (3) of the paper)
     const double tor1 = eny * Ft3 - enz * Ft2;
@@ -154,6 +155,25 @@ void hertz_history_batch(ContactBatch &b, const ContactSettings &s)
     batch_loop<true, true, true>(b, s.dt, s.nktv2p);
     break;
   }
+}
+
+ContactState hertz_contact_state(double rsq, double radi, double radj, const HertzCoefficients &c, double meff,
+                                 double nktv2p, bool slipping, bool tangential_damping)
+{
+  const double sqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
+  const double reff = radi * radj / (radi + radj);
+  const double deltan = (radi + radj) - std::sqrt(rsq);
+  const double sqrtval = std::sqrt(reff * deltan);
+  const double Sn = 2. * c.Yeff * sqrtval;
+  const double St = 8. * c.Geff * sqrtval;
+  const bool stick = !slipping;
+  ContactState state;
+  state.deltan = deltan;
+  state.hertz = 4. / 3. * c.Yeff * std::sqrt(reff) / nktv2p;
+  state.cn = -2. * sqrtFiveOverSix * c.betaeff * std::sqrt(Sn * meff);
+  state.kt = stick ? St / nktv2p : 0.0;
+  state.ct = stick && tangential_damping ? -2. * sqrtFiveOverSix * c.betaeff * std::sqrt(St * meff) : 0.0;
+  return state;
 }
 
 }  // namespace flexnet

@@ -47,8 +47,9 @@ const int kContactBatch = 128;
    array per quantity. Inputs: del = x_i - x_j (m), rsq = |del|^2, radii (m), relative
    velocity v_i - v_j (m/s), angular velocities (rad/s), effective mass (kg), the pair's
    coefficients, both particles' spin states (SpinState), the tangential spring (m; advanced
-   in place when the settings say so). Outputs: the force on i (N; j receives its opposite)
-   and the torques on i and j (N m: the tangential force's plus the rolling torque). */
+   in place when the settings say so). Outputs: the force on i (N; j receives its opposite),
+   the torques on i and j (N m: the tangential force's plus the rolling torque), and slip, 1
+   where the tangential force is at its Coulomb limit, else 0. */
 struct ContactBatch {
   int n;
   double dx[kContactBatch], dy[kContactBatch], dz[kContactBatch], rsq[kContactBatch];
@@ -64,6 +65,7 @@ struct ContactBatch {
   double fx[kContactBatch], fy[kContactBatch], fz[kContactBatch];
   double tix[kContactBatch], tiy[kContactBatch], tiz[kContactBatch];
   double tjx[kContactBatch], tjy[kContactBatch], tjz[kContactBatch];
+  double slip[kContactBatch];
 };
 
 /* The contact law over the batch:
@@ -74,6 +76,18 @@ struct ContactBatch {
    mu_s |F_n| (Coulomb); the rolling torque -mu_r k_n delta_n r_c omega/|omega| of each
    particle, at its lever r_c = radius - delta_n/2 (Eq. (3) of the paper). */
 void hertz_history_batch(ContactBatch &b, const ContactSettings &s);
+
+/* What fix bond/parallel's 'coupling contact' needs to re-evaluate a contact of the law above
+   within the step, for spheres at squared distance rsq: the overlap delta_n (m); the Hertz
+   factor c of the elastic normal force c delta_n^(3/2) = k_n delta_n (N/m^1.5, 4/3 Y* sqrt(R*));
+   the normal damping coefficient cn (N s/m); the tangential stiffness kt = 8 G* sqrt(R*
+   delta_n) (N/m, Mindlin's spring) and damping ct (N s/m), both zero while the contact slips
+   (its tangential force then stays at mu_s F_n), ct zero without tangential damping. */
+struct ContactState {
+  double deltan, hertz, cn, kt, ct;
+};
+ContactState hertz_contact_state(double rsq, double radi, double radj, const HertzCoefficients &c, double meff,
+                                 double nktv2p, bool slipping, bool tangential_damping);
 
 }  // namespace flexnet
 

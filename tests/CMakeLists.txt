@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 # of fix bond/parallel, the Lanczos iteration. Each has its test, tests/unit/test_<source>.cpp.
 set(FLEXNET_PURE_SOURCES fix_wirenet_kernel bond_parallel_kernel bond_parallel_substep_kernel
     rolling_model_cdt_own_kernel pair_gran_contact_loop_kernel fix_bond_parallel_args fix_bond_parallel_store
-    lanczos)
+    lanczos fix_bond_parallel_contacts)
 set(FLEXNET_UNIT_SOURCES "")
 foreach(name ${FLEXNET_PURE_SOURCES})
   list(APPEND FLEXNET_UNIT_SOURCES unit/test_${name}.cpp "${CMAKE_SOURCE_DIR}/src_plugin/${name}.cpp")

@@ -56,7 +56,7 @@ TEST(BondParallelArgs, EveryKeyword)
   EXPECT_EQ(s.substep_group, "net_free");
   EXPECT_EQ(s.idle_v, 1e-3);
   EXPECT_EQ(s.idle_a, 0.01);
-  EXPECT_TRUE(s.linear_coupling);
+  EXPECT_EQ(s.coupling, flexnet::kCouplingLinear);
   EXPECT_EQ(s.source_fix, "net");
   EXPECT_TRUE(s.source_file.empty());
   EXPECT_TRUE(s.damped());
@@ -73,7 +73,8 @@ TEST(BondParallelArgs, Defaults)
   EXPECT_TRUE(s.dt_error);
   EXPECT_EQ(s.substep_request, 0);
   EXPECT_EQ(s.idle_v, 0.0);
-  EXPECT_FALSE(s.linear_coupling);
+  EXPECT_EQ(s.coupling, flexnet::kCouplingHeld);
+  EXPECT_EQ(parse("file pairs.txt kn 1e12 ks 4e11 substep 4 net coupling contact").coupling, flexnet::kCouplingContact);
   EXPECT_FALSE(s.damped());
   EXPECT_FALSE(s.breakable());
   EXPECT_EQ(s.source_file, "pairs.txt");
@@ -106,7 +107,7 @@ TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
             p + "'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep auto g idle -1 0.01"), p + "'idle' must be >= 0, got -1");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep auto g coupling cubic"),
-            p + "'coupling' expects linear or held, got 'cubic'");
+            p + "'coupling' expects held, linear or contact, got 'cubic'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 coupling held"),
             p + "'coupling' needs 'substep': it is how the sub-steps see the other forces");
 }

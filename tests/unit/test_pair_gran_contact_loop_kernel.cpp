@@ -172,4 +172,60 @@ TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits)
   }
 }
 
+// What 'coupling contact' takes of a contact (hertz_contact_state) is the law's: the elastic
+// normal force c delta^(3/2) is the batch's static force, and the damping and the tangential
+// stiffness are the derivatives of the batch's force (central differences in the relative
+// velocity and the spring, the history held, so the spring is the one given); a spring beyond
+// the Coulomb limit is reported slipping, with no tangential stiffness.
+double force_of(const double v[3], const double sh[3], int axis)
+{
+  flexnet::ContactBatch b;
+  b.n = 1;
+  set_contact(b, 0, v, sh, kZero);
+  flexnet::ContactSettings s = settings();
+  s.update_history = false;
+  flexnet::hertz_history_batch(b, s);
+  return axis == 0 ? b.fx[0] : b.fz[0];
+}
+
+TEST(HertzHistoryBatch, ContactStateIsTheLaws)
+{
+  flexnet::HertzCoefficients c;
+  c.Yeff = kY;
+  c.Geff = kG;
+  c.betaeff = kBeta;
+  c.mu_s = kMuS;
+  c.mu_r = kMuR;
+  const double d = kRi + kRj - kDelta;
+  const flexnet::ContactState st = flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, true);
+  EXPECT_NEAR(st.deltan, kDelta, 1e-12);
+  EXPECT_NEAR(st.hertz * std::pow(st.deltan, 1.5), force_of(kZero, kZero, 2), 1e-12 * force_of(kZero, kZero, 2));
+  const double u = 1e-3, s = 1e-7;
+  const double up[3] = {0.0, 0.0, u}, down[3] = {0.0, 0.0, -u};
+  const double cn = -(force_of(up, kZero, 2) - force_of(down, kZero, 2)) / (2 * u);
+  EXPECT_NEAR(st.cn, cn, 1e-9 * cn);
+  const double plus[3] = {s, 0.0, 0.0}, minus[3] = {-s, 0.0, 0.0};
+  const double kt = -(force_of(kZero, plus, 0) - force_of(kZero, minus, 0)) / (2 * s);
+  EXPECT_NEAR(st.kt, kt, 1e-9 * kt);
+  const double right[3] = {u, 0.0, 0.0}, left[3] = {-u, 0.0, 0.0};
+  const double ct = -(force_of(right, kZero, 0) - force_of(left, kZero, 0)) / (2 * u);
+  EXPECT_NEAR(st.ct, ct, 1e-9 * ct);
+  EXPECT_GT(st.cn, 0.0);
+
+  // stuck below mu_s F_n, slipping above it
+  flexnet::ContactBatch b;
+  b.n = 2;
+  const double small[3] = {s, 0.0, 0.0}, large[3] = {kMuS * kKn * kDelta / kKt * 2.0, 0.0, 0.0};
+  set_contact(b, 0, kZero, small, kZero);
+  set_contact(b, 1, kZero, large, kZero);
+  flexnet::hertz_history_batch(b, settings());
+  EXPECT_EQ(b.slip[0], 0.0);
+  EXPECT_EQ(b.slip[1], 1.0);
+  const flexnet::ContactState slipping = flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, true, true);
+  EXPECT_EQ(slipping.kt, 0.0);
+  EXPECT_EQ(slipping.ct, 0.0);
+  EXPECT_EQ(slipping.cn, st.cn);
+  EXPECT_EQ(flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, false).ct, 0.0);
+}
+
 }  // namespace

@@ -1,7 +1,9 @@
 """fix bond/parallel's sub-stepped integration of the net (keyword substep): the net's atoms and
 bonds advance in n velocity Verlet sub-steps of h = dt/n per time step, every other force known
 at the step's ends and held over the sub-steps at its value at the step's start (coupling
-held, the default) or extrapolated over them from the last two steps (coupling linear).
+held, the default) or extrapolated over them from the last two steps (coupling linear), or the
+grains' contacts re-evaluated at every sub-step from their state at the step's start (coupling
+contact).
 
 - n = 1 is fix nve/sphere bit for bit (a ball bouncing on a net, or one falling away under it,
   which puts the net's atoms after it in LIGGGHTS's arrays; on 2 ranks to round-off).
@@ -18,10 +20,12 @@ held, the default) or extrapolated over them from the last two steps (coupling l
   The same with the barrier decks' contact moduli (net 2 GPa, grains 0.7 GPa), a 4 m/s impact
   and their steps, 2e-5 s in 29 sub-steps (full scale, parametric) and 1e-5 s in 15 (demo), and
   for the decks' shortest grain-net impact, their smallest grain (36.8 mm) at 5 m/s at 2e-5 s,
-  with coupling linear: the deepest point, the grain's lowest point, its rebound speed and the
-  largest bond tension within 0.5 %, the deepest point along the way within 1 % of its largest
-  excursion (measured on this machine, 1 rank: rebound +0.003 and +0.013 % at 1e-5 and 2e-5 s,
-  the small grain -0.079 %; its largest tension +0.006 %). With coupling held (the decks'):
+  with coupling linear and contact: the deepest point, the grain's lowest point, its rebound
+  speed and the largest bond tension within 0.5 % (the small grain's deepest point with contact
+  within 1 %), the deepest point along the way within 1 % of its largest excursion (measured on
+  this machine, 1 rank: rebound +0.003 and +0.013 % at 1e-5 and 2e-5 s with linear, -0.009 and
+  -0.015 % with contact; the small grain -0.079 % and +0.033 %, its largest tension +0.006 %
+  and -0.317 %, its deepest point +0.214 % and +0.775 %). With coupling held (the decks'):
   the deepest and lowest points within 0.5 %, the small grain's rebound within 3 % and its
   largest bond tension within 4 % (measured -2.1 % and +3.0 %).
 - With coupling held the contact forces reach the net half a step late, an error of first
@@ -29,8 +33,8 @@ held, the default) or extrapolated over them from the last two steps (coupling l
   as much at twice the step (the test: a ratio of 1.7 to 2.4).
 - A sub-stepped run restarted on another number of ranks continues the uninterrupted one (to
   1e-8 of the net's sag: round-off); restarted in the middle of an impact, it continues within
-  2e-7 m (measured 5.9e-8 m; 1.0e-6 m when the restart file did not keep the held forces, whose
-  change the first step after the restart needs)."""
+  2e-7 m (measured 5.9e-8 m with linear, 1.04e-7 m with contact; 1.0e-6 m when the restart file
+  did not keep linear's held forces, whose change the first step after the restart needs)."""
 import math
 
 import numpy as np
@@ -160,9 +164,9 @@ def substepped_ball(path, grid, dt, steps_line, time=BALL_TIME, sample=SAMPLE, *
 
 
 def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_rel=1e-2,
-                        path_rel=2e-2):
+                        path_rel=2e-2, depth_rel=5e-3):
     """The sub-stepped ball (sub_run) against the single step (ref_run): the net's deepest
-    point, the ball's lowest point within 0.5 %, its rebound speed within rebound_rel, the
+    point within depth_rel, the ball's lowest point within 0.5 %, its rebound speed within rebound_rel, the
     largest bond tension within tension_rel, and the deepest point along the way within
     path_rel of its largest excursion; the reference bulged below depth (m) and threw the ball
     back faster than rebound (m/s)."""
@@ -170,7 +174,7 @@ def assert_ball_matches(sub_run, ref_run, depth, rebound, rebound_rel, tension_r
     np.testing.assert_allclose(t, t_ref, rtol=1e-12)
     assert ref["nzmin"].min() < depth
     assert ref["bvz"][-1] > rebound
-    assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=5e-3)
+    assert sub["nzmin"].min() == pytest.approx(ref["nzmin"].min(), rel=depth_rel)
     assert sub["bz"].min() == pytest.approx(ref["bz"].min(), rel=5e-3)
     assert sub["bvz"][-1] == pytest.approx(ref["bvz"][-1], rel=rebound_rel)
     assert sub["fnmax"].max() == pytest.approx(ref["fnmax"].max(), rel=tension_rel)
@@ -189,6 +193,9 @@ def test_substepped_steel_net_matches_the_single_step_run(tmp_path, grid, single
 BARRIER = {"Ecnet": 2e9, "Ecball": 7e8, "ball_v": 4}
 BARRIER_STEPS = {1e-5: "(time step 1e-05 s in 15 sub-steps of 6.66667e-07 s)",
                  2e-5: "(time step 2e-05 s in 29 sub-steps of 6.89655e-07 s)"}
+# the second-order couplings; contact needs the package's contact loop (with no rolling
+# friction the same contact law as the reference's LIGGGHTS loop)
+SECOND_ORDER = {"linear": {"coupling": "linear"}, "contact": {"coupling": "contact", "own_loop": 1}}
 
 
 @pytest.fixture(scope="module")
@@ -196,15 +203,18 @@ def single_step_barrier_ball(tmp_path_factory):
     return single_step_ball_history(tmp_path_factory.mktemp("ball_single_step_barrier"), **BARRIER)
 
 
+@pytest.mark.parametrize("coupling", sorted(SECOND_ORDER))
 @pytest.mark.parametrize("dt", sorted(BARRIER_STEPS))
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
-def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid, dt,
+def test_substepped_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid, dt, coupling,
                                                                       single_step_barrier_ball):
-    # measured on this machine (1 rank), at 1e-5 and 2e-5 s: deepest point +0.011 and +0.026 %,
-    # ball's lowest point +0.001 and +0.001 %, rebound speed +0.003 and +0.013 %, largest bond
-    # tension +0.066 and +0.004 %, the deepest point along the way within 0.06 and 0.20 % of its
-    # largest excursion
-    sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], coupling="linear", **BARRIER)
+    # measured on this machine (1 rank; each figure the sub-stepped over the single step's, less
+    # 1: + is deeper, faster, larger), at 1e-5 and 2e-5 s, linear: deepest point -0.011 and
+    # -0.026 %, ball's lowest point +0.001 and +0.001 %, rebound speed +0.003 and +0.013 %,
+    # largest bond tension +0.066 and +0.004 %, the deepest point along the way within 0.06 and
+    # 0.20 % of its largest excursion; contact: deepest +0.033 and +0.092 %, lowest +0.001 and
+    # +0.000 %, rebound -0.009 and -0.015 %, tension +0.121 and +0.122 %
+    sub = substepped_ball(tmp_path, grid, dt, BARRIER_STEPS[dt], **SECOND_ORDER[coupling], **BARRIER)
     assert_ball_matches(sub, single_step_barrier_ball, -2e-3, 3.0, 5e-3, 5e-3, 1e-2)
 
 
@@ -235,16 +245,20 @@ def single_step_small_grain(tmp_path_factory):
                                     SMALL_TIME, SMALL_SAMPLE, **SMALL_GRAIN)
 
 
+@pytest.mark.parametrize("coupling", sorted(SECOND_ORDER))
 @pytest.mark.parametrize("grid", [(1, 1, 1), (1, 1, 2)], ids=["1rank", "2z"])
-def test_smallest_grain_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid,
+def test_smallest_grain_at_the_barrier_decks_step_matches_the_single_step(tmp_path, grid, coupling,
                                                                           single_step_small_grain):
-    # measured on this machine (1 rank): deepest point -0.214 %, grain's lowest point +0.017 %,
-    # rebound speed -0.079 %, largest bond tension +0.006 %, the deepest point along the way
-    # within 0.47 % of its largest excursion (with coupling held: +0.016 %, +0.071 %, -2.1 %,
+    # measured on this machine (1 rank), linear: deepest point +0.214 %, grain's lowest point
+    # +0.017 %, rebound speed -0.079 %, largest bond tension +0.006 %, the deepest point along
+    # the way within 0.47 % of its largest excursion; contact: +0.775 %, +0.019 %, +0.033 %,
+    # -0.317 % (the net a little deeper: the grain is taken to move on at its velocity at the
+    # step's start while the net slows it; with coupling held: -0.016 %, +0.071 %, -2.1 %,
     # +3.0 %, 1.59 %)
     sub = substepped_ball(tmp_path, grid, 2e-5, BARRIER_STEPS[2e-5], SMALL_TIME, SMALL_SAMPLE,
-                          coupling="linear", **SMALL_GRAIN)
-    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 5e-3, 5e-3, 1e-2)
+                          **SECOND_ORDER[coupling], **SMALL_GRAIN)
+    assert_ball_matches(sub, single_step_small_grain, -5e-4, 3.0, 5e-3, 5e-3, 1e-2,
+                        depth_rel=1e-2 if coupling == "contact" else 5e-3)
 
 
 def test_smallest_grain_with_the_held_coupling(tmp_path, single_step_small_grain):
@@ -273,16 +287,18 @@ def test_substepped_restart_on_other_ranks_continues_the_run(tmp_path):
     assert_close(b[:, 1:4], a[:, 1:4], 1e-8 * sag)
 
 
-def test_restart_in_an_impact_continues_the_run(tmp_path):
-    # With coupling linear, the barrier decks' 1.4 kg grain at 4 m/s, 2e-5 s in 29 sub-steps: it
-    # strikes the net from step 550 to 780; the run restarted at step 650 ends (step 1300) with
-    # every atom within 2e-7 m of the uninterrupted run (measured 5.9e-8 m, the same with
-    # coupling held: the restarted setup's contact damping sees full-step velocities); a restart
-    # file without the held forces left 1.0e-6 m.
+@pytest.mark.parametrize("coupling", sorted(SECOND_ORDER))
+def test_restart_in_an_impact_continues_the_run(tmp_path, coupling):
+    # With coupling linear or contact, the barrier decks' 1.4 kg grain at 4 m/s, 2e-5 s in 29
+    # sub-steps: it strikes the net from step 550 to 780; the run restarted at step 650 ends
+    # (step 1300) with every atom within 2e-7 m of the uninterrupted run (measured 5.9e-8 m with
+    # linear, the same with coupling held: the restarted setup's contact damping sees full-step
+    # velocities; 1.04e-7 m with contact, whose records of the setup's contacts see them too); a
+    # restart file without linear's held forces left 1.0e-6 m.
     whole, first, second = (tmp_path / name for name in ("whole", "first", "second"))
     for path in (whole, first, second):
         path.mkdir()
-    common = dict(STEEL, ball=1, nsub=-1, dt=2e-5, every=650, coupling="linear", **BARRIER)
+    common = dict(STEEL, ball=1, nsub=-1, dt=2e-5, every=650, **SECOND_ORDER[coupling], **BARRIER)
     run_deck("in.net_gravity", whole, dict(common, nsteps=1300))
     run = run_deck("in.net_gravity", first, dict(common, nsteps=650, restart=1))
     assert run.blocks[-1][-1]["fnmax"] > 100.0      # N: the grain is on the net at the restart

@@ -17,8 +17,10 @@ from flexnet import runs
 
 ROOT = Path(__file__).resolve().parents[2]
 DECK = "cases/demo/in.barrier"
+# at 1e-5 s, with the net's forces held over its sub-steps (coupling contact needs the own loop)
 FLOW = {"mass": 30, "x_tank": 0.3, "x_net": 0.7, "x_catch": 1.5, "t_settle": 0.15, "t_flow": 0.35,
-        "mesh": 0.105, "snap_every": 0, "thermo_every": 50000, "out_every": 1000}
+        "mesh": 0.105, "snap_every": 0, "thermo_every": 50000, "out_every": 1000, "dt": 1e-5,
+        "net_coupling": "held"}
 COMPARED = ("timeseries.csv", "grains.final.dump", "restart.end")
 
 
