@@ -356,13 +356,15 @@ def bench_contacts(exe, quick, repeat=5, restart=None):
     steps = 400 if quick else 2000
     repeat = 1 if quick else repeat
     with tempfile.TemporaryDirectory() as work:
-        # the demo's grains settling in the tank at t = 0.6 s (0.3 s with --quick)
+        # the demo's grains settling in the tank at t = 0.6 s (0.3 s with --quick), at 1e-5 s with
+        # the net's forces held (as both loops can run it)
         settled = Path(work, "settled")
+        demo = {"dt": 1e-5, "net_coupling": "held"}
         run_lmp(exe, ["-in", "cases/demo/in.barrier", "-var", "out", str(settled)],
-                {"run_steps": 30000 if quick else 60000, "snap_every": 0, "thermo_every": 60000}, 1, ROOT,
+                dict(demo, run_steps=30000 if quick else 60000, snap_every=0, thermo_every=60000), 1, ROOT,
                 settled / "log.liggghts")
         pieces = {"demo, grains settling in the tank": (
-            "cases/demo/in.barrier", {"resume": 1, "restart_file": str(settled / "restart.end"),
+            "cases/demo/in.barrier", {**demo, "resume": 1, "restart_file": str(settled / "restart.end"),
                                       "run_steps": 5 * steps, "out_every": 1000, "thermo_every": 5 * steps,
                                       "snap_every": 0, "restart_every": 100 * steps})}
         if restart is not None:

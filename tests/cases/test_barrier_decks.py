@@ -45,8 +45,8 @@ def expected_count(mass):
     return int(math.floor(mass * (FRACTIONS / m).sum() + 0.5))
 
 
-SHORT = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 1000, "thermo_every": 5000,
-         "snap_every": 0, "vtk_every": 5000}
+SHORT = {"t_settle": 0.05, "t_flow": 0.05, "out_every": 500, "thermo_every": 5000,
+         "snap_every": 0, "vtk_every": 2500}
 PASSING = {"mass": 30, "x_tank": 0.3, "x_net": 1.5, "x_catch": 2.5, "t_settle": 0.5,
            "t_flow": 1.2, "mesh": 0.105, "snap_every": 0, "thermo_every": 50000,
            "crossings_every": 200}
