@@ -92,7 +92,7 @@ public:
     betaeff_ = registry.getMatrixProperty("betaeff", kStyle)->data;
     coeffFrict_ = registry.getMatrixProperty("coeffFrict", kStyle)->data;
     coeffRollFrict_ = registry.getMatrixProperty("coeffRollFrict", kStyle)->data;
-    // the nets of fix bond/parallel ... coupling contact, whose contacts this loop linearises
+    // the nets of fix bond/parallel ... coupling contact, whose contacts this loop records
     nets_.clear();
     if (!own_) return;
     Modify *modify = lmp_->modify;
