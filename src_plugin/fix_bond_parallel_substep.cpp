@@ -122,18 +122,15 @@ void NetSubsteps::gather_contacts(long long step)
   contact_first_.clear();
   contact_f0_.clear();
   contact_x0_.clear();
-  contact_records_.clear();
+  contact_r_.clear();
   const int nrecords = contacts_->count(step);
   if (nrecords == 0) return;
-  // each moving member's place, by local atom
-  const int nmove = list_.nmoving;
-  member_place_.assign(atom->nlocal, -1);
-  for (int m = 0; m < nmove; ++m) member_place_[list_.members[m]] = m;
-  // the records of each member together, in the members' order
+  // the records of each moving member together, in the members' order (a local member's
+  // place in the net's copy is its place among the members, the moving ones first)
   std::vector<std::pair<int, int>> order;
   for (int r = 0; r < nrecords; ++r) {
-    const int i = contacts_->atom(r);
-    if (i < atom->nlocal && member_place_[i] >= 0) order.push_back(std::make_pair(member_place_[i], r));
+    const int m = list_.net_place[contacts_->atom(r)];
+    if (m >= 0 && m < list_.nmoving) order.push_back(std::make_pair(m, r));
   }
   std::sort(order.begin(), order.end());
   for (size_t c = 0; c < order.size(); ++c) {
@@ -144,8 +141,7 @@ void NetSubsteps::gather_contacts(long long step)
       contact_f0_.insert(contact_f0_.end(), &held_f_[3 * m], &held_f_[3 * m] + 3);
       contact_x0_.insert(contact_x0_.end(), &list_.net_x[3 * m], &list_.net_x[3 * m] + 3);
     }
-    const double *record = contacts_->record(order[c].second);
-    contact_records_.insert(contact_records_.end(), record, record + kContactValues);
+    contact_r_.push_back(order[c].second);
   }
   contact_first_.push_back(static_cast<int>(order.size()));
 }
@@ -159,7 +155,7 @@ void NetSubsteps::contact_forces(double tau)
     double *f = &held_f_[3 * m];
     for (int k = 0; k < 3; ++k) f[k] = contact_f0_[3 * c + k];
     for (int r = contact_first_[c]; r < contact_first_[c + 1]; ++r)
-      add_contact_change(&contact_records_[static_cast<size_t>(kContactValues) * r], tau, dx, v, f);
+      add_contact_change(contacts_->record(contact_r_[r]), tau, dx, v, f);
   }
 }
 

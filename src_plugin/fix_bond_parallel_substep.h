@@ -76,10 +76,10 @@ private:
   // substep_kick_drift
   std::vector<double> held_f_, held_t_, rate_f_, rate_t_, kick_v_, kick_w_;
   // per member with contacts: its place m, its other forces F0 and position x0 at the step's
-  // start (3 values each), and where its records start in contact_records_ (one more entry
+  // start (3 values each), and where its records' numbers start in contact_r_ (one more entry
   // closes the last member's)
-  std::vector<int> contact_m_, contact_first_, member_place_;
-  std::vector<double> contact_f0_, contact_x0_, contact_records_;
+  std::vector<int> contact_m_, contact_first_, contact_r_;
+  std::vector<double> contact_f0_, contact_x0_;
 };
 
 }  // namespace flexnet
