@@ -13,13 +13,20 @@ namespace flexnet {
 
 namespace {
 
+const double kSqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
+
+// the law's viscous damping coefficient for the stiffness S of a direction (N s/m)
+__attribute__((always_inline)) inline double damping_coefficient(double betaeff, double S, double meff)
+{
+  return -2. * kSqrtFiveOverSix * betaeff * std::sqrt(S * meff);
+}
+
 // The settings' flags as template parameters: the loop then holds no flag and no branch, and
 // its only conditions are comparisons of doubles, which the compiler turns into vector masks;
 // inlined into each instruction set's variant of hertz_history_batch, so vectorised for each.
 template <bool UPDATE, bool DAMP_T, bool LIMIT>
 __attribute__((always_inline)) inline void batch_loop(ContactBatch &b, double dt, double nktv2p)
 {
-  const double sqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
   const int n = b.n;
 #pragma GCC ivdep
   for (int k = 0; k < n; ++k) {
@@ -54,8 +61,8 @@ __attribute__((always_inline)) inline void batch_loop(ContactBatch &b, double dt
     const double kn = 4. / 3. * b.Yeff[k] * sqrtval / nktv2p;
     const double kt = St / nktv2p;
     const double meff = b.meff[k];
-    const double gamman = -2. * sqrtFiveOverSix * b.betaeff[k] * std::sqrt(Sn * meff);
-    const double gammat_on = -2. * sqrtFiveOverSix * b.betaeff[k] * std::sqrt(St * meff);
+    const double gamman = damping_coefficient(b.betaeff[k], Sn, meff);
+    const double gammat_on = damping_coefficient(b.betaeff[k], St, meff);
     const double gammat = DAMP_T ? gammat_on : 0.0;
     const double Fn_contact = kn * deltan;
     const double Fn_free = -gamman * vn + Fn_contact;
@@ -160,7 +167,6 @@ void hertz_history_batch(ContactBatch &b, const ContactSettings &s)
 ContactState hertz_contact_state(double rsq, double radi, double radj, const HertzCoefficients &c, double meff,
                                  double nktv2p, bool slipping, bool tangential_damping)
 {
-  const double sqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
   const double reff = radi * radj / (radi + radj);
   const double deltan = (radi + radj) - std::sqrt(rsq);
   const double sqrtval = std::sqrt(reff * deltan);
@@ -170,9 +176,9 @@ ContactState hertz_contact_state(double rsq, double radi, double radj, const Her
   ContactState state;
   state.deltan = deltan;
   state.hertz = 4. / 3. * c.Yeff * std::sqrt(reff) / nktv2p;
-  state.cn = -2. * sqrtFiveOverSix * c.betaeff * std::sqrt(Sn * meff);
+  state.cn = damping_coefficient(c.betaeff, Sn, meff);
   state.kt = stick ? St / nktv2p : 0.0;
-  state.ct = stick && tangential_damping ? -2. * sqrtFiveOverSix * c.betaeff * std::sqrt(St * meff) : 0.0;
+  state.ct = stick && tangential_damping ? damping_coefficient(c.betaeff, St, meff) : 0.0;
   return state;
 }
 
