@@ -17,11 +17,11 @@ from flexnet import runs, slurm
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# Table 5, with Table 1's pairs (printed) where no calibrated set exists yet and the sets
-# calibrated to 30 and 24 deg (phi30, phi24), and the D_rm family: case -> (phi, mu_s, mu_r,
+# Table 5 with the sets calibrated to 35, 30, 24 and 19 deg (phi35, phi30, phi24, phi19),
+# and the D_rm family: case -> (phi, mu_s, mu_r,
 # mesh, rigid)
-TABLE5 = {"1-1": (35, 0.8, 0.1, 0.075, 0), "1-2": (30, 0.6, 0.125, 0.075, 0),
-          "1-3": (24, 0.364, 0.088, 0.075, 0), "1-4": (19, 0.233, 0.068, 0.075, 0),
+TABLE5 = {"1-1": (35, 0.8, 0.158, 0.075, 0), "1-2": (30, 0.6, 0.125, 0.075, 0),
+          "1-3": (24, 0.364, 0.088, 0.075, 0), "1-4": (19, 0.3, 0.084, 0.075, 0),
           "2-2": (30, 0.6, 0.125, 0.105, 0), "2-3": (30, 0.6, 0.125, 0.135, 0),
           "150_flexible": (30, 0.6, 0.125, 0.150, 0), "150_rnb": (30, 0.6, 0.125, 0.150, 1),
           "drm_195": (30, 0.6, 0.125, 0.195, 0), "drm_240": (30, 0.6, 0.125, 0.240, 0),
