@@ -59,3 +59,29 @@ def test_command_line(tmp_path):
     assert (tmp_path / "t.png").stat().st_size > 10000
     assert "--baseline" in subprocess.run([sys.executable, str(ROOT / "postprocess/tornado.py"), "--help"],
                                           capture_output=True, text=True).stdout
+
+
+def test_relative_changes_against_the_nearest_of_two_baselines():
+    # a stand-in deck (its own baseline, P 10 +- 1) beside the full scale (P 2.5, gap 0.8
+    # points = 32 % of its P): its setting is compared with its own baseline, in per cent
+    full = runs_table()
+    rows = []
+    for name, changed, values in (("demo", {}, [9.0, 10.0, 11.0]),
+                                  ("demo_e", {"setting_e_grain": 0.6}, [6.0, 7.0, 8.0])):
+        for k, p in enumerate(values):
+            rows.append(dict({"run": f"{name}_seed{k}", "seed_grains": 1000003 + k, "P_final_percent": p,
+                              "setting_material": "phi30", "setting_E_wire_Pa": 2e11, "setting_mu_sc": 0.4,
+                              "setting_e_grain": 0.8, "setting_mass_kg": 120.0}, **changed))
+    full["setting_mass_kg"] = 6025.0
+    runs = pd.concat([full, pd.DataFrame(rows)], ignore_index=True)
+    table = tornado.tornado_table(runs, ["base_seed0", "demo_seed0"], relative=True)
+    demo = table[table["baseline"] == "demo_seed0"].iloc[0]
+    assert demo["change"] == "e_grain 0.8 -> 0.6"
+    # -3 points of 10 with sd 1 each, 3 and 3 runs: Welch half-width 2.776 sqrt(2/3), / 10 %
+    half = 2.776445 * np.sqrt(2 / 3) * 10.0
+    assert demo["delta"] == pytest.approx(-30.0) and demo["ci_high"] == pytest.approx(-30.0 + half, rel=1e-5)
+    assert demo["gap"] == pytest.approx(32.0) and demo["verdict"] == "not resolved"
+    mu = table.set_index("change").loc["mu_sc 0.4 -> 0.3"]
+    assert mu["baseline"] == "base_seed0" and mu["delta"] == pytest.approx(80.0)
+    assert mu["verdict"] == "more than the gap"
+    assert len(table) == 4
