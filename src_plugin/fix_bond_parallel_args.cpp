@@ -23,8 +23,9 @@ const long kMaxSubsteps = 100000;
 // the value was left out.
 bool is_keyword(const std::string &word)
 {
-  static const char *const keywords[] = {"kn",        "ks",      "youngs",  "shear", "radius", "damping", "strength",
-                                         "max_bonds", "dtcheck", "substep", "from",  "file",   "idle",    "coupling"};
+  static const char *const keywords[] = {"kn",      "ks",       "youngs",    "shear",    "radius",
+                                         "damping", "strength", "max_bonds", "dtcheck",  "substep",
+                                         "from",    "file",     "idle",      "coupling", "inertia"};
   for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
     if (word == keywords[k]) return true;
   return false;
@@ -34,7 +35,7 @@ bool is_keyword(const std::string &word)
 
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
-      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0),
+      sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0), inertia(1.0),
       coupling(kCouplingHeld)
 {
 }
@@ -43,7 +44,7 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 {
   BondParallelSettings s;
   ArgReader in("bond/parallel", args);
-  bool have_k = false, have_moduli = false, have_coupling = false;
+  bool have_k = false, have_moduli = false, have_coupling = false, have_inertia = false;
   while (!in.done()) {
     const std::string key = in.word();
     if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
@@ -88,6 +89,9 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     } else if (key == "idle") {
       s.idle_v = in.number("idle", NON_NEGATIVE);  // 0: never idle
       s.idle_a = in.number("idle", NON_NEGATIVE);
+    } else if (key == "inertia") {
+      s.inertia = in.number("inertia", POSITIVE);
+      have_inertia = true;
     } else if (key == "coupling") {
       const std::string value = in.word();
       if (value == "held")
@@ -116,6 +120,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
   if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
   if (s.idle_v > 0.0 && s.substep_request == 0)
     in.fail("'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
+  if (have_inertia && s.substep_request == 0)
+    in.fail("'inertia' needs 'substep': it scales the rotational inertia of the atoms this fix integrates");
   if (have_coupling && s.substep_request == 0)
     in.fail("'coupling' needs 'substep': it is how the sub-steps see the other forces");
   s.modulus_mode = have_moduli;
@@ -146,7 +152,7 @@ ParallelBondParams bond_params(const BondParallelSettings &s, double length0, do
   if (s.damped()) {
     // damping ratios of the two-body oscillators: c = 2 zeta sqrt(m_eff k)
     const double m_eff = mi * mj / (mi + mj);
-    const double i_eff = sphere_inertia(m_eff, std::min(ri, rj));
+    const double i_eff = s.inertia * sphere_inertia(m_eff, std::min(ri, rj));
     const ParallelBondModes k = parallel_bond_stiffness(p, ri, rj);
     p.damp_n = 2.0 * s.zeta_n * std::sqrt(m_eff * k.axial);
     p.damp_t = 2.0 * s.zeta_t * std::sqrt(m_eff * k.shear);

@@ -34,6 +34,7 @@ struct BondParallelSettings {
   int substep_request;                // 0: no sub-stepping, -1: auto, n > 0: n sub-steps
   std::string substep_group;          // the atoms the fix integrates with sub-stepping
   double idle_v, idle_a;              // 'idle': the net at rest below these (m/s, m/s^2); 0: never idle
+  double inertia;                     // 'inertia': the sub-stepped atoms' rotational inertia over a solid sphere's (-)
   Coupling coupling;                  // 'coupling': how the sub-steps see the other forces
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 

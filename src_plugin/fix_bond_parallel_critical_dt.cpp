@@ -48,7 +48,7 @@ CriticalStep bond_parallel_critical_dt(LAMMPS_NS::LAMMPS *lmp, BondList &list, N
     const int i = list.net_atom[p];
     if (!list.masks().integrated(mask[i])) continue;
     scale[2 * p] = 1.0 / std::sqrt(rmass[i]);
-    scale[2 * p + 1] = 1.0 / std::sqrt(sphere_inertia(rmass[i], radius[i]));
+    scale[2 * p + 1] = 1.0 / std::sqrt(list.inertia() * sphere_inertia(rmass[i], radius[i]));
   }
   std::vector<LinearBond> linear(bonds.size());
   for (size_t e = 0; e < bonds.size(); ++e) {

@@ -78,6 +78,7 @@ public:
   ParallelBondParams params(int e) const;
   const ParallelBondState &state(int e) const { return store_.state(bonds[e].owner, bonds[e].slot); }
   bool damped() const { return settings_.damped(); }
+  double inertia() const { return settings_.inertia; }  // over a solid sphere's (keyword 'inertia')
 
   /* Advances the bonds (pass), records those that break, and leaves their forces and torques
      on the local members in member_f, member_t; outside the sub-steps it also adds them to the

@@ -40,7 +40,7 @@ TEST(BondParallelArgs, EveryKeyword)
 {
   const flexnet::BondParallelSettings s =
       parse("from net youngs 2e11 shear 8e10 radius 0.8 damping 0.05 0.1 0.2 strength 3e8 2e8 max_bonds 6 "
-            "dtcheck warn substep auto net_free idle 1e-3 0.01 coupling linear");
+            "dtcheck warn substep auto net_free idle 1e-3 0.01 coupling linear inertia 2.5");
   EXPECT_TRUE(s.modulus_mode);
   EXPECT_EQ(s.kn_or_e, 2e11);
   EXPECT_EQ(s.ks_or_g, 8e10);
@@ -57,6 +57,7 @@ TEST(BondParallelArgs, EveryKeyword)
   EXPECT_EQ(s.idle_v, 1e-3);
   EXPECT_EQ(s.idle_a, 0.01);
   EXPECT_EQ(s.coupling, flexnet::kCouplingLinear);
+  EXPECT_EQ(s.inertia, 2.5);
   EXPECT_EQ(s.source_fix, "net");
   EXPECT_TRUE(s.source_file.empty());
   EXPECT_TRUE(s.damped());
@@ -74,6 +75,7 @@ TEST(BondParallelArgs, Defaults)
   EXPECT_EQ(s.substep_request, 0);
   EXPECT_EQ(s.idle_v, 0.0);
   EXPECT_EQ(s.coupling, flexnet::kCouplingHeld);
+  EXPECT_EQ(s.inertia, 1.0);
   EXPECT_EQ(parse("file pairs.txt kn 1e12 ks 4e11 substep 4 net coupling contact").coupling, flexnet::kCouplingContact);
   EXPECT_FALSE(s.damped());
   EXPECT_FALSE(s.breakable());
@@ -110,6 +112,10 @@ TEST(BondParallelArgs, BadInputNamesTheKeywordAndValue)
             p + "'coupling' expects held, linear or contact, got 'cubic'");
   EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 coupling held"),
             p + "'coupling' needs 'substep': it is how the sub-steps see the other forces");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 inertia 2.5"),
+            p + "'inertia' needs 'substep': it scales the rotational inertia of the atoms this fix integrates");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep auto g inertia 0"), p + "'inertia' must be > 0, got 0");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 substep auto g inertia"), p + "missing value for 'inertia'");
 }
 
 TEST(BondParallelArgs, WarningsForLikelyMistakes)

@@ -19,7 +19,14 @@ eigenvalue by Lanczos iteration over its own linearisation (src_plugin/lanczos.h
   zeta) with zeta = lambda_max(M^-1/2 C M^-1/2) / (2 omega_max) (measured 0.1998, so 8.80855e-6
   s = 0.81996 dt_exact; the largest step at which the amplification matrix of the damped
   linear net has spectral radius 1, found with numpy, is 0.8200 dt_exact). The net set
-  vibrating stays bounded at 0.97 times the fix's step and blows up at 1.03 times it."""
+  vibrating stays bounded at 0.97 times the fix's step and blows up at 1.03 times it.
+- With keyword 'inertia 4' (the net integrated by the fix, one sub-step a step), the fix's
+  step is the exact one of the net whose moments of inertia are 4 times a sphere's, and its
+  own integration is stable at 0.97 times that step and blows up at 1.03 times it: the
+  integrator and the critical step use the same inertia. Measured: 1.88313e-5 s against the
+  spheres' 1.07426e-5 s, 1.75 times (2.5 times the inertia: 1.67480e-5 s), less than the
+  square root of 4 because the fastest mode, the particles' rotation against the bonds'
+  shear, gives way to the stretching of the wires."""
 import numpy as np
 
 from conftest import run_deck
@@ -34,14 +41,15 @@ def skew(a):
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
 
-def exact_critical_step(atoms, bonds, young, shear, radius, density, lam=1.0):
+def exact_critical_step(atoms, bonds, young, shear, radius, density, lam=1.0, inertia_scale=1.0):
     """2 / omega_max of the linearised bonded particles: atoms rows id x y z ..., bonds rows
-    id_lo id_hi length ...; equal particles, moduli in Pa, radius in m, density in kg/m^3."""
+    id_lo id_hi length ...; equal particles, moduli in Pa, radius in m, density in kg/m^3,
+    moments of inertia inertia_scale times a solid sphere's."""
     index = {int(row[0]): k for k, row in enumerate(atoms)}
     pos = atoms[:, 1:4]
     n = len(atoms)
     mass = density * 4.0 / 3.0 * np.pi * radius ** 3
-    inertia = 0.4 * mass * radius ** 2
+    inertia = inertia_scale * 0.4 * mass * radius ** 2
     r_bond = lam * radius
     area, i_bend, j_twist = np.pi * r_bond ** 2, np.pi * r_bond ** 4 / 4, np.pi * r_bond ** 4 / 2
     stiffness = np.zeros((6 * n, 6 * n))
@@ -68,11 +76,12 @@ def exact_critical_step(atoms, bonds, young, shear, radius, density, lam=1.0):
     return 2.0 / np.sqrt(omega2)
 
 
-def net_and_its_critical_steps(tmp_path):
-    run = run_deck("in.net_gravity", tmp_path, dict(FREE_NET, nsteps=1, every=1))
+def net_and_its_critical_steps(tmp_path, net=FREE_NET, inertia_scale=1.0):
+    run = run_deck("in.net_gravity", tmp_path, dict(net, nsteps=1, every=1))
     atoms, bonds = read_atoms(tmp_path / "atoms.dump"), read_bonds(tmp_path / "bonds.dump")
     assert len(atoms) == 151 and len(bonds) == 158
-    return run.blocks[-1][-1]["dtc"], exact_critical_step(atoms, bonds, E, G, RADIUS, DENSITY)
+    return run.blocks[-1][-1]["dtc"], exact_critical_step(atoms, bonds, E, G, RADIUS, DENSITY,
+                                                          inertia_scale=inertia_scale)
 
 
 def test_reported_critical_step_is_the_exact_one(tmp_path):
@@ -108,4 +117,19 @@ def test_damped_net_becomes_unstable_at_the_reported_step(tmp_path):
     # free fall under gravity for 400 steps gives 3e-4 J; the jiggle's vibration adds less
     assert max(row["KinEng"] for row in below.blocks[-1]) < 2e-3
     above = run_deck("in.net_gravity", tmp_path / "above", dict(jiggled, dt=1.03 * dt_c), expect_ok=False)
+    assert blows_up(above), above.blocks[-1][-3:] if above.blocks else above.output[-2000:]
+
+
+def test_inertia_scales_the_critical_step_and_the_integration_alike(tmp_path):
+    for part in ("setup", "sphere", "below", "above"):
+        (tmp_path / part).mkdir()
+    heavy = dict(FREE_NET, nsub=1, inertia=4)
+    dt_c, dt_exact = net_and_its_critical_steps(tmp_path / "setup", heavy, inertia_scale=4.0)
+    assert abs(dt_c / dt_exact - 1.0) <= 1e-6, (dt_c, dt_exact)
+    _, dt_sphere = net_and_its_critical_steps(tmp_path / "sphere")
+    assert 1.3 < dt_exact / dt_sphere < 2.0
+    jiggled = dict(heavy, jiggle=1e-7, nsteps=400, every=20)
+    below = run_deck("in.net_gravity", tmp_path / "below", dict(jiggled, dt=0.97 * dt_exact))
+    assert max(row["KinEng"] for row in below.blocks[-1]) < 2e-3
+    above = run_deck("in.net_gravity", tmp_path / "above", dict(jiggled, dt=1.03 * dt_exact), expect_ok=False)
     assert blows_up(above), above.blocks[-1][-3:] if above.blocks else above.output[-2000:]

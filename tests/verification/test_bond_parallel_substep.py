@@ -307,3 +307,29 @@ def test_restart_in_an_impact_continues_the_run(tmp_path, coupling):
     a, b = read_atoms(whole / "atoms.dump"), read_atoms(second / "atoms.dump")
     np.testing.assert_array_equal(a[:, 0], b[:, 0])
     assert_close(b[:, 1:4], a[:, 1:4], 2e-7)
+
+
+# 'inertia 2.5' (the wire segment's moment of inertia across it, src_plugin/doc/fix_bond_parallel.md)
+# at the barrier decks' 2e-5 s with coupling contact: 18 sub-steps instead of 29, against the
+# spheres' single step
+INERTIA_STEPS = "(time step 2e-05 s in 18 sub-steps of 1.11111e-06 s)"
+
+
+def test_wire_inertia_at_the_barrier_decks_step_matches_the_spheres_single_step(tmp_path, single_step_barrier_ball,
+                                                                                 single_step_small_grain):
+    # measured on this machine (1 rank), 1.4 kg grain: deepest point +0.155 %, lowest +0.001 %,
+    # rebound -0.037 %, tension +0.139 %; 36.8 mm grain: +0.634, +0.021, -0.278, -0.953 %. The
+    # net's deepest point along the way follows the spheres' within 0.16 % of its excursion
+    # while the 1.4 kg grain presses on it (14 ms), but the net's ringing after the impact has
+    # another phase (the physics, not the step: the same in single steps of 5e-7 s): up to
+    # 5.0 % (1.4 kg, at 59 ms) and 8.5 % (36.8 mm, at 20 ms) of the excursion
+    for name, reference, ball, time, sample, tension in (
+            ("heavy", single_step_barrier_ball, BARRIER, BALL_TIME, SAMPLE, 5e-3),
+            ("small", single_step_small_grain, SMALL_GRAIN, SMALL_TIME, SMALL_SAMPLE, 1.5e-2)):
+        (tmp_path / name).mkdir()
+        sub = substepped_ball(tmp_path / name, (1, 1, 1), 2e-5, INERTIA_STEPS, time, sample, inertia=2.5,
+                              **SECOND_ORDER["contact"], **ball)
+        if name == "heavy":
+            assert_ball_matches(sub, reference, -2e-3, 3.0, 5e-3, tension, 0.1)
+        else:
+            assert_ball_matches(sub, reference, -5e-4, 3.0, 5e-3, tension, 0.15, depth_rel=1e-2)
