@@ -32,6 +32,7 @@ cent with eight seeds) it leaves out.
       --baseline full_base_seed1000003 --baseline demo_base_seed1000003 --out tornado.png
 """
 import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -106,7 +107,7 @@ def tornado_table(runs, baselines, paper_p=PAPER_P, relative=False):
 
 def plot_tornado(table, path, relative=False):
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(8, 0.5 * len(table) + 1.5))
+    fig, ax = plt.subplots(figsize=(10, 0.6 * len(table) + 1.5))
     y = np.arange(len(table))[::-1]
     ax.barh(y, table["delta"], color="0.6")
     err = np.nan_to_num(np.vstack([table["delta"] - table["ci_low"], table["ci_high"] - table["delta"]]))
@@ -118,10 +119,10 @@ def plot_tornado(table, path, relative=False):
     ax.axvline(0.0, color="k", linewidth=0.8)
     ax.set_yticks(y)
     several = table["baseline"].nunique() > 1
-    ax.set_yticklabels([f"{c} ({b.rsplit('_seed', 1)[0]})" if several else c
+    ax.set_yticklabels([textwrap.fill(f"{c} ({b.rsplit('_seed', 1)[0]})" if several else c, 40)
                         for c, b in zip(table["change"], table["baseline"])], fontsize=8)
-    ax.set_xlabel("change of the final passing ratio P (" +
-                  ("per cent of the baseline's P" if relative else "percentage points") + ", 95 % interval)")
+    ax.set_xlabel("change of the final P (" + ("% of the baseline's P" if relative else "percentage points") +
+                  ", 95 % interval)")
     ax.grid(axis="x", alpha=0.3)
     save(fig, path)
 
