@@ -126,7 +126,8 @@ TEST(BondParallelArgs, WarningsForLikelyMistakes)
 }
 
 // Modulus mode: k = E / L0; the damping of each mode is 2 zeta sqrt(m_eff k_mode), with
-// m_eff = m_i m_j / (m_i + m_j) and, for bending, the inertia 2/5 m_eff r_min^2.
+// m_eff = m_i m_j / (m_i + m_j) and, for bending, the inertia 2/5 m_eff r_min^2 (times F of
+// 'inertia').
 TEST(BondParallelArgs, CoefficientsOfOneBond)
 {
   const flexnet::BondParallelSettings s = parse("from net youngs 2e11 shear 8e10 damping 0.05 0.1 0.2");
@@ -138,6 +139,12 @@ TEST(BondParallelArgs, CoefficientsOfOneBond)
   EXPECT_NEAR(p.damp_n, 2.0 * 0.05 * std::sqrt(m_eff * p.kn * A), 1e-12 * p.damp_n);
   EXPECT_NEAR(p.damp_t, 2.0 * 0.1 * std::sqrt(m_eff * p.ks * A), 1e-12 * p.damp_t);
   EXPECT_NEAR(p.damp_r, 2.0 * 0.2 * std::sqrt(0.4 * m_eff * rj * rj * p.kn * I), 1e-12 * p.damp_r);
+  // 'inertia F' scales the rotational inertia, so the bending damping by sqrt(F), not the others
+  const flexnet::ParallelBondParams heavy = flexnet::bond_params(
+      parse("from net youngs 2e11 shear 8e10 damping 0.05 0.1 0.2 substep auto g inertia 4"), L0, mi, mj, ri, rj);
+  EXPECT_NEAR(heavy.damp_r, 2.0 * p.damp_r, 1e-12 * p.damp_r);
+  EXPECT_DOUBLE_EQ(heavy.damp_n, p.damp_n);
+  EXPECT_DOUBLE_EQ(heavy.damp_t, p.damp_t);
   const flexnet::ParallelBondParams undamped =
       flexnet::bond_params(parse("from net kn 1e12 ks 4e11"), L0, mi, mj, ri, rj);
   EXPECT_EQ(undamped.kn, 1e12);
