@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),
         ("t_settle", "0.1"), ("t_flow", "0.6"), ("snap_every", "0"), ("run_steps", "17500"),
-        ("crossings_every", "200")]
+        ("crossings_every", "200"), ("rest_v", "0")]   # the whole flow, not ended at rest (the decks' default)
 
 
 CASES = ["1-3", "150_rnb"]
