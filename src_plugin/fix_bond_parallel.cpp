@@ -54,8 +54,7 @@ flexnet::BondParallelSettings settings_from(LAMMPS *lmp, int narg, char **arg)
 FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), settings(settings_from(lmp, narg, arg)), store(settings.maxbond), list(lmp, settings, store),
       ghosts(lmp, this, list), breaks(lmp),
-      substeps(lmp, list, store, ghosts, breaks, settings.coupling == flexnet::kCouplingLinear, contact_records(),
-               settings.inertia),
+      substeps(lmp, list, store, ghosts, breaks, settings.coupling == flexnet::kCouplingLinear, contact_records()),
       idle(lmp, list), idle_now(false), nsub(1), max_length0(0.0), dt_critical(0.0), stats_step(-1)
 {
   for (size_t w = 0; w < settings.warnings.size(); ++w) flexnet::warn(lmp, settings.warnings[w]);

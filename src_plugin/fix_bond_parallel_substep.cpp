@@ -26,7 +26,7 @@ void NetSubsteps::first_half(int nsub, double t_end, bool rows)
   const double *rmass = atom->rmass, *radius = atom->radius;
   const double h = update->dt / nsub;
   const double dtf = 0.5 * h * force->ftm2v;
-  const double dtfrotate = dtf / (inertia_ * kSphereInertia);
+  const double dtfrotate = dtf / (list_.inertia() * kSphereInertia);  // keyword 'inertia'
   const int nmove = list_.nmoving;
   const std::vector<int> &members = list_.members;
   double *const x = list_.net_x.empty() ? NULL : &list_.net_x[0];
@@ -164,7 +164,7 @@ void NetSubsteps::second_half(int nsub)
   double **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const double dtf = 0.5 * (update->dt / nsub) * force->ftm2v;
-  const double dtfrotate = dtf / (inertia_ * kSphereInertia);
+  const double dtfrotate = dtf / (list_.inertia() * kSphereInertia);  // keyword 'inertia'
   for (int m = 0; m < list_.nmoving; ++m) {
     const int i = list_.members[m];
     const double dtfm = dtf / rmass[i];

@@ -42,12 +42,10 @@ class NetGhostComm;
 
 class NetSubsteps : protected LAMMPS_NS::Pointers {
 public:
-  // contacts: the rows of 'coupling contact', NULL for the other couplings; inertia: the
-  // integrated atoms' rotational inertia over a solid sphere's (keyword 'inertia')
+  // contacts: the rows of 'coupling contact', NULL for the other couplings
   NetSubsteps(LAMMPS_NS::LAMMPS *lmp, BondList &list, BondStore &store, NetGhostComm &comm, BondBreakLog &breaks,
-              bool linear, const NetContactRecords *contacts, double inertia)
-      : Pointers(lmp), list_(list), store_(store), comm_(comm), breaks_(breaks), linear_(linear), contacts_(contacts),
-        inertia_(inertia)
+              bool linear, const NetContactRecords *contacts)
+      : Pointers(lmp), list_(list), store_(store), comm_(comm), breaks_(breaks), linear_(linear), contacts_(contacts)
   {
   }
   /* The step's first half: nsub sub-steps of the step ending at t_end (s), the last one
@@ -73,7 +71,6 @@ private:
   BondBreakLog &breaks_;
   bool linear_;  // 'coupling linear'
   const NetContactRecords *contacts_;
-  double inertia_;
   // per moving member, three values each (x, y, z): its other forces and torques at the step's
   // start, their change per sub-step, and its two kick factors (h / m, h / I), for
   // substep_kick_drift
