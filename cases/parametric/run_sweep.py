@@ -129,7 +129,7 @@ def case_command(case, nprocs, exe, state, out, variables):
     """The command line that runs (or continues) one case from the repository root."""
     variables = list(variables)
     if state == "interrupted":
-        variables += [("resume", 1), ("restart_file", os.path.relpath(runs.resume_file(out), ROOT))]
+        variables += runs.resume_variables(out, ROOT)
     return runs.deck_command(exe, os.path.relpath(case_deck(case), HERE.parents[1]), variables, nprocs)
 
 

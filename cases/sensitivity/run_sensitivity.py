@@ -72,7 +72,7 @@ def run_variables(variables, seed, state, out, extra=()):
     the newest restart file (LIGGGHTS keeps the first value given)."""
     pairs = list(variables) + list(extra) + [("seed_grains", str(seed))]
     if state == "interrupted":
-        pairs += [("resume", "1"), ("restart_file", str(Path(runs.resume_file(out)).relative_to(ROOT)))]
+        pairs += runs.resume_variables(out)
     return pairs
 
 

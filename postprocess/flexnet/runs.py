@@ -78,6 +78,12 @@ def resume_file(out):
     return max(files, key=lambda f: f.stat().st_mtime) if files else None
 
 
+def resume_variables(out, root=ROOT):
+    """The deck variables that continue a run from its newest restart file (its path relative
+    to root, the repository's, where the runners start lmp_auto)."""
+    return [("resume", "1"), ("restart_file", os.path.relpath(resume_file(out), root))]
+
+
 def record_wall(out, call, elapsed):
     """Appends this call's wall time so far to the run's wall.csv (one row per progress line;
     a call is named by its start time), so that a piece killed mid-run still counts."""
