@@ -6,7 +6,7 @@ the rows per run and the tornado chart of the change in P against the gap to the
 Each run goes to cases/sensitivity/output/<setting>_seed<seed>/ (git-ignored). Resumable: a
 run with restart.end is done and skipped; one with restart.a or restart.b continues from the
 newer. The demo deck (the scale-down domain, about a minute a run on one core) stands in for
-the inputs that act where grains meet the net; the full-scale deck (about 20 minutes a run on
+the inputs that act where grains meet the net; the full-scale deck (about 14 minutes a run on
 two ranks) is needed for the net's height and the release (README.md).
 
 --collect (after or without runs) reads every finished run folder with
