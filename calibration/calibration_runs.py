@@ -41,9 +41,9 @@ PARTS = ("sand_pile", "column_sliding", "amplification")
 
 # the columns that name one result of a results CSV: a newer row with the same values replaces
 # it (floats that a CSV round trip changes in the last digit are no names); tables made from
-# another file (the grid's map and picks) are replaced whole
+# another file (the grid's map and picks, the scale effect) are replaced whole
 REFERENCE_KEYS = {"summary.csv": ["quantity", "deck"]}
-DERIVED = {"grid_map.csv", "grid_pairs.csv"}
+DERIVED = {"grid_map.csv", "grid_pairs.csv", "scale_effect.csv"}
 
 
 def result_keys(name, columns):

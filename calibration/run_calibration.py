@@ -47,7 +47,8 @@ Run from the repository root:
   materials   named material sets (--materials phi30 ..., cases/common/in.materials) in the
               amplified scaled pile, or with --real-size in the real-size one, --seeds seeds:
               the check of a calibrated set (sand_pile/output/material_piles.csv), and its
-              scale effect (material_piles_real.csv).
+              scale effect (material_piles_real.csv; scale_effect.csv: each set's real-size
+              angle against its amplified one, the difference with its 95 % interval).
 
   reference   copies the results of the calls before (each part's CSV, Markdown and PNG
               files at the top of its output folder, and the summary) into the committed

@@ -3,10 +3,11 @@ runout), the amplified (mu_s, mu_r) grid with its map and picked pairs, and the 
 sets, in the amplified or the real-size pile."""
 import pandas as pd
 
+import compare_settings
 import pile_map
 import repose_angle
-from calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, save_runs, variables_label,
-                              variables_tag)
+from calibration_runs import (ROOT, output, recorded_run, reference, run_folder, run_unless_done, save_runs,
+                              variables_label, variables_tag)
 from dumps import read_last
 from flexnet.decks import deck_variables
 
@@ -98,13 +99,14 @@ def materials(opts, names, real_size=False):
     material_piles_real.csv) with the set's name, and one summary row per set."""
     rows, piles = [], []
     protocol = REAL_SIZE_PILE if real_size else pile_map.AMPLIFIED_PILE
+    record = "material_piles_real.csv" if real_size else "material_piles.csv"
     variables = list(dict(protocol, **dict(opts.variables)).items())
     for name in names:
         values = deck_variables(ROOT / SAND_PILE_DECK, [("material", name)])
         mu_s, mu_r, target = float(values["mu_s"]), float(values["mu_r"]), float(values["phi_deg"])
         angles = []
         for seed in SEEDS[:opts.seeds]:
-            pile = pile_angles(opts, mu_r, mu_s, seed, variables=variables, record="grid.csv")
+            pile = pile_angles(opts, mu_r, mu_s, seed, variables=variables, record=record)
             pile["material"] = name
             piles.append(pile)
             angles.append(pile["repose_deg"])
@@ -117,6 +119,35 @@ def materials(opts, names, real_size=False):
                          str(seed) for seed in SEEDS[:opts.seeds])})
     out = output("sand_pile")
     out.mkdir(parents=True, exist_ok=True)
-    save_runs(out / ("material_piles_real.csv" if real_size else "material_piles.csv"), piles,
-              keys=["material", "seed", "settings"])
+    save_runs(out / record, piles, keys=["material", "seed", "settings"])
+    if real_size:
+        effect = scale_effect(recorded_runs("material_piles.csv"), recorded_runs(record))
+        effect.to_csv(out / "scale_effect.csv", index=False)
+        print(effect[["material", "reference_mean", "mean", "difference", "difference_ci_low",
+                      "difference_ci_high", "verdict"]].to_string(index=False))
     return rows
+
+
+def recorded_runs(name):
+    """Every pile of the sand pile's runs CSV name, from its output and its reference folder
+    (a pile in both once, the output's)."""
+    found = [folder / name for folder in (output("sand_pile"), reference("sand_pile")) if (folder / name).exists()]
+    if not found:
+        return pd.DataFrame(columns=["material", "seed", "settings", "repose_deg"])
+    table = pd.concat([pd.read_csv(path, dtype={"settings": str}) for path in found], ignore_index=True)
+    table["settings"] = table["settings"].fillna("")
+    return table.drop_duplicates(subset=["material", "seed", "settings"], keep="first")
+
+
+def scale_effect(amplified, real):
+    """Per material set piled both ways: its real-size piles' angle against its amplified
+    piles' (compare_settings.compare: both means with their 95 % intervals, the difference
+    real-size minus amplified with Welch's interval and whether it is resolved); the column
+    material names the set."""
+    frames = [compare_settings.compare(amplified[amplified["material"] == name], real[real["material"] == name],
+                                       name, quantities=("repose_deg",))
+              for name in sorted(set(amplified["material"]) & set(real["material"]))]
+    frames = [f for f in frames if not f.empty]
+    if not frames:
+        return pd.DataFrame(columns=["material"] + compare_settings.COLUMNS[1:])
+    return pd.concat(frames, ignore_index=True).rename(columns={"reference": "material"})

@@ -294,24 +294,37 @@ def test_save_runs_keeps_a_run_listed_twice_once(tmp_path):
 
 def test_materials_part_piles_each_named_set(tmp_path, monkeypatch):
     # the sets' mu_s and mu_r come from cases/common/in.materials; a fake pile stands at
-    # 10 + 100 mu_r + 5 mu_s degrees
+    # 10 + 100 mu_r + 5 mu_s degrees, plus 1 degree for the second seed and 2 at real size
     monkeypatch.setattr(calibration_runs, "ROOT", tmp_path)         # outputs in tmp, decks real
-    seen = []
+    seen, records = [], set()
 
     def fake_pile(opts, mu_r, mu_s, seed, variables, record):
         seen.append((mu_s, mu_r, dict(variables)["ampl"]))
-        return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s, "mu_r": mu_r, "mu_s": mu_s, "seed": seed,
-                "settings": rc.variables_label(variables)}
+        records.add(record)
+        real = 2.0 if dict(variables)["ampl"] == "1.0" else 0.0
+        return {"repose_deg": 10.0 + 100.0 * mu_r + 5.0 * mu_s + sand_pile_runs.SEEDS.index(seed) + real,
+                "mu_r": mu_r, "mu_s": mu_s, "seed": seed, "settings": rc.variables_label(variables)}
 
     monkeypatch.setattr(sand_pile_runs, "pile_angles", fake_pile)
     rows = rc.materials(rc.RunOptions(seeds=2), ["paper30", "paper35"])
     assert set(seen) == {(0.6, 0.068, "1.8"), (0.8, 0.1, "1.8")} and len(seen) == 4
-    assert [r["paper"] for r in rows] == [30.0, 35.0] and rows[0]["ours"] == pytest.approx(19.8)
+    assert [r["paper"] for r in rows] == [30.0, 35.0] and rows[0]["ours"] == pytest.approx(20.3)
     piles = pd.read_csv(tmp_path / "calibration/sand_pile/output/material_piles.csv")
     assert list(piles["material"]) == ["paper30", "paper30", "paper35", "paper35"]
     rc.materials(rc.RunOptions(seeds=1), ["paper19"], real_size=True)
     assert seen[-1] == (0.233, 0.068, "1.0")
     assert (tmp_path / "calibration/sand_pile/output/material_piles_real.csv").exists()
+    # each part looks up piles whose folders have gone in its own runs CSV
+    assert records == {"material_piles.csv", "material_piles_real.csv"}
+    # the scale effect: paper19 has no amplified piles; paper30, two seeds each way, stands
+    # 2 degrees higher at real size, Welch's interval 2 +- t(0.975, 2) sqrt(0.5/2 + 0.5/2)
+    rc.materials(rc.RunOptions(seeds=2), ["paper30"], real_size=True)
+    effect = pd.read_csv(tmp_path / "calibration/sand_pile/output/scale_effect.csv")
+    assert list(effect["material"]) == ["paper30"]
+    row = effect.iloc[0]
+    assert (row["reference_mean"], row["mean"], row["difference"]) == pytest.approx((20.3, 22.3, 2.0))
+    assert row["difference_ci_high"] - 2.0 == pytest.approx(4.302653 * 0.5 ** 0.5, rel=1e-6)
+    assert row["verdict"] == "not resolved" and row["runs"] == 2
 
 
 def reference_and_output(tmp_path, monkeypatch, part):
