@@ -12,15 +12,18 @@ The grading CSV has the columns diameter_mm and mass_fraction, four rows (the de
 groups; the diameters are those of the real material: the deck multiplies them by its
 amplification factor, 1.8 by default, --var ampl 1.0 to simulate them as they are), fractions
 summing to 1. The friction angle gives (mu_s, mu_r) by linear interpolation between the four
-pairs of the paper's Table 1 (19-35 deg; outside that range the advisor refuses). D_rm = d_m /
+material sets calibrated in this engine to 19, 24, 30 and 35 degrees (phi19 ... phi35 of
+cases/common/in.materials: the amplified grains' pile stands at the angle; --pairs paper
+interpolates Table 1's printed EDEM pairs instead; outside 19-35 deg the advisor refuses). D_rm = d_m /
 d90 uses the d90 of the simulated grains (the smallest group diameter, times the amplification,
 with 90 % of the mass at or below it).
 
 Cost and limits, honestly: every mesh size is one full run of the reduced case (about half the
 full-scale case's grains for 8 s of flow); runs are resumable and skipped when done, exactly as
-run_sweep.py's. The answer is as good as the model's calibration: our own sand piles do not
-reproduce Table 1's angles (calibration/README.md), so --phi names the paper's friction pairs,
-not a measured property of your material; one run per mesh size is one realisation of a
+run_sweep.py's. The answer is as good as the model's calibration: the calibrated sets' piles
+stand at their angles within about 1 degree at the mean, with 95 % intervals of up to +-5
+degrees (calibration/README.md), and between two sets the pair is an interpolation, not a
+calibrated pile; the grains' interface friction is the sets' mu_sc 0.4; one run per mesh size is one realisation of a
 chaotic flow (the demo's P varied by about 2 points between seeds); mesh sizes must be whole
 multiples of the net's particle spacing (15 mm); the geometry, slope and barrier height are the
 study's, not your site's.
@@ -47,8 +50,22 @@ from flexnet import paper, stats
 
 HERE = Path(__file__).resolve().parent
 
-# Table 1 of the paper: angle of repose (deg), mu_s, mu_r
-TABLE1 = paper.TABLE1
+# the material sets calibrated in this engine to Table 1's angles (cases/common/in.materials)
+CALIBRATED_SETS = ("phi19", "phi24", "phi30", "phi35")
+
+
+def friction_pairs(kind="calibrated"):
+    """[(angle of repose in deg, mu_s, mu_r)], by angle: the calibrated sets' pairs as the decks
+    read them ("calibrated") or Table 1's printed pairs ("paper")."""
+    if kind == "paper":
+        return [tuple(pair) for pair in paper.TABLE1]
+    if kind != "calibrated":
+        raise ValueError(f"unknown pairs '{kind}' (calibrated or paper)")
+    pairs = []
+    for name in CALIBRATED_SETS:
+        values = run_sweep.deck_variables(HERE / "in.barrier", [("material", name)])
+        pairs.append((float(values["phi_deg"]), float(values["mu_s"]), float(values["mu_r"])))
+    return sorted(pairs)
 
 
 def read_grading(path):
@@ -69,11 +86,11 @@ def read_grading(path):
     return [(d / 1e3, w) for d, w in zip(frame["diameter_mm"], frame["mass_fraction"])]
 
 
-def friction_pair(phi):
-    """(mu_s, mu_r) for an angle of repose, linear between Table 1's pairs."""
-    if not TABLE1[0][0] <= phi <= TABLE1[-1][0]:
-        raise ValueError(f"phi {phi} deg is outside Table 1's {TABLE1[0][0]:g}-{TABLE1[-1][0]:g} deg")
-    for (p0, s0, r0), (p1, s1, r1) in zip(TABLE1, TABLE1[1:]):
+def friction_pair(phi, pairs):
+    """(mu_s, mu_r) for an angle of repose, linear between the pairs (friction_pairs)."""
+    if not pairs[0][0] <= phi <= pairs[-1][0]:
+        raise ValueError(f"phi {phi:g} deg is outside the pairs' {pairs[0][0]:g}-{pairs[-1][0]:g} deg")
+    for (p0, s0, r0), (p1, s1, r1) in zip(pairs, pairs[1:]):
         if phi <= p1:
             a = (phi - p0) / (p1 - p0)
             return s0 + a * (s1 - s0), r0 + a * (r1 - r0)
@@ -123,8 +140,8 @@ def advice(rows, target):
     return (float(sure.max()) if len(sure) else None, float(likely.max()) if len(likely) else None)
 
 
-def variables_for(grading, phi, mesh, label):
-    mu_s, mu_r = friction_pair(phi)
+def variables_for(grading, phi, mesh, label, pairs):
+    mu_s, mu_r = friction_pair(phi, pairs)
     values = [("test", f"advisor_{label}_mesh{round(mesh * 1e3)}"), ("mesh", mesh),
               ("rigid", 0), ("mu_s", round(mu_s, 6)), ("mu_r", round(mu_r, 6)), ("phi_deg", phi),
               ("out", f"cases/parametric/output/advisor_{label}/mesh{round(mesh * 1e3)}")]
@@ -139,6 +156,9 @@ def main(argv=None):
     parser.add_argument("grading", type=Path, help="CSV: diameter_mm, mass_fraction (4 rows)")
     parser.add_argument("--phi", type=float, required=True, help="angle of repose (deg, 19-35)")
     parser.add_argument("--target", type=float, required=True, help="largest acceptable final P (%%)")
+    parser.add_argument("--pairs", choices=("calibrated", "paper"), default="calibrated",
+                        help="the (mu_s, mu_r) pairs --phi is interpolated between: the sets calibrated in "
+                             "this engine (default) or Table 1's printed ones")
     parser.add_argument("--meshes", nargs="+", type=float, default=[75, 105, 135, 150],
                         help="mesh sizes to try (mm, multiples of 15; default 75 105 135 150)")
     parser.add_argument("--label", default="custom", help="name of this study's output folder")
@@ -157,7 +177,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         grading = read_grading(args.grading)
-        friction_pair(args.phi)
+        pairs = friction_pairs(args.pairs)
+        friction_pair(args.phi, pairs)
     except ValueError as err:
         parser.error(str(err))
     for mesh_mm in args.meshes:
@@ -166,7 +187,7 @@ def main(argv=None):
     rows = []
     for mesh_mm in sorted(args.meshes):
         # the user's --var first: LIGGGHTS keeps the first definition of a variable
-        mine = variables_for(grading, args.phi, mesh_mm / 1e3, args.label)
+        mine = variables_for(grading, args.phi, mesh_mm / 1e3, args.label, pairs)
         user = [(key, value) for key, value in args.var]
         variables = user + [(k, v) for k, v in mine if k not in dict(user)]
         name = dict(variables)["test"]

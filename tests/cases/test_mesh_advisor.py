@@ -35,12 +35,26 @@ def test_grading_csv(tmp_path):
 
 
 def test_friction_pairs_of_table_1():
-    assert ma.friction_pair(30.0) == pytest.approx((0.6, 0.068))
-    assert ma.friction_pair(19.0) == pytest.approx((0.233, 0.068))
+    table1 = ma.friction_pairs("paper")
+    assert ma.friction_pair(30.0, table1) == pytest.approx((0.6, 0.068))
+    assert ma.friction_pair(19.0, table1) == pytest.approx((0.233, 0.068))
     # halfway between 30 (0.6, 0.068) and 35 (0.8, 0.1)
-    assert ma.friction_pair(32.5) == pytest.approx((0.7, 0.084))
-    with pytest.raises(ValueError, match="outside Table 1"):
-        ma.friction_pair(40.0)
+    assert ma.friction_pair(32.5, table1) == pytest.approx((0.7, 0.084))
+    with pytest.raises(ValueError, match="outside the pairs' 19-35 deg"):
+        ma.friction_pair(40.0, table1)
+    with pytest.raises(ValueError, match="unknown pairs 'edem'"):
+        ma.friction_pairs("edem")
+
+
+def test_friction_pairs_of_the_calibrated_sets():
+    # the decks' sets (cases/common/in.materials): phi19 (0.3, 0.084), phi24 (0.364, 0.088),
+    # phi30 (0.6, 0.125), phi35 (0.8, 0.158)
+    sets = ma.friction_pairs()
+    assert [p[0] for p in sets] == [19.0, 24.0, 30.0, 35.0]
+    assert ma.friction_pair(30.0, sets) == pytest.approx((0.6, 0.125))
+    assert ma.friction_pair(19.0, sets) == pytest.approx((0.3, 0.084))
+    assert ma.friction_pair(32.5, sets) == pytest.approx((0.7, 0.1415))
+    assert ma.friction_pair(27.0, sets) == pytest.approx((0.482, 0.1065))
 
 
 def test_d90_and_advice():
@@ -85,7 +99,7 @@ def test_tiny_advisor_run(tmp_path):
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
         table = pd.read_csv(advice)
         assert list(table["mesh_mm"]) == [75, 150]
-        mu_s, mu_r = ma.friction_pair(27.0)
+        mu_s, mu_r = ma.friction_pair(27.0, ma.friction_pairs())
         assert table["mu_s"].tolist() == pytest.approx([mu_s] * 2)
         assert table["mu_r"].tolist() == pytest.approx([mu_r] * 2)
         assert table["d90_mm"].tolist() == pytest.approx([1.8 * 40] * 2)
