@@ -11,11 +11,17 @@ interval (flexnet.stats.welch_difference).
                                    setting, tests/benchmarks/results.md)
 
 Several references (repeat --reference, each with a --label) are each compared with the one
-compared setting; the rows of all go into one CSV.
+compared setting; the rows of all go into one CSV. --select PATTERN (repeatable) keeps only
+the runs whose name (the run column) matches one of the patterns (fnmatch), in every file:
+the way to take one setting out of a file that holds several.
 
   /usr/bin/python3 postprocess/compare_settings.py paper30/runs.csv \\
       --reference phi30/runs.csv --label phi30 --csv paper30/compare_phi30.csv
+  /usr/bin/python3 postprocess/compare_settings.py paper30/runs.csv \\
+      --reference cases/sensitivity/reference/runs.csv --label phi30 \\
+      --select 'full_base_*' --select 'paper30_*'
 """
+import fnmatch
 import sys
 from pathlib import Path
 
@@ -33,6 +39,13 @@ COLUMNS = ["reference", "quantity", "reference_runs", "reference_mean", "referen
 
 def _sample(table, quantity):
     return table[quantity].dropna().to_numpy(dtype=float) if quantity in table else np.array([])
+
+
+def selected(table, patterns):
+    """The rows of a runs table whose run matches one of the fnmatch patterns (all without)."""
+    if not patterns:
+        return table
+    return table[[any(fnmatch.fnmatchcase(str(run), p) for p in patterns) for run in table["run"]]]
 
 
 def compare(reference, runs, label, quantities=QUANTITIES):
@@ -68,6 +81,8 @@ def main(argv=None):
     parser.add_argument("--reference", type=Path, action="append", required=True,
                         help="rows per run of a reference setting (repeatable)")
     parser.add_argument("--label", action="append", help="a name for each --reference (default its file's stem)")
+    parser.add_argument("--select", action="append", default=[], metavar="PATTERN",
+                        help="only the runs whose name matches (fnmatch; repeatable: any of them)")
     parser.add_argument("--csv", type=Path, help="write the comparison here")
     args = parser.parse_args(argv)
     labels = args.label or [path.stem for path in args.reference]
@@ -76,9 +91,9 @@ def main(argv=None):
     for path in [args.runs] + args.reference:
         if not path.exists():
             parser.error(f"no such file: {path}")
-    runs = pd.read_csv(args.runs)
-    table = pd.concat([compare(pd.read_csv(path), runs, label) for path, label in zip(args.reference, labels)],
-                      ignore_index=True)
+    runs = selected(pd.read_csv(args.runs), args.select)
+    table = pd.concat([compare(selected(pd.read_csv(path), args.select), runs, label)
+                       for path, label in zip(args.reference, labels)], ignore_index=True)
     if args.csv:
         table.to_csv(args.csv, index=False)
     print(table.drop(columns=["reference_ci_low", "reference_ci_high", "ci_low", "ci_high"])

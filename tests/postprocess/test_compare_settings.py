@@ -56,6 +56,15 @@ def test_command_line_writes_one_block_per_reference(tmp_path):
     assert done.returncode == 0, done.stderr
     out = pd.read_csv(tmp_path / "out.csv")
     assert list(out["reference"]) == ["a", "c"] and list(out["verdict"]) == ["higher", "not resolved"]
+    # one file holding two settings: --select takes one of them out
+    pd.concat([table([1.0, 2.0, 3.0]).assign(run=["x_1", "x_2", "x_3"]),
+               table([9.0, 9.5]).assign(run=["y_1", "y_2"])]).to_csv(tmp_path / "both.csv", index=False)
+    picked = subprocess.run([sys.executable, script, str(tmp_path / "b.csv"), "--reference", str(tmp_path / "both.csv"),
+                             "--select", "x_*", "--select", "r*", "--csv", str(tmp_path / "picked.csv")],
+                            capture_output=True, text=True)
+    assert picked.returncode == 0, picked.stderr
+    row = pd.read_csv(tmp_path / "picked.csv").iloc[0]
+    assert (row["reference_runs"], row["reference_mean"], row["runs"]) == (3, 2.0, 3)
     bad = subprocess.run([sys.executable, script, str(tmp_path / "b.csv"), "--reference", str(tmp_path / "a.csv"),
                           "--label", "a", "--label", "x"], capture_output=True, text=True)
     assert bad.returncode == 2 and "1 --reference but 2 --label" in bad.stderr
