@@ -154,12 +154,14 @@ def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
                 [figures["deposit_final_m"]], float("nan"), source)]
 
 
-def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv"):
-    """The full-scale case with the calibrated material phi30: one row per quantity over its
-    runs to rest (postprocess/run_statistics.py's rows, one per grain seed)."""
-    runs = pd.read_csv(path)
+def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30"):
+    """The full-scale case with a material set (phi30, the calibrated one; paper30, Table 1's
+    printed pair): one row per quantity over its runs to rest (postprocess/run_statistics.py's
+    rows, one per grain seed); "not measured" rows while the file does not exist."""
+    runs = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=[
+        "P_final_percent", "t_stable_s", "t_P95_s", "deflection_max_m", "deposit_final_m"])
     source = relative(path)
-    quantity = "full-scale {} with phi30 ({})"
+    quantity = "full-scale {} with " + material + " ({})"
     return [row(quantity.format("final P", "%"), 1.7, runs["P_final_percent"], P_TOLERANCE, source),
             row(quantity.format("time from first contact to a stable deposit",
                                 "s; the project's criterion; the paper: within 2 s"), 2.0,
@@ -186,7 +188,9 @@ def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
 
 def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
-            + full_scale_rows() + calibrated_full_scale_rows() + statement_rows())
+            + full_scale_rows() + calibrated_full_scale_rows()
+            + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
+            + statement_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

@@ -15,6 +15,10 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        against the mesh: does clogging follow D_rm or the mesh alone? (drawn
                        once a D_rm family case has a finished run)
   design_table.csv     the rows the charts are drawn from (group 1, 2 or drm)
+  case_statistics.csv  per case and quantity of the summary (P and P by route, the times to a
+                       stable deposit and to 95 / 99 % of P, peak deflection, deposit height,
+                       the wedge, segregation): its finished runs' mean, standard deviation
+                       and 95 % interval (postprocess/run_statistics.py's statistics)
   statements.md        the paper's seven statements of Section 5 next to what the runs show,
                        each with the numbers, a verdict judged by 95 % intervals over the
                        seeds (agrees, disagrees, not resolved) and, where not resolved, the
@@ -35,6 +39,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+import run_statistics
 from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
 from flexnet import paper, stats
 from plotting import command_line, pyplot, save
@@ -86,6 +91,29 @@ def design_table(summary, d_rm="grains"):
                          "t_ci_high": t_high, "never_stable": int(runs["t_stable_s"].isna().sum()),
                          "rigid": int(runs["rigid"].iloc[0])})
     return pd.DataFrame(rows)
+
+
+def case_statistics(summary):
+    """Per case (Table 5's order, then the D_rm family) and quantity of run_statistics
+    .QUANTITIES that the summary has: its finished runs' count, mean, sd and 95 % interval
+    (a stabilisation that never came is left out of the mean: never_stable counts it; a case
+    that never stabilised has a t_stable_s row of 0 runs)."""
+    finished, _ = _cases(summary, list(dict.fromkeys(GROUP1 + GROUP2 + DRM)))
+    if finished.empty:
+        return pd.DataFrame(columns=["case", "quantity", "runs", "mean", "sd", "ci_low", "ci_high", "seeds",
+                                     "never_stable"])
+    table = finished.reset_index()
+    table = table.assign(setting_case=table["case"], setting_material=table.get("material", ""),
+                         seed_grains=table.get("seed_grains", ""))   # summaries before seeds have none
+    result = run_statistics.statistics(table)
+    result.insert(0, "case", result["setting"].str.split(",").str[0].str.removeprefix("case="))
+    never = table.groupby("case", sort=False)["t_stable_s"].apply(lambda t: int(t.isna().sum()))
+    result["never_stable"] = [never[c] if q == "t_stable_s" else 0 for c, q in zip(result["case"], result["quantity"])]
+    stable = set(result[result["quantity"] == "t_stable_s"]["case"])
+    unstable = [{"case": c, "quantity": "t_stable_s", "runs": 0, "never_stable": n,
+                 "seeds": " ".join(str(s) for s in table[table["case"] == c]["seed_grains"])}
+                for c, n in never.items() if c not in stable]
+    return pd.concat([result.drop(columns=["setting"]), pd.DataFrame(unstable)], ignore_index=True)
 
 
 def _errors(frame, column, low, high):
@@ -397,6 +425,7 @@ def main(argv=None):
             plot_passing_ratio(runs, args.out_dir / name)
     table = design_table(summary, args.d_rm)
     table.to_csv(args.out_dir / "design_table.csv", index=False)
+    case_statistics(summary).to_csv(args.out_dir / "case_statistics.csv", index=False)
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
     if (table["group"] == "drm").any():

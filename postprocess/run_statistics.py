@@ -86,6 +86,15 @@ def small_low_minus_high(atoms, x_net, length):
     return shares[0] - shares[1]
 
 
+def deposit_numbers(dump, x_net, length=1.0, bin_width=0.05, v_rest=0.05):
+    """The wedge (wedge_numbers) and segregation (small_low_minus_high) of the grains at rest
+    in a run's final dump (path), over `length` (m) upstream of the net at x_net (m)."""
+    atoms = deposit_profile.at_rest(read_last(dump), v_rest)
+    numbers = wedge_numbers(deposit_profile.wedge_profile(atoms, x_net, length, bin_width))
+    numbers["small_low_minus_high_points"] = small_low_minus_high(atoms, x_net, length)
+    return numbers
+
+
 def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
     """The numbers of the run in `folder` (see the module's text), with its setting's fields."""
     folder = Path(folder)
@@ -105,10 +114,7 @@ def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
                                                run_description.value(description, "net_top_m"),
                                                description["rho_grain_kg_per_m3"], total_kg))
     if (folder / "grains.final.dump").exists():
-        atoms = deposit_profile.at_rest(read_last(folder / "grains.final.dump"), v_rest)
-        x_net = description["x_net_m"]
-        row.update(wedge_numbers(deposit_profile.wedge_profile(atoms, x_net, length, bin_width)))
-        row["small_low_minus_high_points"] = small_low_minus_high(atoms, x_net, length)
+        row.update(deposit_numbers(folder / "grains.final.dump", description["x_net_m"], length, bin_width, v_rest))
     setting = {key: value for key, value in description.items() if key not in PER_RUN}
     setting = {key: (" ".join(map(str, value)) if isinstance(value, list) else value)
                for key, value in setting.items()}

@@ -27,7 +27,11 @@ D_rm_paper with the paper's d90 of 43 mm, t_contact_s, P_final_percent, t_stable
 first contact until P grows by less than STABLE_RATE percentage points per second over every
 later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end of the run),
 deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the run's wall time over all
-the calls that ran it, see wall_seconds), finished (at the end of the flow or at rest).
+the calls that ran it, see wall_seconds), finished (at the end of the flow or at rest),
+t_P95_s and t_P99_s (from first contact until P reaches 95 / 99 % of its final value), with
+crossings_every P_under/through/over_percent (P by route), and once finished the deposit's
+wedge_net_m, wedge_upstream_m, wedge_angle_deg (its surface at the net and 1 m upstream, and
+its slope) and small_low_minus_high_points (segregation; postprocess/run_statistics.py).
 
   /usr/bin/python3 cases/parametric/run_sweep.py                    # all, each on all cores
   /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
@@ -50,6 +54,7 @@ import barrier_plots
 import crossings
 import dumps
 import grading
+import run_statistics
 from flexnet import paper, runs, slurm
 from flexnet.decks import ROOT, deck_variables, t_end
 
@@ -258,8 +263,10 @@ def route_percentages(path, values, total_kg):
 
 def case_row(case, variables, d90=None):
     """The summary row of one run from its output folder, None if it has no time series yet;
-    d90 (m) defaults to that of the grains it generated. A run with -var crossings_every N
-    also gets P split by route (route_percentages)."""
+    d90 (m) defaults to that of the grains it generated. With it the times until P reaches 95
+    and 99 % of its final value; a run with -var crossings_every N also gets P split by route
+    (route_percentages), a finished one the wedge and segregation of its deposit at rest
+    (run_statistics.deposit_numbers, over 1 m upstream of the net)."""
     values = deck_variables(case_deck(case), case_variables(case, variables))
     out = output_dir(case, values)
     if not (out / "timeseries.csv").exists():
@@ -267,9 +274,13 @@ def case_row(case, variables, d90=None):
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
     row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
                       runs.wall_seconds(out), runs.ended_at_rest(out))
+    row["t_P95_s"] = run_statistics.time_to_share(frame, 95.0)
+    row["t_P99_s"] = run_statistics.time_to_share(frame, 99.0)
     if (out / "crossings.dump").exists():
         total = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
         row.update(route_percentages(out / "crossings.dump", values, total))
+    if row["finished"] and (out / "grains.final.dump").exists():
+        row.update(run_statistics.deposit_numbers(out / "grains.final.dump", float(values["x_net"])))
     return row
 
 

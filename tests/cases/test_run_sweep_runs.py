@@ -3,8 +3,8 @@ flexible net, mu_s 0.364) and 150_rnb (150 mm rigid net, mu_s 0.6), each on a 0.
 and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pieces of 17500
 steps: the first invocation leaves both cases interrupted, the second continues them from
 their restart files to the end, a third skips them; the time series are seamless and the
-summary rows have the contact, P (split by where the grains passed the net) and the runs'
-state."""
+summary rows have the contact, P (split by where the grains passed the net), the deposit's
+wedge and the runs' state."""
 import os
 import subprocess
 import sys
@@ -16,6 +16,7 @@ import pytest
 
 import barrier_plots
 from dumps import read_last
+import run_statistics
 import run_sweep as rs
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,6 +73,14 @@ def test_sweep_resumes_and_summarises(tmp_path):
     # add up to the grains past the plane at the end (none of those went back upstream)
     routes = rows[[f"P_{route}_percent" for route in ("under", "through", "over")]].sum(axis=1)
     assert np.allclose(routes, rows["P_final_percent"], rtol=1e-6, atol=1e-9)
+    # the times to 95 and 99 % of P and the deposit's wedge and segregation, as
+    # postprocess/run_statistics.py reads them from the run's own description
+    for case in CASES:
+        expected = run_statistics.run_row(outs[case])
+        for column in ("t_P95_s", "t_P99_s", "wedge_net_m", "wedge_upstream_m", "wedge_angle_deg",
+                       "small_low_minus_high_points"):
+            assert rows.loc[case, column] == pytest.approx(expected[column], nan_ok=True), (case, column)
+    assert rows["wedge_net_m"].notna().all() and (rows["t_P95_s"] <= rows["t_P99_s"]).all()
     # the rigid net does not move; the flexible one does
     assert rows.loc["150_rnb", "deflection_max_m"] == 0.0 < rows.loc["1-3", "deflection_max_m"]
     # cases/common/in.restart_to_dump writes from a restart file the dump the run ends with

@@ -40,3 +40,10 @@ def test_row_by_hand():
 
 def test_committed_table_is_current():
     assert pvo.main(["--check"]) == 0, "cases/paper_vs_ours.csv is stale: run postprocess/paper_vs_ours.py"
+
+
+def test_full_scale_rows_of_a_set_not_run_yet():
+    # a material whose runs file does not exist yet has its rows, each "not measured"
+    rows = pvo.calibrated_full_scale_rows(pvo.ROOT / "cases/full_scale/reference/none/runs.csv", "paper35")
+    assert len(rows) == 5 and all(r["verdict"] == "not measured" and r["runs"] == 0 for r in rows)
+    assert all("with paper35" in r["quantity"] for r in rows)

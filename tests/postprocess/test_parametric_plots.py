@@ -154,3 +154,22 @@ def test_paper_statements_need_finished_runs(tmp_path):
     assert "2-3 not run" in table.loc[6, "ours"]
     text = pp.statements_markdown(table)
     assert text.count("\n") == 9 and "| lower friction gives a higher P |" in text
+
+
+def test_case_statistics(tmp_path):
+    # three seeds per case at value +- SPREAD: mean the case's value, sd SPREAD, the interval
+    # t(0.975, 2) SPREAD / sqrt(3) either side; 150_flexible never stabilises
+    summary = pd.read_csv(sweep(tmp_path, leave_out=("1-4",)))
+    summary.loc[summary["case"] == "2-2", "finished"] = False
+    summary["finished"] = summary["finished"].fillna(True).astype(bool)
+    table = pp.case_statistics(summary).set_index(["case", "quantity"])
+    assert "1-4" not in table.index.get_level_values("case") and "2-2" not in table.index.get_level_values("case")
+    row = table.loc[("1-3", "P_final_percent")]
+    assert (row["runs"], row["mean"], row["sd"]) == pytest.approx((3, 4.0, SPREAD))
+    assert row["ci_high"] - 4.0 == pytest.approx(4.302653 * SPREAD / np.sqrt(3.0), rel=1e-6)
+    assert table.loc[("150_rnb", "t_stable_s"), "mean"] == pytest.approx(2.5)
+    never = table.loc[("150_flexible", "t_stable_s")]
+    assert never["runs"] == 0 and never["never_stable"] == 3 and np.isnan(never["mean"])
+    assert table.loc[("150_flexible", "P_final_percent"), "never_stable"] == 0
+    assert table.loc[("1-1", "t_stable_s"), "never_stable"] == 0
+    assert pp.case_statistics(summary[summary["case"] == "none"]).empty
