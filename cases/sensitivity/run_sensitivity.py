@@ -10,7 +10,9 @@ the inputs that act where grains meet the net; the full-scale deck (about 14 min
 two ranks) is needed for the net's height and the release (README.md).
 
 --collect (after or without runs) reads every finished run folder with
-postprocess/run_statistics.py's rows and writes output/runs.csv, output/statistics.csv and,
+postprocess/run_statistics.py's rows, keeps the committed rows (reference/runs.csv) of runs
+whose folders are not here (another machine, an earlier session), and writes output/runs.csv,
+output/statistics.csv and,
 with postprocess/tornado.py in per cent of each baseline's P, output/tornado.csv and
 output/tornado.png. Its first baseline, whose P is compared with the paper's 1.7 %, is
 full_base if it has runs, else the committed full-scale runs (--full-scale-runs).
@@ -34,6 +36,7 @@ from flexnet.decks import ROOT
 HERE = Path(__file__).resolve().parent
 SETTINGS = HERE / "settings.csv"
 OUTPUT = HERE / "output"
+REFERENCE_RUNS = HERE / "reference" / "runs.csv"
 FULL_SCALE_RUNS = ROOT / "cases/full_scale/reference/phi30/runs.csv"
 # the demo ensembles' first eight grain seeds (cases/demo/reference/contact_ensemble_runs.csv)
 SEEDS = [1000003, 1000033, 1000037, 1000039, 1000081, 1000099, 1000117, 1000121]
@@ -110,11 +113,23 @@ def baselines(table, full_scale_runs=FULL_SCALE_RUNS):
     return table, full[:1] + [sorted(n for n in names if n.startswith(f"{o}_seed"))[0] for o in others]
 
 
-def collect(settings, output=OUTPUT, full_scale_runs=FULL_SCALE_RUNS):
+def with_committed(table, settings, committed=REFERENCE_RUNS):
+    """The rows of these runs, plus the committed rows (a runs CSV) of the settings' runs that
+    are not among them: runs whose folders are elsewhere keep their place in the statistics."""
+    if not Path(committed).exists():
+        return table
+    earlier = pd.read_csv(committed)
+    here = set(table["run"]) if len(table) else set()
+    keep = [run not in here and str(run).rsplit("_seed", 1)[0] in settings for run in earlier["run"]]
+    return pd.concat([table, earlier[keep]], ignore_index=True)
+
+
+def collect(settings, output=OUTPUT, full_scale_runs=FULL_SCALE_RUNS, committed=REFERENCE_RUNS):
     folders = finished_folders(settings, output)
-    if not folders:
-        raise SystemExit(f"no finished runs in {output}")
-    table = pd.DataFrame([run_statistics.run_row(folder) for folder in folders])
+    table = with_committed(pd.DataFrame([run_statistics.run_row(folder) for folder in folders]), settings,
+                           committed)
+    if table.empty:
+        raise SystemExit(f"no finished runs in {output} and none committed in {committed}")
     table.to_csv(Path(output) / "runs.csv", index=False)
     run_statistics.statistics(table).to_csv(Path(output) / "statistics.csv", index=False)
     joined, names = baselines(table, full_scale_runs)

@@ -73,3 +73,19 @@ def test_baselines_take_full_base_first_else_the_committed_runs(tmp_path):
     with_full = pd.concat([table, pd.DataFrame({"run": ["full_base_seed9"], "P_final_percent": [2.4]})])
     joined, names = rsens.baselines(with_full, committed)
     assert names == ["full_base_seed9", "demo_base_seed1"] and len(joined) == 4
+
+
+def test_collect_keeps_the_committed_runs_whose_folders_are_elsewhere(tmp_path):
+    # a run here replaces its committed row; committed runs of known settings stay, others not
+    committed = tmp_path / "runs.csv"
+    pd.DataFrame({"run": ["demo_base_seed1", "demo_base_seed2", "gone_seed1"],
+                  "P_final_percent": [10.0, 11.0, 5.0]}).to_csv(committed, index=False)
+    here = pd.DataFrame({"run": ["demo_base_seed1", "full_base_seed1"], "P_final_percent": [10.5, 2.5]})
+    joined = rsens.with_committed(here, {"demo_base": None, "full_base": None}, committed)
+    assert list(joined["run"]) == ["demo_base_seed1", "full_base_seed1", "demo_base_seed2"]
+    assert list(joined["P_final_percent"]) == [10.5, 2.5, 11.0]
+    assert rsens.with_committed(here, {}, tmp_path / "none.csv") is here
+    empty = rsens.with_committed(pd.DataFrame(), {"demo_base": None}, committed)
+    assert list(empty["run"]) == ["demo_base_seed1", "demo_base_seed2"]
+    with pytest.raises(SystemExit, match="none committed"):
+        rsens.collect({"demo_base": None}, tmp_path / "out", committed=tmp_path / "none.csv")
