@@ -136,16 +136,25 @@ def save_runs(path, records, replace_label=None, keys=None):
     pd.concat([previous, records], ignore_index=True).to_csv(path, index=False)
 
 
-def recorded_run(name, part, match):
-    """The last row of a part's runs CSV (name, in its output or else its reference folder)
-    whose columns equal match (a dict), as a dict; None if there is none. The result of a run
-    whose output folder has gone (a new machine, a committed reference run), so that the suite
-    does not run it again."""
+def runs_table(name, part):
+    """A part's runs CSV (name) as one table: the rows of its output folder's, then those of
+    its reference folder's, settings as text ("" for none); None if neither folder has it."""
     found = [folder / name for folder in (output(part), reference(part)) if (folder / name).exists()]
     if not found:
         return None
     table = pd.concat([pd.read_csv(path, dtype={"settings": str}) for path in found], ignore_index=True)
     table["settings"] = table["settings"].fillna("")
+    return table
+
+
+def recorded_run(name, part, match):
+    """The last row of a part's runs CSV (name, in its output or else its reference folder)
+    whose columns equal match (a dict), as a dict; None if there is none. The result of a run
+    whose output folder has gone (a new machine, a committed reference run), so that the suite
+    does not run it again."""
+    table = runs_table(name, part)
+    if table is None:
+        return None
     hit = pd.Series(True, index=table.index)
     for key, value in match.items():
         hit &= table[key] == value if isinstance(value, str) else np.isclose(table[key], value)

@@ -6,7 +6,7 @@ import pandas as pd
 import compare_settings
 import pile_map
 import repose_angle
-from calibration_runs import (ROOT, output, recorded_run, reference, run_folder, run_unless_done, save_runs,
+from calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs,
                               variables_label, variables_tag)
 from dumps import read_last
 from flexnet.decks import deck_variables
@@ -131,11 +131,9 @@ def materials(opts, names, real_size=False):
 def recorded_runs(name):
     """Every pile of the sand pile's runs CSV name, from its output and its reference folder
     (a pile in both once, the output's)."""
-    found = [folder / name for folder in (output("sand_pile"), reference("sand_pile")) if (folder / name).exists()]
-    if not found:
+    table = runs_table(name, "sand_pile")
+    if table is None:
         return pd.DataFrame(columns=["material", "seed", "settings", "repose_deg"])
-    table = pd.concat([pd.read_csv(path, dtype={"settings": str}) for path in found], ignore_index=True)
-    table["settings"] = table["settings"].fillna("")
     return table.drop_duplicates(subset=["material", "seed", "settings"], keep="first")
 
 
