@@ -130,7 +130,8 @@ def statistics(table):
     t; NaN with a single run), from run rows (run_row)."""
     rows = []
     keys = setting_columns(table)
-    groups = table.groupby(keys, dropna=False, sort=False) if keys else [((), table)]
+    # one key by name, not as a list of one: pandas then gives its value, not a 1-tuple
+    groups = table.groupby(keys if len(keys) > 1 else keys[0], dropna=False, sort=False) if keys else [((), table)]
     for key, group in groups:
         label = {"setting": ", ".join(f"{k[len('setting_'):]}={v}" for k, v in zip(keys, np.atleast_1d(key)))
                  if keys else ""}
