@@ -103,10 +103,11 @@ def case_statistics(summary):
         return pd.DataFrame(columns=["case", "quantity", "runs", "mean", "sd", "ci_low", "ci_high", "seeds",
                                      "never_stable"])
     table = finished.reset_index()
-    table = table.assign(setting_case=table["case"], setting_material=table.get("material", ""),
+    table = table.assign(setting_material=table.get("material", ""),
                          seed_grains=table.get("seed_grains", ""))   # summaries before seeds have none
-    result = run_statistics.statistics(table)
-    result.insert(0, "case", result["setting"].str.split(",").str[0].str.removeprefix("case="))
+    result = pd.concat([run_statistics.statistics(runs).assign(case=case)
+                        for case, runs in table.groupby("case", sort=False)], ignore_index=True)
+    result.insert(0, "case", result.pop("case"))
     never = table.groupby("case", sort=False)["t_stable_s"].apply(lambda t: int(t.isna().sum()))
     result["never_stable"] = [never[c] if q == "t_stable_s" else 0 for c, q in zip(result["case"], result["quantity"])]
     stable = set(result[result["quantity"] == "t_stable_s"]["case"])
