@@ -63,6 +63,11 @@ def run_folder(setting, seed, output=OUTPUT):
     return Path(output) / f"{setting}_seed{seed}"
 
 
+def setting_of(run):
+    """The setting of a run by its name (its folder's, run_folder)."""
+    return str(run).rsplit("_seed", 1)[0]
+
+
 def run_state(out):
     """'done' (restart.end written), 'interrupted' (restart.a or .b to continue) or 'new'."""
     if (Path(out) / "restart.end").exists():
@@ -108,7 +113,7 @@ def baselines(table, full_scale_runs=FULL_SCALE_RUNS):
         committed = pd.read_csv(full_scale_runs)
         table = pd.concat([table, committed], ignore_index=True)
         full = [str(committed["run"].iloc[0])]
-    others = sorted({n.rsplit("_seed", 1)[0] for n in names if n.rsplit("_seed", 1)[0].endswith("_base")}
+    others = sorted({setting_of(n) for n in names if setting_of(n).endswith("_base")}
                     - {"full_base"})
     return table, full[:1] + [sorted(n for n in names if n.startswith(f"{o}_seed"))[0] for o in others]
 
@@ -120,7 +125,7 @@ def with_committed(table, settings, committed=REFERENCE_RUNS):
         return table
     earlier = pd.read_csv(committed)
     here = set(table["run"]) if len(table) else set()
-    keep = [run not in here and str(run).rsplit("_seed", 1)[0] in settings for run in earlier["run"]]
+    keep = [run not in here and setting_of(run) in settings for run in earlier["run"]]
     return pd.concat([table, earlier[keep]], ignore_index=True)
 
 
