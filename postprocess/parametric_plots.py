@@ -19,7 +19,8 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        stable deposit and to 95 / 99 % of P, peak deflection, deposit height,
                        the wedge, segregation): its finished runs' mean, standard deviation
                        and 95 % interval (postprocess/run_statistics.py's statistics)
-  statements.md        the paper's seven statements of Section 5 next to what the runs show,
+  statements.md        the paper's seven statements of Section 5, and its conclusions' design rule
+                       in D_rm (on the D_rm family), next to what the runs show,
                        each with the numbers, a verdict judged by 95 % intervals over the
                        seeds (agrees, disagrees, not resolved) and, where not resolved, the
                        seeds per case that the measured spread says would resolve it
@@ -40,8 +41,9 @@ import numpy as np
 import pandas as pd
 
 import run_statistics
-from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
+from barrier_plots import first_contact_time, read_timeseries, since_contact
 from flexnet import paper, stats
+from flexnet.runs import seed_folder
 from plotting import command_line, pyplot, save
 
 GROUP1 = ["1-1", "1-2", "1-3", "1-4"]
@@ -323,7 +325,8 @@ def never_part(runs, statement, case):
 
 
 def paper_statements_parts(runs):
-    """Every comparison that Section 5's seven statements need, one row each, judged by 95 %
+    """Every comparison that Section 5's seven statements and the conclusions' design rule (in
+    D_rm, judged on the D_rm family) need, one row each, judged by 95 %
     intervals over the seeds of each case (finished runs only): statement, comparison, cases,
     ours (the runs' values), mean (of the quantity or of the difference), ci_low, ci_high, runs
     (seeds of the case with fewest), verdict (agrees, disagrees, not resolved, not run),
@@ -336,6 +339,8 @@ def paper_statements_parts(runs):
     s5 = f"135 mm needs about 4 s (within {ABOUT_4:g} s)"
     s6 = "the 150 mm flexible net never stabilises: it leaks continuously"
     s7 = "the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s"
+    s8 = "conclusions: a flexible mesh of about 3 d90 traps the majority of the grains (P < 50 %)"
+    s9 = "conclusions: at 3.5 d90 a flexible mesh never forms stable arches: it leaks continuously"
     parts = []
     for high, low in zip(GROUP1, GROUP1[1:]):   # 35 > 30 > 24 > 19 deg
         parts.append(difference_part(runs, s1, high, low, f"P({low}) - P({high}) > 0"))
@@ -356,6 +361,10 @@ def paper_statements_parts(runs):
     parts.append(difference_part(runs, s7, largest, "150_rnb", f"P(150_rnb) - P({largest}, the largest of 75-135 mm) > 0",
                                  smaller + ["150_rnb"]))
     parts.append(band_part(runs, s7, "150_rnb", "t_stable_s", -np.inf, 3.0, "s", "t_stable(150_rnb) <= 3 s"))
+    # the conclusions' design rule, stated in D_rm, tested on the D_rm family (the paper's D_rm
+    # for our grains): drm_240 stands at D_rm 3.10, drm_270 at 3.49
+    parts.append(band_part(runs, s8, "drm_240", "P_final_percent", -np.inf, 50.0, "%", "P(drm_240) < 50 %"))
+    parts.append(never_part(runs, s9, "drm_270"))
     return pd.DataFrame(parts)
 
 
@@ -402,9 +411,27 @@ def statements_markdown(table):
     return "\n".join(lines) + "\n"
 
 
-def case_series(summary_path, case):
-    """The time series of one case, next to the summary (output/<case>/timeseries.csv)."""
-    return read_timeseries(Path(summary_path).parent / case / "timeseries.csv")
+def run_series(summary_path, row):
+    """The time series of one run (a summary row), next to the summary: output/<case>_seed<seed>/
+    timeseries.csv, or output/<case>/ for a run at the deck's own seed."""
+    return read_timeseries(Path(summary_path).parent / seed_folder(row["case"], row.get("seed_grains"))
+                           / "timeseries.csv")
+
+
+def plot_passing_cases(curves, path):
+    """P against time since first contact, each case's runs (seeds) in one colour with one
+    legend entry. curves: (label, [frame since contact, ...]) per case."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for i, (label, frames) in enumerate(curves):
+        for j, frame in enumerate(frames):
+            ax.plot(frame["t_impact_s"], frame["P_percent"], color=f"C{i}", linewidth=1.0,
+                    label=f"{label} ({len(frames)} run{'s' if len(frames) > 1 else ''})" if j == 0 else None)
+    ax.set_xlabel("time since first contact (s)")
+    ax.set_ylabel("particle passing ratio P (%)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, path)
 
 
 def main(argv=None):
@@ -417,13 +444,13 @@ def main(argv=None):
     summary = pd.read_csv(args.summary)
     args.out_dir.mkdir(parents=True, exist_ok=True)
     for name, cases in (("passing_group1.png", GROUP1), ("passing_group2.png", GROUP2)):
-        runs = []
+        curves = {}
         for _, row in group_rows(summary, cases).iterrows():
-            frame = case_series(args.summary, row["case"])
+            frame = run_series(args.summary, row)
             if not np.isnan(first_contact_time(frame)):
-                runs.append((curve_label(row), since_contact(frame)))
-        if runs:
-            plot_passing_ratio(runs, args.out_dir / name)
+                curves.setdefault(curve_label(row), []).append(since_contact(frame))
+        if curves:
+            plot_passing_cases(list(curves.items()), args.out_dir / name)
     table = design_table(summary, args.d_rm)
     table.to_csv(args.out_dir / "design_table.csv", index=False)
     case_statistics(summary).to_csv(args.out_dir / "case_statistics.csv", index=False)

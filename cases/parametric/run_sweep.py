@@ -87,7 +87,7 @@ def seed_variables(variables, seed):
     if seed is None:
         return variables
     out = dict(variables).get("out", "cases/parametric/output/${test}")
-    return [(k, v) for k, v in variables if k != "out"] + [("out", f"{out}_seed{seed}"), ("seed_grains", str(seed))]
+    return [(k, v) for k, v in variables if k != "out"] + [("out", runs.seed_folder(out, seed)), ("seed_grains", str(seed))]
 
 
 def output_dir(case, values):
@@ -375,7 +375,7 @@ def main(argv=None):
                     variables = seed_variables(args.var, seed)
                     job = submit_slurm(case, args.np, args.exe, args.redo, variables)
                     if job:
-                        label = case if seed is None else f"{case}_seed{seed}"
+                        label = runs.seed_folder(case, seed)
                         jobs[label] = (job, deck_variables(case_deck(case), case_variables(case, variables)))
             if args.no_wait:
                 return 0

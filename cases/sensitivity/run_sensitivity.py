@@ -60,7 +60,7 @@ def read_settings(path=SETTINGS):
 
 
 def run_folder(setting, seed, output=OUTPUT):
-    return Path(output) / f"{setting}_seed{seed}"
+    return Path(output) / runs.seed_folder(setting, seed)
 
 
 def setting_of(run):

@@ -66,6 +66,15 @@ def loop_times(log_text):
     return [(float(s), int(p), int(n), int(a)) for s, p, n, a in LOOP.findall(log_text)]
 
 
+def seed_folder(name, seed):
+    """The folder name of one grain seed's run of a case or setting, <name>_seed<seed>; the
+    name alone for a run at its deck's own seed (seed None, or NaN in a summary written
+    before runs had seeds)."""
+    if seed is None or seed != seed:
+        return name
+    return f"{name}_seed{int(seed)}"
+
+
 def ended_at_rest(out):
     """True if the run's log says that its flow ended early, the grains at rest (rest_v > 0)."""
     log = Path(out) / "log.liggghts"

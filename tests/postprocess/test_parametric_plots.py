@@ -20,7 +20,8 @@ ROOT = Path(__file__).resolve().parents[2]
 CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.0, 2.5),
          "1-4": (19, 75, 0, 5.5, 3.0), "2-2": (30, 105, 0, 2.5, 2.2), "2-3": (30, 135, 0, 6.0, 4.0),
          "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.5),
-         "drm_195": (30, 195, 0, 20.0, np.nan), "drm_270_rnb": (30, 270, 1, 25.0, 3.5)}
+         "drm_195": (30, 195, 0, 20.0, np.nan), "drm_240": (30, 240, 0, 22.0, np.nan),
+         "drm_270": (30, 270, 0, 24.0, np.nan), "drm_270_rnb": (30, 270, 1, 25.0, 3.5)}
 
 
 # the seeds' offsets from a case's value, times SPREAD: mean 0, standard deviation SPREAD
@@ -39,12 +40,13 @@ def sweep(tmp_path, leave_out=(), seeds=OFFSETS):
                          "rigid": rigid, "D_rm": mesh / 77.0, "D_rm_paper": mesh / 43.0,
                          "P_final_percent": p_final + SPREAD * offset,
                          "t_stable_s": t_stable + SPREAD * offset})
-        folder = tmp_path / case
-        folder.mkdir()
-        p = p_final * np.clip((t - 2.0) / 2.0, 0.0, 1.0)
-        pd.DataFrame({"time_s": t, "P_percent": p, "deposit_m": 0.1, "deflection_m": 0.01,
-                      "near_net": (t >= 2.0).astype(int), "door_open": 1}).to_csv(
-            folder / "timeseries.csv", index=False)
+            # each seed's run in its own folder, as run_sweep.py names them
+            folder = tmp_path / f"{case}_seed{1000003 + k}"
+            folder.mkdir()
+            p = (p_final + SPREAD * offset) * np.clip((t - 2.0) / 2.0, 0.0, 1.0)
+            pd.DataFrame({"time_s": t, "P_percent": p, "deposit_m": 0.1, "deflection_m": 0.01,
+                          "near_net": (t >= 2.0).astype(int), "door_open": 1}).to_csv(
+                folder / "timeseries.csv", index=False)
     path = tmp_path / "summary.csv"
     pd.DataFrame(rows).to_csv(path, index=False)
     return path
@@ -58,7 +60,7 @@ def test_design_table_groups_and_d_rm(tmp_path):
     assert list(table[table["group"] == "2"]["case"]) == ["1-2", "2-2", "2-3", "150_flexible",
                                                           "150_rnb"]
     # the D_rm family: 2-3 (135 mm) and the cases run of it
-    assert list(table[table["group"] == "drm"]["case"]) == ["2-3", "drm_195", "drm_270_rnb"]
+    assert list(table[table["group"] == "drm"]["case"]) == ["2-3", "drm_195", "drm_240", "drm_270", "drm_270_rnb"]
     g2 = table[table["group"] == "2"].set_index("case")
     assert g2.loc["2-3", "D_rm"] == pytest.approx(135 / 77.0)
     assert np.isnan(g2.loc["150_flexible", "t_stable_s"]) and g2.loc["150_rnb", "rigid"] == 1
@@ -76,7 +78,7 @@ def test_missing_cases_are_left_out(tmp_path):
     summary = pd.read_csv(sweep(tmp_path, leave_out=("1-4", "2-3")))
     table = pp.design_table(summary)
     assert "1-4" not in set(table["case"]) and "2-3" not in set(table["case"])
-    assert len(table) == 4 + 5 - 2 + 2
+    assert len(table) == 4 + 5 - 2 + 4
 
 
 def test_unfinished_runs_stay_off_the_charts(tmp_path):
@@ -84,7 +86,7 @@ def test_unfinished_runs_stay_off_the_charts(tmp_path):
     summary = pd.read_csv(path)
     summary["finished"] = summary["case"] != "1-4"
     table = pp.design_table(summary)
-    assert "1-4" not in set(table["case"]) and len(table) == 4 + 5 - 1 + 3
+    assert "1-4" not in set(table["case"]) and len(table) == 4 + 5 - 1 + 5
 
 
 def test_command_line(tmp_path):
@@ -96,18 +98,18 @@ def test_command_line(tmp_path):
     for name in ("passing_group1.png", "passing_group2.png", "design_charts.png", "drm_chart.png"):
         assert (out / name).stat().st_size > 10000, name
     table = pd.read_csv(out / "design_table.csv")
-    assert len(table) == 12 and table["P_final_percent"].max() == 25.0
-    assert (out / "statements.md").read_text().count("| agrees |") == 7
-    assert len(pd.read_csv(out / "statements.csv")) == 13
+    assert len(table) == 14 and table["P_final_percent"].max() == 25.0
+    assert (out / "statements.md").read_text().count("| agrees |") == 9
+    assert len(pd.read_csv(out / "statements.csv")) == 15
     assert "--d-rm" in subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"),
                                        "--help"], capture_output=True, text=True).stdout
 
 
 def test_paper_statements_verdicts(tmp_path):
     summary = pd.read_csv(sweep(tmp_path))
-    # the synthetic sweep is built to agree with every statement of Section 5
+    # the synthetic sweep is built to agree with every statement of Section 5 and the design rule
     table = pp.paper_statements(summary)
-    assert len(table) == 7 and set(table["verdict"]) == {"agrees"}
+    assert len(table) == 9 and set(table["verdict"]) == {"agrees"}
     assert "1-4: 5.40, 5.50, 5.60 %" in table.loc[2, "ours"]
     assert "3 of 3 never" in table.loc[5, "ours"]
     parts = pp.paper_statements_parts(summary).set_index("comparison")
@@ -122,9 +124,13 @@ def test_paper_statements_verdicts(tmp_path):
     summary.loc[summary["case"] == "1-3", "P_final_percent"] += 5.0
     # a 150 mm flexible net that stabilises at 3.5 s contradicts "leaks continuously"
     summary.loc[summary["case"] == "150_flexible", "t_stable_s"] = 3.5
+    # a 240 mm net (3.1 d90) passing 60 % breaks "a mesh of 3 d90 traps the majority"; a 270 mm
+    # net of which one run of three stabilised leaves "3.5 d90 leaks continuously" open
+    summary.loc[summary["case"] == "drm_240", "P_final_percent"] = [59.0, 60.0, 61.0]
+    summary.loc[(summary["case"] == "drm_270") & (summary["seed_grains"] == 1000003), "t_stable_s"] = 4.0
     verdicts = list(pp.paper_statements(summary)["verdict"])
     assert verdicts == ["disagrees", "agrees", "disagrees", "agrees", "agrees", "disagrees",
-                        "agrees"]
+                        "agrees", "disagrees", "not resolved"]
 
 
 def test_paper_statements_not_resolved_says_how_many_seeds(tmp_path):
@@ -149,11 +155,11 @@ def test_paper_statements_need_finished_runs(tmp_path):
     summary.loc[summary["case"] == "1-1", "finished"] = False   # still running
     table = pp.paper_statements(summary)
     assert list(table["verdict"]) == ["not run", "not run", "agrees", "agrees", "not run",
-                                      "agrees", "not run"]
+                                      "agrees", "not run", "agrees", "agrees"]
     assert "1-1 unfinished" in table.loc[0, "ours"] and "2-3 not run" in table.loc[4, "ours"]
     assert "2-3 not run" in table.loc[6, "ours"]
     text = pp.statements_markdown(table)
-    assert text.count("\n") == 9 and "| lower friction gives a higher P |" in text
+    assert text.count("\n") == 11 and "| lower friction gives a higher P |" in text
 
 
 def test_case_statistics(tmp_path):
@@ -173,3 +179,15 @@ def test_case_statistics(tmp_path):
     assert table.loc[("150_flexible", "P_final_percent"), "never_stable"] == 0
     assert table.loc[("1-1", "t_stable_s"), "never_stable"] == 0
     assert pp.case_statistics(summary[summary["case"] == "none"]).empty
+
+
+def test_run_series_reads_each_seeds_folder(tmp_path):
+    path = sweep(tmp_path)
+    # seed 1000005 is 1-3's third run, at 4.0 + SPREAD % in its own folder
+    frame = pp.run_series(path, {"case": "1-3", "seed_grains": 1000005.0})
+    assert frame["P_percent"].iloc[-1] == pytest.approx(4.0 + SPREAD)
+    # a summary row from before seeds (no seed) is the case's own folder
+    (tmp_path / "1-3_seed1000005").rename(tmp_path / "1-3")
+    assert pp.run_series(path, {"case": "1-3", "seed_grains": np.nan})["P_percent"].iloc[-1] == pytest.approx(4.1)
+    with pytest.raises(FileNotFoundError):
+        pp.run_series(path, {"case": "1-3", "seed_grains": 1000005})
