@@ -36,6 +36,14 @@ it differs, the largest whose mean meets the target.
 
 Output: cases/parametric/output/advisor_<label>/advice.csv (one row per run),
 verdicts.csv (one row per mesh size) and the advice printed.
+
+From runs already made: with --from-summary SUMMARY (and no grading) it runs nothing and
+advises from the flexible nets of a sweep's summary (run_sweep.py's, one row per run) at the
+angle --phi, finished runs only: for the study's own grading, the committed sweep
+(cases/parametric/reference/summary.csv: Group 2 and the D_rm family at 30 deg) answers at once.
+
+  /usr/bin/python3 cases/parametric/mesh_advisor.py --from-summary \
+      cases/parametric/reference/summary.csv --phi 30 --target 5 --label study
 """
 import argparse
 import math
@@ -140,6 +148,14 @@ def advice(rows, target):
     return (float(sure.max()) if len(sure) else None, float(likely.max()) if len(likely) else None)
 
 
+def summary_runs(summary, phi):
+    """The rows of a sweep's summary that advise on a flexible net at the angle phi (deg):
+    flexible nets, that angle, runs that reached their end (a run still going has no final P)."""
+    finished = summary["finished"].astype(str).str.lower().isin(["true", "1"])
+    chosen = summary[finished & (summary["rigid"].astype(int) == 0) & (summary["phi_deg"].astype(float) == phi)]
+    return chosen.to_dict("records")
+
+
 def variables_for(grading, phi, mesh, label, pairs):
     mu_s, mu_r = friction_pair(phi, pairs)
     values = [("test", f"advisor_{label}_mesh{round(mesh * 1e3)}"), ("mesh", mesh),
@@ -153,7 +169,10 @@ def variables_for(grading, phi, mesh, label, pairs):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("grading", type=Path, help="CSV: diameter_mm, mass_fraction (4 rows)")
+    parser.add_argument("grading", type=Path, nargs="?",
+                        help="CSV: diameter_mm, mass_fraction (4 rows); not with --from-summary")
+    parser.add_argument("--from-summary", type=Path, metavar="SUMMARY",
+                        help="advise from the flexible nets at --phi of this sweep summary; runs nothing")
     parser.add_argument("--phi", type=float, required=True, help="angle of repose (deg, 19-35)")
     parser.add_argument("--target", type=float, required=True, help="largest acceptable final P (%%)")
     parser.add_argument("--pairs", choices=("calibrated", "paper"), default="calibrated",
@@ -175,6 +194,15 @@ def main(argv=None):
                              "the deck's seed, one run per mesh, which cannot be sure)")
     parser.add_argument("--every", type=float, default=60.0, help="seconds between progress lines")
     args = parser.parse_args(argv)
+    if (args.grading is None) == (args.from_summary is None):
+        parser.error("give a grading CSV to run, or --from-summary SUMMARY to advise from runs already made")
+    if args.from_summary is not None:
+        if not args.from_summary.exists():
+            parser.error(f"--from-summary: {args.from_summary} does not exist")
+        rows = summary_runs(pd.read_csv(args.from_summary, dtype={"case": str}), args.phi)
+        if not rows:
+            parser.error(f"--from-summary: {args.from_summary} has no finished flexible-net run at phi {args.phi:g} deg")
+        return report(rows, args.target, args.label)
     try:
         grading = read_grading(args.grading)
         pairs = friction_pairs(args.pairs)
@@ -196,24 +224,30 @@ def main(argv=None):
             run_sweep.run_local(name, args.np, args.exe, False, seeded, args.every)
             ampl = float(run_sweep.deck_variables(run_sweep.case_deck(name), seeded)["ampl"])
             rows.append(run_sweep.case_row(name, seeded, d90(grading, ampl)))
+    return report(rows, args.target, args.label)
+
+
+def report(rows, target, label):
+    """advice.csv and verdicts.csv in output/advisor_<label>/, and the advice printed."""
     table = pd.DataFrame(rows)
-    folder = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{args.label}"
+    folder = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{label}"
     folder.mkdir(parents=True, exist_ok=True)
     table.to_csv(folder / "advice.csv", index=False)
-    verdicts = mesh_verdicts(rows, args.target)
+    verdicts = mesh_verdicts(rows, target)
     verdicts.to_csv(folder / "verdicts.csv", index=False)
     print(table[["mesh_mm", "seed_grains", "D_rm", "P_final_percent", "t_stable_s", "deflection_max_m",
                  "wall_s"]].to_string(index=False))
     print(verdicts.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
-    sure, likely = advice(rows, args.target)
+    sure, likely = advice(rows, target)
+    seeds = int(verdicts["runs"].min())
     if likely is None:
-        print(f"advice: none of the meshes clogged with P <= {args.target} %")
+        print(f"advice: none of the meshes clogged with P <= {target} %")
     elif sure == likely:
-        print(f"advice: the largest mesh that clogs with P <= {args.target} % is {likely:g} mm "
-              f"(sure: the 95 % interval over {len(args.seeds)} seeds lies below the target)")
+        print(f"advice: the largest mesh that clogs with P <= {target} % is {likely:g} mm "
+              f"(sure: the 95 % interval over its seeds, {seeds} or more per mesh, lies below the target)")
     else:
         held = f"; sure at 95 %: {sure:g} mm" if sure is not None else "; no mesh is sure at 95 %"
-        print(f"advice: the largest mesh that clogs with P <= {args.target} % is {likely:g} mm by the mean, "
+        print(f"advice: the largest mesh that clogs with P <= {target} % is {likely:g} mm by the mean, "
               f"not sure{held} (more seeds with --seeds narrow the interval)")
     return 0
 

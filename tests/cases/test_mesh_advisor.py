@@ -115,3 +115,37 @@ def test_tiny_advisor_run(tmp_path):
         advice.unlink(missing_ok=True)
         (advice.parent / "verdicts.csv").unlink(missing_ok=True)
         advice.parent.rmdir()
+
+
+def test_advice_from_a_sweep_summary(tmp_path):
+    # three seeds of 75 and 105 mm flexible nets at 30 deg (P 2.0 +- 0.1 and 4.8 +- 0.3, as
+    # above); the RNB, the 35 deg case and a run still going must be left out
+    rows = [{"case": c, "seed_grains": 1000003 + k, "phi_deg": 30.0, "mesh_mm": m, "rigid": 0, "D_rm": m / 77.4,
+             "finished": True, "t_stable_s": 2.0, "P_final_percent": p + d, "deflection_max_m": 0.01, "wall_s": 1.0}
+            for c, m, p, s in (("1-2", 75, 2.0, 0.1), ("2-2", 105, 4.8, 0.3)) for k, d in enumerate((-s, 0.0, s))]
+    rows += [dict(rows[0], case="150_rnb", mesh_mm=150, rigid=1, P_final_percent=1.0),
+             dict(rows[0], case="1-1", phi_deg=35.0, mesh_mm=135, P_final_percent=1.0),
+             dict(rows[0], case="2-3", mesh_mm=135, finished=False, P_final_percent=1.0)]
+    summary = tmp_path / "summary.csv"
+    pd.DataFrame(rows).to_csv(summary, index=False)
+    assert [r["mesh_mm"] for r in ma.summary_runs(pd.read_csv(summary), 30.0)] == [75] * 3 + [105] * 3
+    label = f"test{os.getpid()}"
+    script = str(ROOT / "cases/parametric/mesh_advisor.py")
+    folder = ROOT / "cases/parametric/output" / f"advisor_{label}"
+    proc = subprocess.run([sys.executable, script, "--from-summary", str(summary), "--phi", "30", "--target", "5",
+                           "--label", label], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    try:
+        assert proc.returncode == 0, proc.stderr
+        verdicts = pd.read_csv(folder / "verdicts.csv")
+        assert verdicts["mesh_mm"].tolist() == [75, 105] and verdicts["verdict"].tolist() == ["yes", "not sure"]
+        assert "is 105 mm by the mean, not sure; sure at 95 %: 75 mm" in proc.stdout
+    finally:
+        for name in ("advice.csv", "verdicts.csv"):
+            (folder / name).unlink(missing_ok=True)
+        if folder.exists():
+            folder.rmdir()
+    # a grading and a summary, neither, or no run at the angle: a usage error naming the option
+    for extra in (["g.csv", "--from-summary", str(summary)], [], ["--from-summary", str(summary), "--phi", "24"]):
+        args = extra + (["--phi", "30"] if "--phi" not in extra else []) + ["--target", "5"]
+        proc = subprocess.run([sys.executable, script] + args, cwd=ROOT, capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and ("--from-summary" in proc.stderr), proc.stderr
