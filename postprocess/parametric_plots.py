@@ -164,10 +164,14 @@ def plot_drm_chart(table, path, d_rm_label):
     stabilisation time of Group 2 (the paper's meshes) and of the D_rm family (the paper's
     D_rm for our grains) against D_rm, and P against the mesh, flexible nets as lines, the RNBs
     as markers, each point a case's mean with its 95 % interval (a case with a run that never
-    stabilised has no point on the middle panel)."""
+    stabilised is an open triangle at the top of the middle panel); dotted, where the paper's
+    flexible net leaked continuously."""
     plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
     families = (("2", "Group 2: the paper's meshes", "k", "o"), ("drm", "the paper's D_rm for our grains", "tab:blue", "D"))
+    # a case with a run that never stabilised: an open triangle at the top of the middle panel
+    stable = table[table["group"].isin(["2", "drm"])]["t_stable_s"]
+    top = 1.15 * np.nanmax(stable) if stable.notna().any() else 1.0
     for group, label, colour, marker in families:
         rows = table[table["group"] == group].sort_values("mesh_mm")
         for rigid, style, suffix in ((0, "-", ""), (1, "none", " (RNB)")):
@@ -179,9 +183,20 @@ def plot_drm_chart(table, path, d_rm_label):
             axes[0].errorbar(part["D_rm"], part["P_final_percent"], p_err, label=label + suffix, **common)
             axes[1].errorbar(part["D_rm"], part["t_stable_s"], _errors(part, "t_stable_s", "t_ci_low", "t_ci_high"),
                              **common)
+            leaking = part[part["t_stable_s"].isna()]
+            axes[1].plot(leaking["D_rm"], np.full(len(leaking), top), "^", color=colour, markerfacecolor="none")
             axes[2].errorbar(part["mesh_mm"], part["P_final_percent"], p_err, **common)
+    # where the paper's flexible net leaked continuously (Section 5.2: 150 mm, D_rm 3.49 by its
+    # d90): if clogging follows D_rm ours leaks there on the D_rm panels, if it follows the mesh
+    # alone at 150 mm on the mesh panel
+    leak_mesh = max(paper.D_RM_OF_MESH)
+    for ax, x in ((axes[0], paper.D_RM_OF_MESH[leak_mesh]), (axes[1], paper.D_RM_OF_MESH[leak_mesh]),
+                  (axes[2], leak_mesh)):
+        ax.axvline(x, color="tab:red", linestyle=":", linewidth=1.2,
+                   label="the paper's net that leaks" if ax is axes[0] else None)
+    axes[1].set_ylim(0.0, 1.1 * top)
     axes[0].set_ylabel("final passing ratio P (%)")
-    axes[1].set_ylabel("stabilisation time after contact (s)")
+    axes[1].set_ylabel("stabilisation time after contact (s)\n(triangle: never stable)")
     axes[2].set_ylabel("final passing ratio P (%)")
     for ax in axes[:2]:
         ax.set_xlabel(f"relative mesh size D_rm ({d_rm_label})")
