@@ -19,6 +19,7 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        stable deposit and to 95 / 99 % of P, peak deflection, deposit height,
                        the wedge, segregation): its finished runs' mean, standard deviation
                        and 95 % interval (postprocess/run_statistics.py's statistics)
+  cases.md             case_statistics.csv as one Markdown row per case (mean [95 % interval])
   statements.md        the paper's seven statements of Section 5, and its conclusions' design rule
                        in D_rm (on the D_rm family), next to what the runs show,
                        each with the numbers, a verdict judged by 95 % intervals over the
@@ -117,6 +118,44 @@ def case_statistics(summary):
                  "seeds": " ".join(str(s) for s in table[table["case"] == c]["seed_grains"])}
                 for c, n in never.items() if c not in stable]
     return pd.concat([result.drop(columns=["setting"]), pd.DataFrame(unstable)], ignore_index=True)
+
+
+# the per-case table's columns: (quantity, heading, scale to the heading's unit, decimals)
+CASE_TABLE = (("P_final_percent", "final P (%)", 1.0, 2), ("P_through_percent", "through (points)", 1.0, 2),
+              ("P_over_percent", "over the top (points)", 1.0, 2), ("P_under_percent", "under (points)", 1.0, 2),
+              ("t_stable_s", "stable after contact (s)", 1.0, 2), ("t_P95_s", "95 % of P (s)", 1.0, 2),
+              ("t_P99_s", "99 % of P (s)", 1.0, 2), ("deflection_max_m", "peak deflection (mm)", 1e3, 1),
+              ("deposit_final_m", "deposit at the net (m)", 1.0, 3), ("wedge_angle_deg", "wedge slope (deg)", 1.0, 1),
+              ("small_low_minus_high_points", "small grains low minus high (points)", 1.0, 1))
+
+
+def case_table_markdown(statistics, summary):
+    """case_statistics as one Markdown row per case: its mesh, net and phi, the runs, and per
+    CASE_TABLE quantity "mean [95 % interval]" (the mean alone with one run; "never (n)" for a
+    stabilisation that never came in n runs)."""
+    runs = summary.drop_duplicates("case").set_index("case")
+    cells = statistics.set_index(["case", "quantity"])
+    lines = ["| case | phi (deg) | mesh (mm) | net | runs | " + " | ".join(h for _, h, _, _ in CASE_TABLE) + " |",
+             "|---" * (5 + len(CASE_TABLE)) + "|"]
+    for case in dict.fromkeys(statistics["case"]):
+        row = runs.loc[case]
+        counts = [cells.loc[(case, q), "runs"] for q, _, _, _ in CASE_TABLE if (case, q) in cells.index]
+        text = []
+        for quantity, _, scale, digits in CASE_TABLE:
+            if (case, quantity) not in cells.index:
+                text.append("-")
+                continue
+            c = cells.loc[(case, quantity)]
+            value = "" if c["runs"] == 0 else f"{scale * c['mean']:.{digits}f}"
+            if c["runs"] > 1:
+                value += f" [{scale * c['ci_low']:.{digits}f}, {scale * c['ci_high']:.{digits}f}]"
+            if quantity == "t_stable_s" and c["never_stable"] > 0:
+                value = (value + "; " if value else "") + f"never ({c['never_stable']:.0f})"
+            text.append(value)
+        net = "RNB" if int(row["rigid"]) else "flexible"
+        lines.append(f"| {case} | {row['phi_deg']:g} | {row['mesh_mm']:g} | {net} | {max(counts):.0f} | "
+                     + " | ".join(text) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def _errors(frame, column, low, high):
@@ -468,7 +507,10 @@ def main(argv=None):
             plot_passing_cases(list(curves.items()), args.out_dir / name)
     table = design_table(summary, args.d_rm)
     table.to_csv(args.out_dir / "design_table.csv", index=False)
-    case_statistics(summary).to_csv(args.out_dir / "case_statistics.csv", index=False)
+    statistics = case_statistics(summary)
+    statistics.to_csv(args.out_dir / "case_statistics.csv", index=False)
+    if not statistics.empty:
+        (args.out_dir / "cases.md").write_text(case_table_markdown(statistics, summary))
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
     if (table["group"] == "drm").any():

@@ -101,6 +101,7 @@ def test_command_line(tmp_path):
     assert len(table) == 14 and table["P_final_percent"].max() == 25.0
     assert (out / "statements.md").read_text().count("| agrees |") == 9
     assert len(pd.read_csv(out / "statements.csv")) == 15
+    assert (out / "cases.md").read_text().count("\n") == len(CASES) + 2
     assert "--d-rm" in subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"),
                                        "--help"], capture_output=True, text=True).stdout
 
@@ -191,3 +192,17 @@ def test_run_series_reads_each_seeds_folder(tmp_path):
     assert pp.run_series(path, {"case": "1-3", "seed_grains": np.nan})["P_percent"].iloc[-1] == pytest.approx(4.1)
     with pytest.raises(FileNotFoundError):
         pp.run_series(path, {"case": "1-3", "seed_grains": 1000005})
+
+
+def test_case_table_markdown(tmp_path):
+    summary = pd.read_csv(sweep(tmp_path))
+    summary.loc[(summary["case"] == "2-2") & (summary["seed_grains"] == 1000003), "t_stable_s"] = np.nan
+    text = pp.case_table_markdown(pp.case_statistics(summary), summary)
+    rows = {line.split(" | ")[0][2:]: line for line in text.splitlines()[2:]}
+    assert len(rows) == len(CASES) and text.count("\n") == len(CASES) + 2
+    # 1-3: P 4.0 +- t(2) 0.1 / sqrt(3) = [3.75, 4.25], three runs; no routes in this summary
+    assert rows["1-3"].startswith("| 1-3 | 24 | 75 | flexible | 3 | 4.00 [3.75, 4.25] | - |")
+    assert "| never (3) |" in rows["150_flexible"] and "| RNB |" in rows["150_rnb"]
+    # one run of three never stabilised: the other two's mean and interval (2.2, 2.3 s), and the one
+    half = 12.706205 * 0.1 / np.sqrt(2) / np.sqrt(2)
+    assert f"| 2.25 [{2.25 - half:.2f}, {2.25 + half:.2f}]; never (1) |" in rows["2-2"]
