@@ -191,7 +191,7 @@ def plot_design_charts(table, path, d_rm_label):
     for ax in axes[1:]:
         ax.set_xlabel(f"relative mesh size D_rm ({d_rm_label})")
     axes[1].legend()
-    if table["t_stable_s"].isna().any():
+    if g2["t_stable_s"].isna().any():
         axes[2].legend()
     for ax in axes:
         ax.grid(alpha=0.3)

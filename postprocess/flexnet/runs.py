@@ -15,8 +15,11 @@ from pathlib import Path
 from flexnet.decks import ROOT
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
-# what cases/common/in.barrier_run prints when a run with -var rest_v ends its flow early
+# what cases/common/in.barrier_run prints when a run with -var rest_v ends its flow early: the
+# printed line, which starts with it and a number; the log also echoes the deck's if command
+# that holds the same words, once per piece of the flow, long before the flow ends
 REST_MARK = "flow ended at rest at t = "
+REST_LINE = re.compile(r"^" + re.escape(REST_MARK) + r"[0-9]", re.M)
 RESTART_FILES = ("restart.end", "restart.a", "restart.b")
 WALL_FILE = "wall.csv"  # the runner's record of each call's wall time, per run
 
@@ -78,7 +81,7 @@ def seed_folder(name, seed):
 def ended_at_rest(out):
     """True if the run's log says that its flow ended early, the grains at rest (rest_v > 0)."""
     log = Path(out) / "log.liggghts"
-    return log.exists() and REST_MARK in log.read_text(errors="replace")
+    return log.exists() and REST_LINE.search(log.read_text(errors="replace")) is not None
 
 
 def resume_file(out):

@@ -117,6 +117,11 @@ def test_resume_decisions(tmp_path):
     assert rs.case_state(out, values) == "done"                   # ... at rest: done
     (out / "log.liggghts").write_text("Loop time of 10 on 1 procs\n")
     assert rs.case_state(out, values) == "interrupted"
+    # a run still flowing: its log echoes the deck's test, words of the mark but no time
+    (out / "log.liggghts").write_text(
+        "if \"${v_now} < ${rest_v}\" then \"print 'flow ended at rest at t = ${t} s: ...'\" \"jump SELF flow_done\"\n"
+        "print 'flow ended at rest at t = ${t} s: grains rms speed'\n")
+    assert not runs.ended_at_rest(out) and rs.case_state(out, values) == "interrupted"
     write_series(out, np.arange(0.0, 9.6 + 0.005, 0.01))
     assert rs.case_state(out, values) == "done"
     cmd = rs.case_command("1-3", 2, "lmp_auto", "new", out, [])
