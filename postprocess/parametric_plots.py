@@ -10,10 +10,10 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        relative mesh size D_rm and stabilisation time against D_rm (group 2),
                        flexible nets as a line, the RNB as a separate marker; each point the
                        mean over the case's runs (seeds) with its 95 % interval
-  drm_chart.png        final P and stabilisation time against D_rm for Group 2 (the paper's
-                       meshes) and the D_rm family (the paper's D_rm for our grains), and P
-                       against the mesh: does clogging follow D_rm or the mesh alone? (drawn
-                       once a D_rm family case has a finished run)
+  drm_chart.png        final P, stabilisation time and the deposit at the net against D_rm
+                       for Group 2 (the paper's meshes) and the D_rm family (the paper's D_rm
+                       for our grains), and P against the mesh: does clogging follow D_rm or
+                       the mesh alone? (drawn once a D_rm family case has a finished run)
   design_table.csv     the rows the charts are drawn from (group 1, 2 or drm)
   case_statistics.csv  per case and quantity of the summary (P and P by route, the times to a
                        stable deposit and to 95 / 99 % of P, peak deflection, deposit height,
@@ -44,6 +44,7 @@ import pandas as pd
 import run_statistics
 from barrier_plots import first_contact_time, read_timeseries, since_contact
 from flexnet import paper, stats
+from flexnet.decks import ROOT, deck_variables
 from flexnet.runs import seed_folder
 from plotting import command_line, pyplot, save
 
@@ -76,8 +77,9 @@ def _mean_interval(values):
 
 def design_table(summary, d_rm="grains"):
     """One row per finished case of either group with the chart quantities over its runs
-    (seeds): group, case, phi, D_rm (the chosen one), runs, the final P's and the stabilisation
-    time's mean and 95 % interval (the time NaN where a run never stabilised), rigid. A run
+    (seeds): group, case, phi, D_rm (the chosen one), runs, the final P's, the stabilisation
+    time's (NaN where a run never stabilised) and the final deposit height's at the net mean
+    and 95 % interval, rigid. A run
     still going (summary column finished false) is left out: its P and stabilisation are not
     final yet."""
     column = {"grains": "D_rm", "paper": "D_rm_paper"}[d_rm]
@@ -88,10 +90,12 @@ def design_table(summary, d_rm="grains"):
             runs = finished.loc[[case]]
             p, p_low, p_high = _mean_interval(runs["P_final_percent"])
             t, t_low, t_high = _mean_interval(runs["t_stable_s"])
+            h, h_low, h_high = _mean_interval(runs["deposit_final_m"]) if "deposit_final_m" in runs else (np.nan,) * 3
             rows.append({"group": name, "case": case, "phi_deg": runs["phi_deg"].iloc[0],
                          "D_rm": runs[column].mean(), "mesh_mm": runs["mesh_mm"].iloc[0], "runs": len(runs), "P_final_percent": p,
                          "P_ci_low": p_low, "P_ci_high": p_high, "t_stable_s": t, "t_ci_low": t_low,
-                         "t_ci_high": t_high, "never_stable": int(runs["t_stable_s"].isna().sum()),
+                         "t_ci_high": t_high, "deposit_m": h, "deposit_ci_low": h_low, "deposit_ci_high": h_high,
+                         "never_stable": int(runs["t_stable_s"].isna().sum()),
                          "rigid": int(runs["rigid"].iloc[0])})
     return pd.DataFrame(rows)
 
@@ -198,15 +202,25 @@ def plot_design_charts(table, path, d_rm_label):
     save(fig, path)
 
 
-def plot_drm_chart(table, path, d_rm_label):
+def net_top_m(deck=ROOT / "cases/parametric/in.barrier"):
+    """The height of the parametric net's top above the bed (m): its basal gap plus its height."""
+    values = deck_variables(deck, [])
+    return float(values["gap"]) + float(values["net_h"])
+
+
+def plot_drm_chart(table, path, d_rm_label, net_top=None):
     """Does clogging follow the relative mesh size or the mesh alone? Final P and the
     stabilisation time of Group 2 (the paper's meshes) and of the D_rm family (the paper's
     D_rm for our grains) against D_rm, and P against the mesh, flexible nets as lines, the RNBs
     as markers, each point a case's mean with its 95 % interval (a case with a run that never
-    stabilised is an open triangle at the top of the middle panel); dotted, where the paper's
-    flexible net leaked continuously."""
+    stabilised is an open triangle at the top of its panel); dotted, where the paper's flexible
+    net leaked continuously. A third panel has the final deposit at the net against D_rm, the
+    net's top (net_top, m; default the parametric deck's) dashed: a net that clogs fills to
+    its top, while P also stops growing once the flow is over, clogged or not."""
+    net_top = net_top_m() if net_top is None else net_top
     plt = pyplot()
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    fig, grid = plt.subplots(2, 2, figsize=(10, 7.6))
+    axes = [grid[0, 0], grid[0, 1], grid[1, 1], grid[1, 0]]   # P, stabilisation, P by mesh, deposit
     families = (("2", "Group 2: the paper's meshes", "k", "o"), ("drm", "the paper's D_rm for our grains", "tab:blue", "D"))
     # a case with a run that never stabilised: an open triangle at the top of the middle panel
     stable = table[table["group"].isin(["2", "drm"])]["t_stable_s"]
@@ -225,19 +239,25 @@ def plot_drm_chart(table, path, d_rm_label):
             leaking = part[part["t_stable_s"].isna()]
             axes[1].plot(leaking["D_rm"], np.full(len(leaking), top), "^", color=colour, markerfacecolor="none")
             axes[2].errorbar(part["mesh_mm"], part["P_final_percent"], p_err, **common)
+            axes[3].errorbar(part["D_rm"], part["deposit_m"], _errors(part, "deposit_m", "deposit_ci_low",
+                                                                     "deposit_ci_high"), **common)
     # where the paper's flexible net leaked continuously (Section 5.2: 150 mm, D_rm 3.49 by its
     # d90): if clogging follows D_rm ours leaks there on the D_rm panels, if it follows the mesh
     # alone at 150 mm on the mesh panel
     leak_mesh = max(paper.D_RM_OF_MESH)
     for ax, x in ((axes[0], paper.D_RM_OF_MESH[leak_mesh]), (axes[1], paper.D_RM_OF_MESH[leak_mesh]),
-                  (axes[2], leak_mesh)):
+                  (axes[2], leak_mesh), (axes[3], paper.D_RM_OF_MESH[leak_mesh])):
         ax.axvline(x, color="tab:red", linestyle=":", linewidth=1.2,
                    label="the paper's net that leaks" if ax is axes[0] else None)
     axes[1].set_ylim(0.0, 1.1 * top)
     axes[0].set_ylabel("final passing ratio P (%)")
     axes[1].set_ylabel("stabilisation time after contact (s)\n(triangle: never stable)")
     axes[2].set_ylabel("final passing ratio P (%)")
-    for ax in axes[:2]:
+    axes[3].axhline(net_top, color="0.4", linestyle="--", linewidth=1.0, label="the net's top")
+    axes[3].set_ylim(0.0, 1.15 * net_top)
+    axes[3].set_ylabel("final deposit height at the net (m)")
+    axes[3].legend(fontsize=8)
+    for ax in (axes[0], axes[1], axes[3]):
         ax.set_xlabel(f"relative mesh size D_rm ({d_rm_label})")
     axes[2].set_xlabel("mesh size (mm)")
     axes[0].legend(fontsize=8)

@@ -39,7 +39,8 @@ def sweep(tmp_path, leave_out=(), seeds=OFFSETS):
             rows.append({"case": case, "seed_grains": 1000003 + k, "phi_deg": phi, "mesh_mm": mesh,
                          "rigid": rigid, "D_rm": mesh / 77.0, "D_rm_paper": mesh / 43.0,
                          "P_final_percent": p_final + SPREAD * offset,
-                         "t_stable_s": t_stable + SPREAD * offset})
+                         "t_stable_s": t_stable + SPREAD * offset,
+                         "deposit_final_m": 1.0 - 0.002 * (mesh - 75) + 0.01 * offset})
             # each seed's run in its own folder, as run_sweep.py names them
             folder = tmp_path / f"{case}_seed{1000003 + k}"
             folder.mkdir()
@@ -70,6 +71,10 @@ def test_design_table_groups_and_d_rm(tmp_path):
     assert g2.loc["2-3", "P_final_percent"] == pytest.approx(6.0)
     assert g2.loc["2-3", "P_ci_high"] == pytest.approx(6.0 + half, rel=1e-6)
     assert g2.loc["2-3", "t_ci_low"] == pytest.approx(4.0 - half, rel=1e-6)
+    # the deposit at the net: 1 m - 2 mm per mm of mesh over 75 (0.88 m at 135 mm), +-0.01 m
+    assert g2.loc["2-3", "deposit_m"] == pytest.approx(0.88)
+    assert g2.loc["2-3", "deposit_ci_high"] == pytest.approx(0.88 + 4.302653 * 0.01 / np.sqrt(3.0), rel=1e-6)
+    assert pp.net_top_m() == pytest.approx(0.05 + 0.9667)
     paper = pp.design_table(summary, "paper").set_index(["group", "case"])
     assert paper.loc[("2", "2-3"), "D_rm"] == pytest.approx(3.14, abs=0.01)
 
