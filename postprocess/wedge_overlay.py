@@ -10,8 +10,8 @@ the segregation and in its upper half (the bins above half the highest; small lo
 high is reverse segregation). wedges.png: the surfaces over each other (left) and the small
 groups' share along the height (right).
 
-  /usr/bin/python3 postprocess/wedge_overlay.py cases/parametric/reference/1-{1,2,3,4} \\
-      --labels "35 deg" "30 deg" "24 deg" "19 deg" --out-dir cases/parametric/reference
+  /usr/bin/python3 postprocess/wedge_overlay.py cases/parametric/output/1-{1,2,3,4}_seed1000003 \\
+      --labels "35 deg" "30 deg" "24 deg" "19 deg" --out-dir cases/parametric/output
 """
 import sys
 from pathlib import Path
