@@ -98,11 +98,15 @@ def summary_row(label, frame):
 
 
 def plot_passing_ratio(runs, path, marks=()):
-    """runs: list of (label, frame since contact); marks: (label, P in %) drawn as lines."""
+    """runs: list of (label, frame since contact), runs of one label (seeds of one setting) in
+    one colour with one legend entry; marks: (label, P in %) drawn as lines."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 4))
+    colours = {}
     for label, frame in runs:
-        ax.plot(frame["t_impact_s"], frame["P_percent"], label=label)
+        first = label not in colours
+        colour = colours.setdefault(label, f"C{len(colours)}")
+        ax.plot(frame["t_impact_s"], frame["P_percent"], color=colour, label=label if first else None)
     for label, value in marks:
         ax.axhline(value, color="k", linestyle="--", linewidth=1)
         ax.annotate(label, (0.0, value), textcoords="offset points", xytext=(4, 4), fontsize=8)
@@ -135,7 +139,7 @@ def plot_deposition(runs, path):
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("timeseries", nargs="+", type=Path, help="timeseries.csv of each run")
-    parser.add_argument("--labels", nargs="+", help="a label per run (default: folder names)")
+    parser.add_argument("--labels", nargs="+", help="a label per run (default: folder names); runs of one label share a colour")
     parser.add_argument("--out-dir", type=Path, required=True, help="where the plots go")
     parser.add_argument("--mark", nargs=2, action="append", metavar=("LABEL", "P"), default=[],
                         help="a reference passing ratio (%%) to draw, e.g. --mark 'paper' 1.7")

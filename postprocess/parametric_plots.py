@@ -42,7 +42,7 @@ import numpy as np
 import pandas as pd
 
 import run_statistics
-from barrier_plots import first_contact_time, read_timeseries, since_contact
+from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
 from flexnet import paper, stats
 from flexnet.decks import ROOT, deck_variables
 from flexnet.runs import seed_folder
@@ -90,7 +90,7 @@ def design_table(summary, d_rm="grains"):
             runs = finished.loc[[case]]
             p, p_low, p_high = _mean_interval(runs["P_final_percent"])
             t, t_low, t_high = _mean_interval(runs["t_stable_s"])
-            h, h_low, h_high = _mean_interval(runs["deposit_final_m"]) if "deposit_final_m" in runs else (np.nan,) * 3
+            h, h_low, h_high = _mean_interval(runs["deposit_final_m"])
             rows.append({"group": name, "case": case, "phi_deg": runs["phi_deg"].iloc[0],
                          "D_rm": runs[column].mean(), "mesh_mm": runs["mesh_mm"].iloc[0], "runs": len(runs), "P_final_percent": p,
                          "P_ci_low": p_low, "P_ci_high": p_high, "t_stable_s": t, "t_ci_low": t_low,
@@ -222,7 +222,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     fig, grid = plt.subplots(2, 2, figsize=(10, 7.6))
     axes = [grid[0, 0], grid[0, 1], grid[1, 1], grid[1, 0]]   # P, stabilisation, P by mesh, deposit
     families = (("2", "Group 2: the paper's meshes", "k", "o"), ("drm", "the paper's D_rm for our grains", "tab:blue", "D"))
-    # a case with a run that never stabilised: an open triangle at the top of the middle panel
+    # a case with a run that never stabilised: an open triangle at the top of the stabilisation panel
     stable = table[table["group"].isin(["2", "drm"])]["t_stable_s"]
     top = 1.15 * np.nanmax(stable) if stable.notna().any() else 1.0
     for group, label, colour, marker in families:
@@ -286,13 +286,19 @@ def _seeds_needed(spread2, distance):
     return float("inf")
 
 
+def finished_mask(summary):
+    """True for the summary's runs that reached their end (run_sweep.py's finished column, as
+    booleans or, read back from a CSV, as text)."""
+    return summary["finished"].astype(str).str.lower().isin(["true", "1"])
+
+
 def _cases(summary, cases):
     """The finished runs among these cases, indexed by case (one row per run), and what keeps
     the others out ("1-2 unfinished", "2-3 not run")."""
     rows = group_rows(summary, cases).set_index("case")
     started = set(rows.index)
     if "finished" in rows:
-        rows = rows[rows["finished"].astype(str).str.lower().isin(["true", "1"])]
+        rows = rows[finished_mask(rows)]
     return rows, [f"{c} {'unfinished' if c in started else 'not run'}"
                   for c in cases if c not in rows.index]
 
@@ -492,20 +498,6 @@ def run_series(summary_path, row):
                            / "timeseries.csv")
 
 
-def plot_passing_cases(curves, path):
-    """P against time since first contact, each case's runs (seeds) in one colour with one
-    legend entry. curves: (label, [frame since contact, ...]) per case."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for i, (label, frames) in enumerate(curves):
-        for j, frame in enumerate(frames):
-            ax.plot(frame["t_impact_s"], frame["P_percent"], color=f"C{i}", linewidth=1.0,
-                    label=f"{label} ({len(frames)} run{'s' if len(frames) > 1 else ''})" if j == 0 else None)
-    ax.set_xlabel("time since first contact (s)")
-    ax.set_ylabel("particle passing ratio P (%)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, path)
 
 
 def main(argv=None):
@@ -524,7 +516,9 @@ def main(argv=None):
             if not np.isnan(first_contact_time(frame)):
                 curves.setdefault(curve_label(row), []).append(since_contact(frame))
         if curves:
-            plot_passing_cases(list(curves.items()), args.out_dir / name)
+            # each case's seeds under one label, so in one colour (plot_passing_ratio)
+            plot_passing_ratio([(f"{label} ({len(frames)} run{'s' if len(frames) > 1 else ''})", frame)
+                                for label, frames in curves.items() for frame in frames], args.out_dir / name)
     table = design_table(summary, args.d_rm)
     table.to_csv(args.out_dir / "design_table.csv", index=False)
     statistics = case_statistics(summary)
