@@ -67,6 +67,9 @@ DRM_D90_MM = 77.4
 DRM_FAMILY = paper.DRM_FAMILY
 CASES = [c.case for c in paper.TABLE5] + [c for c in DRM_FAMILY if c not in {t.case for t in paper.TABLE5}]
 TESTS = {c.case: c.tests for c in paper.TABLE5}   # Table 5 numbers of a case
+# s between the records of a call's wall time (runs.record_wall): a call killed mid-run is
+# counted to within this
+WALL_EVERY = 30.0
 
 
 def drm_mesh_mm(d_rm, d90_mm=DRM_D90_MM, spacing_mm=15.0):
@@ -157,15 +160,21 @@ def run_local(case, nprocs, exe, redo, variables, every):
     samples = [(0.0, 0.0 if np.isnan(t_start) else t_start)]
     t_stop = t_end(values)
     start = time.time()
+    printed = start
     with open(out / "screen.txt", "a") as screen:
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
         while True:
             try:  # back as soon as the run ends, so that its wall time is not rounded up
-                proc.wait(timeout=every)
+                proc.wait(timeout=min(every, WALL_EVERY))
                 break
             except subprocess.TimeoutExpired:
                 pass
+            # recorded more often than the progress lines, so that a call killed before its
+            # first progress line still counts
             runs.record_wall(out, start, time.time() - start)
+            if time.time() - printed < every:
+                continue
+            printed = time.time()
             t_now, p_now = latest(out)
             if not np.isnan(t_now):
                 samples.append((time.time() - start, t_now))

@@ -97,8 +97,9 @@ def resume_variables(out, root=ROOT):
 
 
 def record_wall(out, call, elapsed):
-    """Appends this call's wall time so far to the run's wall.csv (one row per progress line;
-    a call is named by its start time), so that a piece killed mid-run still counts."""
+    """Appends this call's wall time so far to the run's wall.csv (one row per record, which
+    run_sweep makes every WALL_EVERY s and at the call's end; a call is named by its start
+    time), so that a piece killed mid-run still counts."""
     with open(Path(out) / WALL_FILE, "a") as f:
         f.write(f"{call:.0f},{elapsed:.1f}\n")
 

@@ -149,6 +149,18 @@ def test_wall_time_is_not_rounded_up_to_the_progress_interval(tmp_path, monkeypa
     assert 0.2 <= runs.wall_seconds(tmp_path / "1-3") < 10.0
 
 
+def test_wall_time_is_recorded_before_the_first_progress_line(tmp_path, monkeypatch):
+    # a call killed before its first progress line (every 60 s) must still have its wall time
+    # on record: the "run" fails unless wall.csv has a row 0.6 s into it
+    wall = tmp_path / "1-3" / runs.WALL_FILE
+    monkeypatch.setattr(rs, "WALL_EVERY", 0.1)
+    monkeypatch.setattr(rs, "case_command", lambda *args: [
+        sys.executable, "-c", "import pathlib, sys, time; time.sleep(0.6); "
+        f"p = pathlib.Path({str(wall)!r}); sys.exit(0 if p.exists() and p.read_text().strip() else 3)"])
+    rs.run_local("1-3", 1, "lmp_auto", False, [("out", str(tmp_path / "${test}"))], 60.0)
+    assert 0.6 <= runs.wall_seconds(tmp_path / "1-3") < 10.0
+
+
 def test_progress_estimate():
     # 1 s of simulated time in 10 min: 4.6 s left take 46 min
     line = runs.progress_line("1-3", 5.0, 9.6, 1.234, 600.0, 1.0 / 600.0)
