@@ -101,7 +101,9 @@ def plot_passing_ratio(runs, path, marks=()):
     """runs: list of (label, frame since contact), runs of one label (seeds of one setting) in
     one colour with one legend entry; marks: (label, P in %) drawn as lines."""
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(6, 4))
+    # more than three settings: the legend goes beside the axes, where it hides no curve
+    beside = len({label for label, _ in runs}) > 3
+    fig, ax = plt.subplots(figsize=(9, 4) if beside else (6, 4))
     colours = {}
     for label, frame in runs:
         first = label not in colours
@@ -113,7 +115,10 @@ def plot_passing_ratio(runs, path, marks=()):
     ax.set_xlabel("time since first contact (s)")
     ax.set_ylabel("particle passing ratio P (%)")
     ax.grid(alpha=0.3)
-    ax.legend()
+    if beside:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
+    else:
+        ax.legend()
     save(fig, path)
 
 
