@@ -167,6 +167,19 @@ def _errors(frame, column, low, high):
     return np.nan_to_num(np.vstack([frame[column] - frame[low], frame[high] - frame[column]]))
 
 
+def _count_never(ax, leaking, x, top, colour, done=None):
+    """Beside each case's never-stable triangle, how many of its runs never stabilised: one of
+    three is a case whose net sometimes clogs, not one that always leaks. done: the cases
+    annotated already (2-3 is in two families), which are skipped and added to."""
+    done = set() if done is None else done
+    for _, row in leaking.iterrows():
+        if row["case"] in done:
+            continue
+        done.add(row["case"])
+        ax.annotate(f"{row['never_stable']:.0f} of {row['runs']:.0f}", (row[x], top), textcoords="offset points",
+                    xytext=(5, -3), fontsize=7, color=colour)
+
+
 def plot_design_charts(table, path, d_rm_label):
     plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
@@ -189,7 +202,8 @@ def plot_design_charts(table, path, d_rm_label):
                          fmt=style, color=colour, capsize=3)
         leaking = frame[frame["t_stable_s"].isna()]
         axes[2].plot(leaking["D_rm"], np.full(len(leaking), top), "^", color=colour,
-                     markerfacecolor="none", label="never stable (leaks)" if len(leaking) else None)
+                     markerfacecolor="none", label="runs never stable (k of n)" if len(leaking) else None)
+        _count_never(axes[2], leaking, "D_rm", top, colour)
     axes[2].set_ylim(0.0, 1.1 * top)
     axes[2].set_ylabel("stabilisation time after contact (s)")
     for ax in axes[1:]:
@@ -213,7 +227,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     stabilisation time of Group 2 (the paper's meshes) and of the D_rm family (the paper's
     D_rm for our grains) against D_rm, and P against the mesh, flexible nets as lines, the RNBs
     as markers, each point a case's mean with its 95 % interval (a case with a run that never
-    stabilised is an open triangle at the top of its panel); dotted, where the paper's flexible
+    stabilised is an open triangle at the top of its panel, labelled k of n runs); dotted, where the paper's flexible
     net leaked continuously. A third panel has the final deposit at the net against D_rm, the
     net's top (net_top, m; default the parametric deck's) dashed: a net that clogs fills to
     its top, while P also stops growing once the flow is over, clogged or not."""
@@ -225,6 +239,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     # a case with a run that never stabilised: an open triangle at the top of the stabilisation panel
     stable = table[table["group"].isin(["2", "drm"])]["t_stable_s"]
     top = 1.15 * np.nanmax(stable) if stable.notna().any() else 1.0
+    counted = set()
     for group, label, colour, marker in families:
         rows = table[table["group"] == group].sort_values("mesh_mm")
         for rigid, style, suffix in ((0, "-", ""), (1, "none", " (RNB)")):
@@ -238,6 +253,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
                              **common)
             leaking = part[part["t_stable_s"].isna()]
             axes[1].plot(leaking["D_rm"], np.full(len(leaking), top), "^", color=colour, markerfacecolor="none")
+            _count_never(axes[1], leaking, "D_rm", top, colour, counted)
             axes[2].errorbar(part["mesh_mm"], part["P_final_percent"], p_err, **common)
             axes[3].errorbar(part["D_rm"], part["deposit_m"], _errors(part, "deposit_m", "deposit_ci_low",
                                                                      "deposit_ci_high"), **common)
@@ -251,7 +267,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
                    label="the paper's net that leaks" if ax is axes[0] else None)
     axes[1].set_ylim(0.0, 1.1 * top)
     axes[0].set_ylabel("final passing ratio P (%)")
-    axes[1].set_ylabel("stabilisation time after contact (s)\n(triangle: never stable)")
+    axes[1].set_ylabel("stabilisation time after contact (s)\n(triangle: k of n runs never stable)")
     axes[2].set_ylabel("final passing ratio P (%)")
     axes[3].axhline(net_top, color="0.4", linestyle="--", linewidth=1.0, label="the net's top")
     axes[3].set_ylim(0.0, 1.15 * net_top)
