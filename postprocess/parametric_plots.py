@@ -32,8 +32,11 @@ cases/parametric/run_sweep.py writes and each case's time series:
 
 --d-rm chooses the D_rm on the charts' axis: `grains` (default: d_m over the d90 of the grains
 the runs generated) or `paper` (d_m over the paper's d90 of 43 mm, the values it quotes).
-A case without a run is left out; a stabilisation time that never came (a net still leaking
-at the end of its run) is drawn at the top of its axis with an upward arrow.
+A case without a run is left out; a case with runs whose stabilisation never came (a net
+still leaking at the end of the run) has an open triangle at the top of its axis, labelled
+with how many of its runs. The P(t) plots read each run's time series from its folder beside
+the summary (<case>_seed<seed>/timeseries.csv); a run without one is left out of them, with a
+message, and everything else is written from the summary alone.
 """
 import sys
 from pathlib import Path
@@ -514,8 +517,6 @@ def run_series(summary_path, row):
                            / "timeseries.csv")
 
 
-
-
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("summary", type=Path, help="summary.csv of cases/parametric/run_sweep.py")
@@ -525,16 +526,26 @@ def main(argv=None):
     args = parser.parse_args(argv)
     summary = pd.read_csv(args.summary)
     args.out_dir.mkdir(parents=True, exist_ok=True)
+    missing = {}   # time series not found (1-2 is in both groups: once)
     for name, cases in (("passing_group1.png", GROUP1), ("passing_group2.png", GROUP2)):
         curves = {}
         for _, row in group_rows(summary, cases).iterrows():
-            frame = run_series(args.summary, row)
+            try:
+                frame = run_series(args.summary, row)
+            except FileNotFoundError as error:
+                missing.setdefault(error.filename)
+                continue
             if not np.isnan(first_contact_time(frame)):
                 curves.setdefault(curve_label(row), []).append(since_contact(frame))
         if curves:
             # each case's seeds under one label, so in one colour (plot_passing_ratio)
             plot_passing_ratio([(f"{label} ({len(frames)} run{'s' if len(frames) > 1 else ''})", frame)
                                 for label, frames in curves.items() for frame in frames], args.out_dir / name)
+    if missing:
+        # the tables and statements need the summary only; the curves need each run's folder
+        print(f"parametric_plots: {len(missing)} runs of the summary have no time series next to it "
+              f"(first: {next(iter(missing))}), so their P(t) curves are left out; each run's folder "
+              "<case>_seed<seed> belongs beside the summary", file=sys.stderr)
     table = design_table(summary, args.d_rm)
     table.to_csv(args.out_dir / "design_table.csv", index=False)
     statistics = case_statistics(summary)

@@ -111,6 +111,22 @@ def test_command_line(tmp_path):
                                        "--help"], capture_output=True, text=True).stdout
 
 
+def test_command_line_without_the_run_folders(tmp_path):
+    # a summary copied away from its runs' folders: tables and statements as before, the P(t)
+    # curves left out with a message that says why
+    alone = tmp_path / "alone"
+    alone.mkdir()
+    path = alone / "summary.csv"
+    path.write_text(sweep(tmp_path).read_text())
+    out = tmp_path / "plots"
+    proc = subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"), str(path),
+                           "--out-dir", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "no time series" in proc.stderr and "_seed" in proc.stderr
+    assert not (out / "passing_group1.png").exists()
+    assert (out / "statements.md").read_text().count("| agrees |") == 9
+
+
 def test_paper_statements_verdicts(tmp_path):
     summary = pd.read_csv(sweep(tmp_path))
     # the synthetic sweep is built to agree with every statement of Section 5 and the design rule
