@@ -179,8 +179,8 @@ def _count_never(ax, leaking, x, top, colour, done=None):
         if row["case"] in done:
             continue
         done.add(row["case"])
-        ax.annotate(f"{row['never_stable']:.0f} of {row['runs']:.0f}", (row[x], top), textcoords="offset points",
-                    xytext=(5, -3), fontsize=7, color=colour)
+        ax.annotate(f"{row['never_stable']:.0f} of {row['runs']:.0f}", (row[x], top),
+                    textcoords="offset points", xytext=(5, -3), fontsize=7, color=colour)
 
 
 def plot_design_charts(table, path, d_rm_label):
@@ -230,8 +230,8 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     stabilisation time of Group 2 (the paper's meshes) and of the D_rm family (the paper's
     D_rm for our grains) against D_rm, and P against the mesh, flexible nets as lines, the RNBs
     as markers, each point a case's mean with its 95 % interval (a case with a run that never
-    stabilised is an open triangle at the top of its panel, labelled k of n runs); dotted, where the paper's flexible
-    net leaked continuously. A third panel has the final deposit at the net against D_rm, the
+    stabilised is an open triangle at the top of its panel, labelled k of n runs); dotted,
+    where the paper's flexible net leaked continuously. A third panel has the final deposit at the net against D_rm, the
     net's top (net_top, m; default the parametric deck's) dashed: a net that clogs fills to
     its top, while P also stops growing once the flow is over, clogged or not."""
     net_top = net_top_m() if net_top is None else net_top

@@ -152,7 +152,8 @@ def advice(rows, target):
 def summary_runs(summary, phi):
     """The rows of a sweep's summary that advise on a flexible net at the angle phi (deg):
     flexible nets, that angle, runs that reached their end (a run still going has no final P)."""
-    chosen = summary[parametric_plots.finished_mask(summary) & (summary["rigid"].astype(int) == 0) & (summary["phi_deg"].astype(float) == phi)]
+    chosen = summary[parametric_plots.finished_mask(summary) & (summary["rigid"].astype(int) == 0)
+                     & (summary["phi_deg"].astype(float) == phi)]
     return chosen.to_dict("records")
 
 
