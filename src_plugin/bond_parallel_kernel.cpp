@@ -20,12 +20,13 @@ namespace flexnet {
 void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBondParams &p, double ri, double rj)
 {
   using namespace bond_column;
-  const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
+  const ParallelBondModes k = parallel_bond_stiffness(p, ri, rj);
+  const ParallelBondSection sec = bond_section(p, ri, rj);
   double *const bond = bonds + e;
-  bond[KN_A * stride] = p.kn * sec.area;
-  bond[KS_A * stride] = p.ks * sec.area;
-  bond[KN_I * stride] = p.kn * sec.inertia;
-  bond[KS_J * stride] = p.ks * sec.polar;
+  bond[KN_A * stride] = k.axial;
+  bond[KS_A * stride] = k.shear;
+  bond[KN_I * stride] = k.bending;
+  bond[KS_J * stride] = k.twisting;
   // the bond's centre splits the centre line in proportion to the radii
   bond[SHARE_I * stride] = ri == rj ? 0.5 : ri / (ri + rj);
   bond[DAMP_N * stride] = p.damp_n;
@@ -35,6 +36,7 @@ void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBo
   bond[AREA * stride] = sec.area;
   bond[INERTIA * stride] = sec.inertia;
   bond[POLAR * stride] = sec.polar;
+  bond[SLACK * stride] = p.slack;
 }
 
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s)
@@ -110,8 +112,11 @@ inline __attribute__((always_inline)) void batch_loop(int n, int stride, double 
     mb1 += kn_i_dt * (wr1 - wr_n * n1);
     mb2 += kn_i_dt * (wr2 - wr_n * n2);
     const double mt = d[MT * s + e] + d[KS_J * s + e] * dt * wr_n;
-    // the normal force is total, not incremental, so that it cannot drift
-    const double fn = d[KN_A * s + e] * (length - d[LENGTH0 * s + e]);
+    // the normal force is total, not incremental, so that it cannot drift; a slack bond
+    // (a cable) has neither it nor its damping in compression
+    const double stretch = length - d[LENGTH0 * s + e];
+    const double carried = 1.0 - (stretch < 0.0 ? d[SLACK * s + e] : 0.0);
+    const double fn = d[KN_A * s + e] * stretch * carried;
 
     d[FS * s + e] = fs0;
     d[(FS + 1) * s + e] = fs1;
@@ -130,7 +135,7 @@ inline __attribute__((always_inline)) void batch_loop(int n, int stride, double 
     // force acts at the bond centre: arm_i n x F on i, and (-arm_j n) x (-F) on j.
     const double damp_t = d[DAMP_T * s + e], damp_r = d[DAMP_R * s + e];
     const double f0 = fs0 + damp_t * vt0, f1 = fs1 + damp_t * vt1, f2 = fs2 + damp_t * vt2;
-    const double axial = fn + d[DAMP_N * s + e] * vn;
+    const double axial = fn + carried * d[DAMP_N * s + e] * vn;
     w[FI * s + e] = axial * n0 + f0;
     w[(FI + 1) * s + e] = axial * n1 + f1;
     w[(FI + 2) * s + e] = axial * n2 + f2;

@@ -2,8 +2,8 @@
    liggghts-flexnet: the parallel bond of Potyondy & Cundall (2004), as pure
    functions with no LIGGGHTS dependency (unit tested in tests/unit/).
 
-   A massless cylinder of radius R = lambda * min(r_i, r_j) glues particles
-   i and j (Section 2.1 (b) of the paper). With the unit normal n from i to
+   A massless cylinder of radius R = lambda * min(r_i, r_j) (or a wire's
+   radius, given) glues particles i and j (Section 2.1 (b) of the paper). With the unit normal n from i to
    j, the bond carries a normal force, a shear force, a twisting moment about
    n and a bending moment normal to n:
      normal force    F_n = k_n A (L - L0)          (tension positive; total, not incremental,
@@ -21,6 +21,12 @@
      sigma_max = F_n / A + |M_b| R / I     tau_max = |F_s| / A + |M_t| R / J
    Optional viscous damping acts on the relative velocity at the bond centre
    (normal and tangential parts) and on the relative angular velocity.
+   Two options make the bond a wire rather than a bar:
+     a hinge keeps only the fraction 1 - h of k_n I and k_s J (h = 1: a
+       spherical pin at the bond centre, which passes forces but no moment:
+       the crossing of a wire mesh, whose wires turn about each other);
+     a slack bond carries no compression (F_n = 0 and no normal damping for
+       L < L0): a thin wire buckles at a negligible load, as a cable does.
 ------------------------------------------------------------------------- */
 
 #ifndef FLEXNET_BOND_PARALLEL_KERNEL_H
@@ -43,6 +49,10 @@ struct ParallelBondParams {
   double damp_n;   // viscous damping of the relative normal velocity (N s/m)
   double damp_t;   // viscous damping of the relative tangential velocity (N s/m)
   double damp_r;   // viscous damping of the relative angular velocity (N m s)
+  // The wire options; zero in every one is the plain parallel bond of P&C 2004.
+  double wire_radius;  // > 0: the bond's radius R (m), instead of lambda min(r_i, r_j)
+  double hinge;        // the fraction of the bending and twisting stiffness removed (0: welded, 1: a pin)
+  double slack;        // 1: no compression (a cable), 0: tension and compression alike
 };
 
 // What a bond remembers between steps (all in the global frame, kept normal to n where noted).
@@ -72,10 +82,10 @@ struct ParallelBondSection {
   double radius, area, inertia, polar;  // R, A, I, J
 };
 
-inline ParallelBondSection bond_section(double lambda, double ri, double rj)
+inline ParallelBondSection bond_section(double lambda, double ri, double rj, double wire_radius = 0.0)
 {
   ParallelBondSection s;
-  s.radius = lambda * (ri < rj ? ri : rj);
+  s.radius = wire_radius > 0.0 ? wire_radius : lambda * (ri < rj ? ri : rj);
   const double r2 = s.radius * s.radius;
   s.area = M_PI * r2;
   s.inertia = 0.25 * M_PI * r2 * r2;
@@ -94,11 +104,23 @@ struct ParallelBondResult {
 
 // Elastic normal force and the peripheral stresses of Eq. 15 (P&C 2004) for a bond of the
 // current length; also what the outputs report between steps.
+inline ParallelBondSection bond_section(const ParallelBondParams &p, double ri, double rj)
+{
+  return bond_section(p.lambda, ri, rj, p.wire_radius);
+}
+
+// The elastic normal force of a bond stretched by `stretch` = L - L0 (m): a slack bond's is 0
+// in compression.
+inline double bond_normal_force(double kn_area, double stretch, double slack)
+{
+  return kn_area * stretch * (stretch < 0.0 ? 1.0 - slack : 1.0);
+}
+
 inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBondState &s,
                                    const ParallelBondSection &sec, double length, double &fn, double &sigma_max,
                                    double &tau_max)
 {
-  fn = p.kn * sec.area * (length - s.length0);
+  fn = bond_normal_force(p.kn * sec.area, length - s.length0, p.slack);
   sigma_max = fn / sec.area + std::sqrt(dot3(s.mb, s.mb)) * sec.radius / sec.inertia;
   tau_max = std::sqrt(dot3(s.fs, s.fs)) / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
 }
@@ -114,7 +136,7 @@ enum {
   // the reference length L0 (m, part of the state), then the bond's constants
   // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the
   // centre line on i's side r_i / (r_i + r_j), the damping (N s/m, N s/m, N m s) and the
-  // section R (m), A (m^2), I, J (m^4)
+  // section R (m), A (m^2), I, J (m^4), and 1 for a slack bond (no compression), else 0
   LENGTH0 = 0,
   KN_A,
   KS_A,
@@ -128,12 +150,13 @@ enum {
   AREA,
   INERTIA,
   POLAR,
+  SLACK,
   // the state: ParallelBondState's values (bond_state_to_values) from FS on, L0 apart
-  FS = 13,
-  MT = 16,
-  MB = 17,
-  AXIS = 20,
-  COUNT = 23
+  FS = 14,
+  MT = 17,
+  MB = 18,
+  AXIS = 21,
+  COUNT = 24
 };
 // the batch's column of the state's value v (0 <= v < kBondStateValues), and back (in bytes)
 inline int state_column(int v)
@@ -219,10 +242,13 @@ inline double bond_arm_i(double length0, double ri, double rj)
   return length0 * ri / (ri + rj);
 }
 
+/* The stiffness of each mode, as in tension (a slack bond's axial stiffness at L < L0 is 0;
+   the critical step takes the stiffer branch). A hinge keeps 1 - h of the moments' stiffness. */
 inline ParallelBondModes parallel_bond_stiffness(const ParallelBondParams &p, double ri, double rj)
 {
-  const ParallelBondSection sec = bond_section(p.lambda, ri, rj);
-  ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, p.kn * sec.inertia, p.ks * sec.polar};
+  const ParallelBondSection sec = bond_section(p, ri, rj);
+  const double moments = 1.0 - p.hinge;
+  ParallelBondModes k = {p.kn * sec.area, p.ks * sec.area, moments * p.kn * sec.inertia, moments * p.ks * sec.polar};
   return k;
 }
 

@@ -124,6 +124,7 @@ void FixBondParallel::init()
   flexnet::NetMasks masks;
   masks.groupbit = groupbit;
   masks.substep_bit = 0;
+  masks.hinge_bit = 0;
   masks.substepping = substepping();
   masks.group = group->names[igroup];
   if (substepping()) {
@@ -131,6 +132,12 @@ void FixBondParallel::init()
     if (g < 0)
       error->all(FLERR, ("fix bond/parallel: substep group '" + settings.substep_group + "' does not exist").c_str());
     masks.substep_bit = group->bitmask[g];
+  }
+  if (!settings.hinge_group.empty()) {
+    const int g = group->find(settings.hinge_group.c_str());
+    if (g < 0)
+      error->all(FLERR, ("fix bond/parallel: hinges group '" + settings.hinge_group + "' does not exist").c_str());
+    masks.hinge_bit = group->bitmask[g];
   }
   list.set_masks(masks);
   if (substepping()) check_integrators();
@@ -349,6 +356,7 @@ void FixBondParallel::compute_stats()
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask;
   double sums[1] = {0.0}, maxima[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (int i = 0; i < nlocal; ++i)
     for (int b = 0; b < store.count(i); ++b) {
@@ -357,10 +365,10 @@ void FixBondParallel::compute_stats()
       const flexnet::ParallelBondState &s = store.state(i, b);
       double dx[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       double fn, sigma, tau;
-      flexnet::parallel_bond_stresses(
-          flexnet::bond_params(settings, s.length0, rmass[i], rmass[j], radius[i], radius[j]), s,
-          flexnet::bond_section(settings.lambda, radius[i], radius[j]), std::sqrt(flexnet::dot3(dx, dx)), fn, sigma,
-          tau);
+      const flexnet::ParallelBondParams p = flexnet::bond_params(settings, s.length0, rmass[i], rmass[j], radius[i],
+                                                                 radius[j], list.masks().hinged(mask[i], mask[j]));
+      flexnet::parallel_bond_stresses(p, s, flexnet::bond_section(p, radius[i], radius[j]),
+                                      std::sqrt(flexnet::dot3(dx, dx)), fn, sigma, tau);
       sums[0] += 1.0;
       maxima[0] = std::max(maxima[0], fn);
       maxima[1] = std::max(maxima[1], sigma);

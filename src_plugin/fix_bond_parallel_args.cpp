@@ -23,9 +23,9 @@ const long kMaxSubsteps = 100000;
 // the value was left out.
 bool is_keyword(const std::string &word)
 {
-  static const char *const keywords[] = {"kn",      "ks",       "youngs",    "shear",    "radius",
-                                         "damping", "strength", "max_bonds", "dtcheck",  "substep",
-                                         "from",    "file",     "idle",      "coupling", "inertia"};
+  static const char *const keywords[] = {"kn",       "ks",        "youngs",  "shear",   "radius", "damping",
+                                         "strength", "max_bonds", "dtcheck", "substep", "from",   "file",
+                                         "idle",     "coupling",  "inertia", "wire",    "slack",  "hinges"};
   for (size_t k = 0; k < sizeof(keywords) / sizeof(keywords[0]); ++k)
     if (word == keywords[k]) return true;
   return false;
@@ -36,7 +36,7 @@ bool is_keyword(const std::string &word)
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
       sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0), inertia(1.0),
-      coupling(kCouplingHeld)
+      coupling(kCouplingHeld), wire_diameter(0.0), slack(false), hinge_kept(1.0)
 {
 }
 
@@ -44,7 +44,7 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 {
   BondParallelSettings s;
   ArgReader in("bond/parallel", args);
-  bool have_k = false, have_moduli = false, have_coupling = false, have_inertia = false;
+  bool have_k = false, have_moduli = false, have_coupling = false, have_inertia = false, have_radius = false;
   while (!in.done()) {
     const std::string key = in.word();
     if (key == "kn" || key == "ks" || key == "youngs" || key == "shear") {
@@ -59,6 +59,21 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
         have_moduli = true;
     } else if (key == "radius") {
       s.lambda = in.number("radius", POSITIVE);
+      have_radius = true;
+    } else if (key == "wire") {
+      s.wire_diameter = in.number("wire", POSITIVE);
+    } else if (key == "slack") {
+      const std::string value = in.word();
+      if (value != "yes" && value != "no") in.fail("'slack' expects yes or no, got '" + value + "'");
+      s.slack = value == "yes";
+    } else if (key == "hinges") {
+      if (in.done() || is_keyword(*in.peek()))
+        in.fail("'hinges' needs a group and the fraction of moment stiffness kept");
+      s.hinge_group = in.word();
+      s.hinge_kept = in.number("hinges", NON_NEGATIVE);
+      if (s.hinge_kept > 1.0)
+        in.fail("'hinges' keeps a fraction of the moment stiffness between 0 (a pin) and 1 (welded), got " +
+                fmt(s.hinge_kept));
     } else if (key == "damping") {
       s.zeta_n = in.number("damping", NON_NEGATIVE);
       s.zeta_t = in.number("damping", NON_NEGATIVE);
@@ -118,6 +133,8 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
     in.fail(have_moduli ? "'shear' (Pa) is required with 'youngs'"
                         : "shear stiffness 'ks' (Pa/m) is required with 'kn'");
   if (!s.source_fix.empty() && !s.source_file.empty()) in.fail("give 'from' or 'file', not both");
+  if (have_radius && s.wire_diameter > 0.0)
+    in.fail("give 'radius' (a multiple of the particle radius) or 'wire' (a diameter in m), not both");
   if (s.idle_v > 0.0 && s.substep_request == 0)
     in.fail("'idle' needs 'substep': only a net this fix integrates can skip its sub-steps");
   if (have_inertia && s.substep_request == 0)
@@ -129,6 +146,9 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
   if (have_moduli && (s.kn_or_e < kMinWireModulus || s.ks_or_g < kMinWireModulus))
     s.warnings.push_back(me + "'youngs' " + fmt(s.kn_or_e) + " and 'shear' " + fmt(s.ks_or_g) +
                          " Pa: below 1e6 Pa is softer than any wire (steel 2e11 and 8e10 Pa); moduli are in Pa");
+  if (s.wire_diameter > 0.1)
+    s.warnings.push_back(me + "'wire' " + fmt(s.wire_diameter) +
+                         " m is a bar, not a wire (a mesh's wires are a few mm; lengths are in m)");
   if (s.lambda > 1.0)
     s.warnings.push_back(me + "'radius' " + fmt(s.lambda) +
                          " makes the bond wider than the smaller particle (P&C 2004 use 1 or less)");
@@ -139,7 +159,7 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 }
 
 ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj, double ri,
-                               double rj)
+                               double rj, bool hinged)
 {
   ParallelBondParams p;
   const double per_length = s.modulus_mode ? 1.0 / length0 : 1.0;
@@ -149,6 +169,9 @@ ParallelBondParams bond_params(const BondParallelSettings &s, double length0, do
   p.sigma_c = s.sigma_c;
   p.tau_c = s.tau_c;
   p.damp_n = p.damp_t = p.damp_r = 0.0;
+  p.wire_radius = 0.5 * s.wire_diameter;
+  p.hinge = hinged ? 1.0 - s.hinge_kept : 0.0;
+  p.slack = s.slack ? 1.0 : 0.0;
   if (s.damped()) {
     // damping ratios of the two-body oscillators: c = 2 zeta sqrt(m_eff k)
     const double m_eff = mi * mj / (mi + mj);

@@ -36,6 +36,10 @@ struct BondParallelSettings {
   double idle_v, idle_a;              // 'idle': the net at rest below these (m/s, m/s^2); 0: never idle
   double inertia;                     // 'inertia': the sub-stepped atoms' rotational inertia over a solid sphere's (-)
   Coupling coupling;                  // 'coupling': how the sub-steps see the other forces
+  double wire_diameter;               // 'wire': the bond's diameter (m); 0: from 'radius'
+  bool slack;                         // 'slack yes': no compression (a cable)
+  std::string hinge_group;            // 'hinges': bonds touching this group's atoms are hinged
+  double hinge_kept;                  // 'hinges': the fraction of their moment stiffness kept (0: a pin)
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 
   BondParallelSettings();
@@ -49,9 +53,10 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
 
 /* The coefficients of one bond of reference length length0 between atoms of masses mi, mj
    (kg) and radii ri, rj (m): the stiffnesses per unit area (per length in modulus mode) and
-   the damping coefficients c = 2 zeta sqrt(m k) of the two-body oscillators of each mode. */
+   the damping coefficients c = 2 zeta sqrt(m k) of the two-body oscillators of each mode;
+   hinged: one of its atoms is in the 'hinges' group (its moments keep hinge_kept). */
 ParallelBondParams bond_params(const BondParallelSettings &s, double length0, double mi, double mj, double ri,
-                               double rj);
+                               double rj, bool hinged = false);
 
 }  // namespace flexnet
 

@@ -30,7 +30,7 @@ const int kWorkValues = work_column::COUNT * kBlock;
 BondList::BondList(LAMMPS_NS::LAMMPS *lmp, const BondParallelSettings &settings, BondStore &store)
     : Pointers(lmp), nmoving(0), settings_(settings), store_(store), states_stale_(false), rows_filled_(0)
 {
-  masks_.groupbit = masks_.substep_bit = 0;
+  masks_.groupbit = masks_.substep_bit = masks_.hinge_bit = 0;
   masks_.substepping = false;
 }
 
@@ -38,8 +38,9 @@ ParallelBondParams BondList::params(int e) const
 {
   const BondRef &ref = bonds[e];
   const double *rmass = atom->rmass, *radius = atom->radius;
+  const int *mask = atom->mask;
   return bond_params(settings_, store_.state(ref.owner, ref.slot).length0, rmass[ref.lo], rmass[ref.hi], radius[ref.lo],
-                     radius[ref.hi]);
+                     radius[ref.hi], masks_.hinged(mask[ref.lo], mask[ref.hi]));
 }
 
 int BondList::partner_index(int i, int slot) const

@@ -37,9 +37,11 @@ class BondBreakLog;
 struct NetMasks {
   int groupbit;       // the fix's group: the atoms bonds may join
   int substep_bit;    // the substep group (0 without sub-stepping)
+  int hinge_bit;      // the 'hinges' group: a bond touching one of its atoms is hinged (0: none)
   bool substepping;   // the fix integrates the substep group itself
   std::string group;  // the fix's group's name, for messages
   bool member(int mask) const { return (mask & groupbit) != 0; }
+  bool hinged(int mask_i, int mask_j) const { return ((mask_i | mask_j) & hinge_bit) != 0; }
   // moved by the sub-steps: in the fix's group and the substep group
   bool substepped(int mask) const { return (mask & groupbit) && (mask & substep_bit); }
   // moves under the bonds: with sub-steps the atoms they move, else the group's (which some

@@ -18,7 +18,7 @@ const double kE = 2e11, kG = 8e10;  // steel wire
 
 ParallelBondParams steel(double sigma_c = 0.0, double tau_c = 0.0)
 {
-  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0, 0.0};
+  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   return p;
 }
 
@@ -383,6 +383,62 @@ TEST(ParallelBond, SubstepCountKeepsTheInnerStepBelowTheLimit)
     EXPECT_GT(dt / (n - 1), 0.8 * dtc * (1 - 1e-12)) << "n = " << n << " is not the fewest";
     EXPECT_LE(n, k + 1);
   }
+}
+
+// A slack bond (a cable) carries no compression, neither elastic nor damped, and in tension
+// is the plain bond to the bit.
+TEST(ParallelBond, SlackBondCarriesNoCompression)
+{
+  ParallelBondParams cable = steel();
+  cable.slack = 1.0;
+  cable.damp_n = 3.0;
+  ParallelBondParams bar = steel();
+  bar.damp_n = 3.0;
+  const double shorter[3] = {kL0 - 1e-6, 0.0, 0.0}, longer[3] = {kL0 + 1e-6, 0.0, 0.0};
+  const double closing[3] = {-0.01, 0.0, 0.0};
+  ParallelBondState s1 = fresh(), s2 = fresh(), s3 = fresh(), s4 = fresh();
+  const ParallelBondResult c = flexnet::parallel_bond_step(cable, s1, shorter, closing, kZero, kZero, kR, kR, kDt);
+  const ParallelBondResult b = flexnet::parallel_bond_step(bar, s2, shorter, closing, kZero, kZero, kR, kR, kDt);
+  EXPECT_EQ(c.fn, 0.0);
+  EXPECT_EQ(c.fi[0], 0.0);
+  EXPECT_LT(b.fn, 0.0);  // the bar pushes back
+  const ParallelBondResult ct = flexnet::parallel_bond_step(cable, s3, longer, closing, kZero, kZero, kR, kR, kDt);
+  const ParallelBondResult bt = flexnet::parallel_bond_step(bar, s4, longer, closing, kZero, kZero, kR, kR, kDt);
+  EXPECT_EQ(ct.fn, bt.fn);
+  EXPECT_EQ(ct.fi[0], bt.fi[0]);
+  EXPECT_GT(ct.fn, 0.0);
+}
+
+// A pin (hinge 1) passes the shear force at the bond centre but no bending or twisting moment.
+TEST(ParallelBond, PinCarriesNoMoment)
+{
+  ParallelBondParams pin = steel();
+  pin.hinge = 1.0;
+  ParallelBondState s = fresh();
+  const double dx[3] = {kL0, 0.0, 0.0}, wj[3] = {3.0, 2.0, 1.0};
+  const ParallelBondResult r = flexnet::parallel_bond_step(pin, s, dx, kZero, kZero, wj, kR, kR, kDt);
+  EXPECT_EQ(s.mt, 0.0);
+  EXPECT_EQ(s.mb[0], 0.0);
+  EXPECT_EQ(s.mb[1], 0.0);
+  EXPECT_EQ(s.mb[2], 0.0);
+  // j's spin about y and z moves its side of the bond centre: the shear spring answers, and its
+  // torque on both particles is arm * n x F, the same on each (no moment of the bond's own)
+  EXPECT_NE(r.fi[1], 0.0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.ti[k], r.tj[k], 1e-15);
+}
+
+// A bond's radius given as a wire's (R = D/2) sets its section whatever the particles' size.
+TEST(ParallelBond, WireRadiusSetsTheSection)
+{
+  ParallelBondParams wire = steel();
+  wire.wire_radius = 0.00125;
+  const flexnet::ParallelBondSection sec = flexnet::bond_section(wire, kR, kR);
+  EXPECT_EQ(sec.radius, 0.00125);
+  ParallelBondState s = fresh();
+  const double dx[3] = {kL0 + 1e-6, 0.0, 0.0};
+  const ParallelBondResult r = flexnet::parallel_bond_step(wire, s, dx, kZero, kZero, kZero, kR, kR, kDt);
+  EXPECT_NEAR(r.fn, kE / kL0 * M_PI * 0.00125 * 0.00125 * 1e-6, 1e-9 * r.fn);
+  EXPECT_NEAR(r.sigma_max, kE * 1e-6 / kL0, 1e-9 * r.sigma_max);  // stress is the wire's
 }
 
 }  // namespace

@@ -151,4 +151,65 @@ TEST(BondParallelArgs, CoefficientsOfOneBond)
   EXPECT_EQ(undamped.damp_n, 0.0);
 }
 
+// The wire options: 'wire D' sets the bond's radius to D/2 whatever the particles' size,
+// 'slack yes' a cable's tension-only axial force, 'hinges G f' keeps f of the moment stiffness
+// (and so sqrt(f) of the rotational damping) of the bonds that touch group G.
+TEST(BondParallelArgs, WireSlackAndHinges)
+{
+  const flexnet::BondParallelSettings s =
+      parse("from net youngs 2e11 shear 8e10 damping 0.05 0.05 0.2 wire 0.0025 slack yes hinges net_knots 0.25");
+  EXPECT_EQ(s.wire_diameter, 0.0025);
+  EXPECT_TRUE(s.slack);
+  EXPECT_EQ(s.hinge_group, "net_knots");
+  EXPECT_EQ(s.hinge_kept, 0.25);
+  EXPECT_TRUE(s.warnings.empty());
+  const double L0 = 0.015, m = 4e-3, r = 0.005;
+  const flexnet::ParallelBondParams welded = flexnet::bond_params(s, L0, m, m, r, r, false);
+  const flexnet::ParallelBondParams hinged = flexnet::bond_params(s, L0, m, m, r, r, true);
+  EXPECT_EQ(welded.wire_radius, 0.00125);
+  EXPECT_EQ(welded.slack, 1.0);
+  EXPECT_EQ(welded.hinge, 0.0);
+  EXPECT_DOUBLE_EQ(hinged.hinge, 0.75);
+  const flexnet::ParallelBondModes kw = flexnet::parallel_bond_stiffness(welded, r, r);
+  const flexnet::ParallelBondModes kh = flexnet::parallel_bond_stiffness(hinged, r, r);
+  const double R = 0.00125, A = M_PI * R * R;
+  EXPECT_DOUBLE_EQ(kw.axial, 2e11 / L0 * A);  // the wire's section, not the 5 mm particle's
+  EXPECT_DOUBLE_EQ(kh.axial, kw.axial);
+  EXPECT_DOUBLE_EQ(kh.shear, kw.shear);
+  EXPECT_DOUBLE_EQ(kh.bending, 0.25 * kw.bending);
+  EXPECT_DOUBLE_EQ(kh.twisting, 0.25 * kw.twisting);
+  EXPECT_NEAR(hinged.damp_r, 0.5 * welded.damp_r, 1e-12 * welded.damp_r);
+  EXPECT_DOUBLE_EQ(hinged.damp_n, welded.damp_n);
+  // a pin: no moment stiffness, no rotational damping
+  const flexnet::ParallelBondParams pin = flexnet::bond_params(
+      parse("from net youngs 2e11 shear 8e10 damping 0.05 0.05 0.2 hinges all 0"), L0, m, m, r, r, true);
+  EXPECT_EQ(pin.hinge, 1.0);
+  EXPECT_EQ(pin.damp_r, 0.0);
+  EXPECT_EQ(flexnet::parallel_bond_stiffness(pin, r, r).bending, 0.0);
+  // defaults: no wire radius, tension and compression, no hinge
+  const flexnet::BondParallelSettings d = parse("from net youngs 2e11 shear 8e10");
+  EXPECT_EQ(d.wire_diameter, 0.0);
+  EXPECT_FALSE(d.slack);
+  EXPECT_TRUE(d.hinge_group.empty());
+  const flexnet::ParallelBondParams plain = flexnet::bond_params(d, L0, m, m, r, r, true);
+  EXPECT_EQ(plain.hinge, 0.0);
+  EXPECT_EQ(plain.wire_radius, 0.0);
+  EXPECT_EQ(plain.slack, 0.0);
+}
+
+TEST(BondParallelArgs, BadWireOptionsNameTheKeyword)
+{
+  const std::string p = "fix bond/parallel: ";
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 wire 0"), p + "'wire' must be > 0, got 0");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 wire 0.002 radius 0.5"),
+            p + "give 'radius' (a multiple of the particle radius) or 'wire' (a diameter in m), not both");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 slack maybe"), p + "'slack' expects yes or no, got 'maybe'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 hinges knots 1.5"),
+            p + "'hinges' keeps a fraction of the moment stiffness between 0 (a pin) and 1 (welded), got 1.5");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 hinges knots"), p + "missing value for 'hinges'");
+  EXPECT_EQ(error_of("from net youngs 2e9 shear 1e9 hinges slack yes"),
+            p + "'hinges' needs a group and the fraction of moment stiffness kept");
+  EXPECT_EQ(parse("from net youngs 2e9 shear 8e8 wire 2.5").warnings.size(), 1u);  // mm read as m
+}
+
 }  // namespace
