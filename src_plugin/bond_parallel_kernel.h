@@ -258,6 +258,22 @@ inline ParallelBondModes parallel_bond_damping(const ParallelBondParams &p)
   return c;
 }
 
+/* The elastic energy a bond stores (J): its normal force, shear force and moments over their
+   springs, 1/2 (F_n^2 / (k_n A) + |F_s|^2 / (k_s A) + M_t^2 / (k_s J) + |M_b|^2 / (k_n I)); fn
+   is its elastic normal force (parallel_bond_stresses: 0 for a slack bond in compression), a
+   mode whose stiffness is 0 (a pin's moments) stores nothing. */
+inline double parallel_bond_energy(const ParallelBondParams &p, const ParallelBondState &s, double ri, double rj,
+                                   double fn)
+{
+  const ParallelBondModes k = parallel_bond_stiffness(p, ri, rj);
+  const double terms[4] = {fn * fn, dot3(s.fs, s.fs), s.mt * s.mt, dot3(s.mb, s.mb)};
+  const double springs[4] = {k.axial, k.shear, k.twisting, k.bending};
+  double energy = 0.0;
+  for (int m = 0; m < 4; ++m)
+    if (springs[m] > 0.0) energy += 0.5 * terms[m] / springs[m];
+  return energy;
+}
+
 /* Critical time step of one damped oscillator of inertia m, stiffness k and damping c under
    velocity Verlet: dt_c = (2 / omega) (sqrt(1 + zeta^2) - zeta), omega = sqrt(k / m),
    zeta = c / (2 m omega). */

@@ -63,11 +63,11 @@ FixBondParallel::FixBondParallel(LAMMPS *lmp, int narg, char **arg)
   restart_peratom = 1;
   create_attribute = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 10;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
-  size_peratom_cols = flexnet::BondStore::kDispColumns;
+  size_peratom_cols = flexnet::BondStore::kOutputColumns;
   peratom_freq = 1;
   local_flag = 1;
   size_local_cols = flexnet::BondList::kLocalColumns;
@@ -357,7 +357,7 @@ void FixBondParallel::compute_stats()
   double **x = atom->x;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
-  double sums[1] = {0.0}, maxima[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double sums[2] = {0.0, 0.0}, maxima[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, where[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; ++i)
     for (int b = 0; b < store.count(i); ++b) {
       if (atom->tag[i] > store.partner(i, b)) continue;
@@ -370,21 +370,38 @@ void FixBondParallel::compute_stats()
       flexnet::parallel_bond_stresses(p, s, flexnet::bond_section(p, radius[i], radius[j]),
                                       std::sqrt(flexnet::dot3(dx, dx)), fn, sigma, tau);
       sums[0] += 1.0;
+      sums[1] += flexnet::parallel_bond_energy(p, s, radius[i], radius[j], fn);
+      if (fn > maxima[0]) {
+        // the bond's centre, dividing the centre line in proportion to the radii
+        const double share = radius[i] / (radius[i] + radius[j]);
+        for (int k = 0; k < 3; ++k) where[k] = x[i][k] + share * dx[k];
+      }
       maxima[0] = std::max(maxima[0], fn);
       maxima[1] = std::max(maxima[1], sigma);
       maxima[2] = std::max(maxima[2], tau);
     }
-  double global_sums[1], global_maxima[3];
-  MPI_Allreduce(sums, global_sums, 1, MPI_DOUBLE, MPI_SUM, world);
+  double global_sums[2], global_maxima[3];
+  MPI_Allreduce(sums, global_sums, 2, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(maxima, global_maxima, 3, MPI_DOUBLE, MPI_MAX, world);
+  // where the largest tension is: from the lowest rank that holds it (a bond shared by two
+  // ranks is computed identically on both)
+  struct {
+    double value;
+    int rank;
+  } mine = {maxima[0], comm->me}, top = {0.0, 0};
+  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  MPI_Bcast(where, 3, MPI_DOUBLE, top.rank, world);
   stats[0] = global_sums[0];
   stats[1] = breaks.total();
   for (int k = 0; k < 3; ++k) stats[2 + k] = global_sums[0] > 0.0 ? global_maxima[k] : 0.0;
+  stats[6] = global_sums[1];
+  for (int k = 0; k < 3; ++k) stats[7 + k] = global_sums[0] > 0.0 ? where[k] : 0.0;
   stats_step = update->ntimestep;
 }
 
 // 1: intact bonds, 2: broken bonds, 3: max tension (N), 4: max sigma (Pa), 5: max tau (Pa),
-// 6: critical time step (s)
+// 6: critical time step (s), 7: elastic energy stored in the bonds (J), 8-10: the centre of the
+// bond under the largest tension (m)
 double FixBondParallel::compute_vector(int n)
 {
   if (n == kStatsValues) return dt_critical;

@@ -86,7 +86,7 @@ private:
   double max_length0;  // longest reference length of any bond (m)
   double dt_critical;  // from setup (s)
   bigint stats_step;   // the step stats were computed for (-1: out of date)
-  double stats[5];     // intact, broken, max tension, max sigma, max tau
+  double stats[10];    // intact, broken, max tension, max sigma, max tau, (dt), energy, where the max tension is
 
   bool substepping() const { return settings.substep_request != 0; }
   void check_integrators();

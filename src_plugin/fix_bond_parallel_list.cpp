@@ -297,6 +297,8 @@ void BondList::apply_to_atoms()
   for (size_t m = 0; m < members.size(); ++m) {
     const int i = members[m];
     const double *sf = &member_f[3 * m], *st = &member_t[3 * m];
+    double *out = store_.output(i) + BondStore::kBondForceColumn;
+    for (int k = 0; k < 3; ++k) out[k] = sf[k];
     if (keep) {
       double *kept = store_.bond_force(i);
       for (int k = 0; k < 3; ++k) {
@@ -365,9 +367,11 @@ void BondList::copy_net_out(bool ghosts)
   }
   for (size_t m = 0; m < members.size(); ++m) {
     double *kept = store_.bond_force(members[m]);
+    double *out = store_.output(members[m]) + BondStore::kBondForceColumn;
     for (int k = 0; k < 3; ++k) {
       kept[k] = member_f[3 * m + k];
       kept[3 + k] = member_t[3 * m + k];
+      out[k] = member_f[3 * m + k];
     }
   }
 }

@@ -19,7 +19,7 @@ void BondStore::grow(int nmax)
   partner_.resize(nmax, maxbond_);
   state_.resize(nmax, maxbond_);
   x0_.resize(nmax, 3);
-  disp_.resize(nmax, kDispColumns);
+  disp_.resize(nmax, kOutputColumns);
   bond_ft_.resize(nmax, kForceValues);
   held_ft_.resize(nmax, kForceValues);
   held_step_.resize(nmax);
@@ -29,7 +29,7 @@ void BondStore::clear(int i, const double x[3])
 {
   nbond_[i] = 0;
   for (int k = 0; k < 3; ++k) x0_[i][k] = x[k];
-  for (int k = 0; k < kDispColumns; ++k) disp_[i][k] = 0.0;
+  for (int k = 0; k < kOutputColumns; ++k) disp_[i][k] = 0.0;
   for (int k = 0; k < kForceValues; ++k) bond_ft_[i][k] = held_ft_[i][k] = 0.0;
   held_step_[i] = -1;
 }
@@ -42,7 +42,7 @@ void BondStore::copy(int from, int to)
     state_[to][b] = state_[from][b];
   }
   for (int k = 0; k < 3; ++k) x0_[to][k] = x0_[from][k];
-  for (int k = 0; k < kDispColumns; ++k) disp_[to][k] = disp_[from][k];
+  for (int k = 0; k < kOutputColumns; ++k) disp_[to][k] = disp_[from][k];
   for (int k = 0; k < kForceValues; ++k) {
     bond_ft_[to][k] = bond_ft_[from][k];
     held_ft_[to][k] = held_ft_[from][k];
@@ -116,6 +116,7 @@ int BondStore::unpack(int i, const double *buf, bool with_peaks, bool with_held)
   for (int k = 0; k < 3; ++k) x0_[i][k] = buf[m++];
   // the current displacement is set in the step
   for (int k = 0; k < kDispColumns - kPeakValues; ++k) disp_[i][k] = 0.0;
+  for (int k = kDispColumns; k < kOutputColumns; ++k) disp_[i][k] = 0.0;
   for (int k = kDispColumns - kPeakValues; k < kDispColumns; ++k) disp_[i][k] = with_peaks ? buf[m++] : 0.0;
   for (int k = 0; k < kForceValues; ++k) held_ft_[i][k] = with_held ? buf[m++] : 0.0;
   held_step_[i] = with_held ? static_cast<long long>(buf[m++]) : -1;

@@ -61,9 +61,14 @@ private:
 class BondStore {
 public:
   // the per-atom output: displacement from x0 (x, y, z, length), then the largest |x|, |y|,
-  // |z| and length it has reached (columns 4-7, carried by exchange and restart)
+  // |z| and length it has reached (columns 4-7, carried by exchange and restart), then the
+  // bonds' force on the atom (8-10) and, for an atom the sub-steps move, the other forces
+  // they held it under in the step (contacts, walls, gravity; 11-13), all in N, both set in
+  // every step and carried by nothing
   static const int kDispColumns = 8;
   static const int kPeakValues = 4;
+  static const int kBondForceColumn = 8, kOtherForceColumn = 11;
+  static const int kOutputColumns = 14;
   static const int kForceValues = 6;                // bond force and torque (N, N m)
   static const int kHeldValues = kForceValues + 1;  // the held forces and their step, in a record
 
@@ -86,6 +91,7 @@ public:
 
   double *x0(int i) { return x0_[i]; }
   double **disp_rows() { return disp_.rows(); }
+  double *output(int i) { return disp_[i]; }
   double *bond_force(int i) { return bond_ft_[i]; }  // force, then torque
   // the other forces and torques held over the sub-steps of step held_step(i) (-1: none yet)
   double *held_force(int i) { return held_ft_[i]; }
@@ -115,7 +121,7 @@ private:
   RowTable<int> partner_;              // partner atom IDs
   RowTable<ParallelBondState> state_;  // one state per bond
   RowTable<double> x0_;                // position at bonding (m)
-  RowTable<double> disp_;              // kDispColumns (m)
+  RowTable<double> disp_;              // kOutputColumns (m, N)
   RowTable<double> bond_ft_;           // kForceValues
   RowTable<double> held_ft_;           // kForceValues
   std::vector<long long> held_step_;   // the step held_ft_ was held in

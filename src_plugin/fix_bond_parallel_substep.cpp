@@ -102,6 +102,7 @@ void NetSubsteps::hold_forces(long long step, int nsub)
       const double tk = torque[i][k] - list_.member_t[3 * m + k];
       held_f_[3 * m + k] = fk;
       held_t_[3 * m + k] = tk;
+      store_.output(i)[BondStore::kOtherForceColumn + k] = fk;
       if (rate) {
         rate_f_[3 * m + k] = (fk - last[k]) * per_substep;
         rate_t_[3 * m + k] = (tk - last[3 + k]) * per_substep;
