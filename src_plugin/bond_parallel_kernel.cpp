@@ -37,6 +37,7 @@ void bond_batch_set_constants(double *bonds, int stride, int e, const ParallelBo
   bond[INERTIA * stride] = sec.inertia;
   bond[POLAR * stride] = sec.polar;
   bond[SLACK * stride] = p.slack;
+  bond[BENDING_STRESS * stride] = 1.0 - p.axial_break;
 }
 
 void bond_batch_set_state(double *bonds, int stride, int e, const ParallelBondState &s)
@@ -158,7 +159,8 @@ inline __attribute__((always_inline)) void batch_loop(int n, int stride, double 
     const double fs0 = d[FS * s + e], fs1 = d[(FS + 1) * s + e], fs2 = d[(FS + 2) * s + e];
     const double radius = d[RADIUS * s + e], area = d[AREA * s + e];
     w[SIGMA * s + e] =
-        w[FN * s + e] / area + std::sqrt(mb0 * mb0 + mb1 * mb1 + mb2 * mb2) * radius / d[INERTIA * s + e];
+        w[FN * s + e] / area +
+        d[BENDING_STRESS * s + e] * (std::sqrt(mb0 * mb0 + mb1 * mb1 + mb2 * mb2) * radius / d[INERTIA * s + e]);
     w[TAU * s + e] =
         std::sqrt(fs0 * fs0 + fs1 * fs1 + fs2 * fs2) / area + std::fabs(d[MT * s + e]) * radius / d[POLAR * s + e];
   }

@@ -19,6 +19,7 @@
    the bond each step, so they stay normal to n (the bond's rotating frame).
    Maximum stresses at the bond's periphery (P&C 2004, Eq. 15):
      sigma_max = F_n / A + |M_b| R / I     tau_max = |F_s| / A + |M_t| R / J
+   or, for a ductile wire that yields in bending and breaks in tension, sigma_max = F_n / A.
    Optional viscous damping acts on the relative velocity at the bond centre
    (normal and tangential parts) and on the relative angular velocity.
    Two options make the bond a wire rather than a bar:
@@ -53,6 +54,7 @@ struct ParallelBondParams {
   double wire_radius;  // > 0: the bond's radius R (m), instead of lambda min(r_i, r_j)
   double hinge;        // the fraction of the bending and twisting stiffness removed (0: welded, 1: a pin)
   double slack;        // 1: no compression (a cable), 0: tension and compression alike
+  double axial_break;  // 1: sigma_max is F_n / A (a ductile wire yields in bending), 0: Eq. 15's
 };
 
 // What a bond remembers between steps (all in the global frame, kept normal to n where noted).
@@ -121,7 +123,7 @@ inline void parallel_bond_stresses(const ParallelBondParams &p, const ParallelBo
                                    double &tau_max)
 {
   fn = bond_normal_force(p.kn * sec.area, length - s.length0, p.slack);
-  sigma_max = fn / sec.area + std::sqrt(dot3(s.mb, s.mb)) * sec.radius / sec.inertia;
+  sigma_max = fn / sec.area + (1.0 - p.axial_break) * (std::sqrt(dot3(s.mb, s.mb)) * sec.radius / sec.inertia);
   tau_max = std::sqrt(dot3(s.fs, s.fs)) / sec.area + std::fabs(s.mt) * sec.radius / sec.polar;
 }
 
@@ -136,7 +138,8 @@ enum {
   // the reference length L0 (m, part of the state), then the bond's constants
   // (bond_batch_set_constants): k_n A, k_s A (N/m), k_n I, k_s J (N m), the share of the
   // centre line on i's side r_i / (r_i + r_j), the damping (N s/m, N s/m, N m s) and the
-  // section R (m), A (m^2), I, J (m^4), and 1 for a slack bond (no compression), else 0
+  // section R (m), A (m^2), I, J (m^4), 1 for a slack bond (no compression), else 0, and the
+  // share of the bending stress in sigma_max (1: Eq. 15 of P&C 2004, 0: axial stress only)
   LENGTH0 = 0,
   KN_A,
   KS_A,
@@ -151,12 +154,13 @@ enum {
   INERTIA,
   POLAR,
   SLACK,
+  BENDING_STRESS,
   // the state: ParallelBondState's values (bond_state_to_values) from FS on, L0 apart
-  FS = 14,
-  MT = 17,
-  MB = 18,
-  AXIS = 21,
-  COUNT = 24
+  FS = 15,
+  MT = 18,
+  MB = 19,
+  AXIS = 22,
+  COUNT = 25
 };
 // the batch's column of the state's value v (0 <= v < kBondStateValues), and back (in bytes)
 inline int state_column(int v)

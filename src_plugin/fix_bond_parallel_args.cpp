@@ -36,7 +36,7 @@ bool is_keyword(const std::string &word)
 BondParallelSettings::BondParallelSettings()
     : modulus_mode(false), kn_or_e(-1.0), ks_or_g(-1.0), lambda(1.0), zeta_n(0.0), zeta_t(0.0), zeta_r(0.0),
       sigma_c(0.0), tau_c(0.0), maxbond(4), dt_error(true), substep_request(0), idle_v(0.0), idle_a(0.0), inertia(1.0),
-      coupling(kCouplingHeld), wire_diameter(0.0), slack(false), hinge_kept(1.0)
+      coupling(kCouplingHeld), wire_diameter(0.0), slack(false), hinge_kept(1.0), axial_break(false)
 {
 }
 
@@ -66,6 +66,11 @@ BondParallelSettings parse_bond_parallel_args(const std::vector<std::string> &ar
       const std::string value = in.word();
       if (value != "yes" && value != "no") in.fail("'slack' expects yes or no, got '" + value + "'");
       s.slack = value == "yes";
+    } else if (key == "breaks") {
+      const std::string value = in.word();
+      if (value != "peripheral" && value != "axial")
+        in.fail("'breaks' expects peripheral or axial, got '" + value + "'");
+      s.axial_break = value == "axial";
     } else if (key == "hinges") {
       if (in.done() || is_keyword(*in.peek()))
         in.fail("'hinges' needs a group and the fraction of moment stiffness kept");
@@ -172,6 +177,7 @@ ParallelBondParams bond_params(const BondParallelSettings &s, double length0, do
   p.wire_radius = 0.5 * s.wire_diameter;
   p.hinge = hinged ? 1.0 - s.hinge_kept : 0.0;
   p.slack = s.slack ? 1.0 : 0.0;
+  p.axial_break = s.axial_break ? 1.0 : 0.0;
   if (s.damped()) {
     // damping ratios of the two-body oscillators: c = 2 zeta sqrt(m_eff k)
     const double m_eff = mi * mj / (mi + mj);

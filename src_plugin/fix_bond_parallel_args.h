@@ -40,6 +40,7 @@ struct BondParallelSettings {
   bool slack;                         // 'slack yes': no compression (a cable)
   std::string hinge_group;            // 'hinges': bonds touching this group's atoms are hinged
   double hinge_kept;                  // 'hinges': the fraction of their moment stiffness kept (0: a pin)
+  bool axial_break;                   // 'breaks axial': sigma_max is F_n / A (else P&C 2004 Eq. 15)
   std::vector<std::string> warnings;  // legal input that is very likely a mistake
 
   BondParallelSettings();

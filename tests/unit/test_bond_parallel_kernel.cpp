@@ -18,7 +18,7 @@ const double kE = 2e11, kG = 8e10;  // steel wire
 
 ParallelBondParams steel(double sigma_c = 0.0, double tau_c = 0.0)
 {
-  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  ParallelBondParams p = {kE / kL0, kG / kL0, 1.0, sigma_c, tau_c, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   return p;
 }
 
@@ -439,6 +439,21 @@ TEST(ParallelBond, WireRadiusSetsTheSection)
   const ParallelBondResult r = flexnet::parallel_bond_step(wire, s, dx, kZero, kZero, kZero, kR, kR, kDt);
   EXPECT_NEAR(r.fn, kE / kL0 * M_PI * 0.00125 * 0.00125 * 1e-6, 1e-9 * r.fn);
   EXPECT_NEAR(r.sigma_max, kE * 1e-6 / kL0, 1e-9 * r.sigma_max);  // stress is the wire's
+}
+
+// 'breaks axial': a wire that yields in bending breaks by its axial stress alone.
+TEST(ParallelBond, AxialBreakLeavesBendingOutOfSigma)
+{
+  ParallelBondParams peripheral = steel(), axial = steel();
+  axial.axial_break = 1.0;
+  ParallelBondState s1 = fresh(), s2 = fresh();
+  const double dx[3] = {kL0 + 1e-6, 0.0, 0.0}, wj[3] = {0.0, 5.0, 0.0};
+  const ParallelBondResult a = flexnet::parallel_bond_step(peripheral, s1, dx, kZero, kZero, wj, kR, kR, kDt);
+  const ParallelBondResult b = flexnet::parallel_bond_step(axial, s2, dx, kZero, kZero, wj, kR, kR, kDt);
+  const double area = M_PI * kR * kR;
+  EXPECT_NEAR(b.sigma_max, b.fn / area, 1e-9 * b.sigma_max);
+  EXPECT_GT(a.sigma_max, b.sigma_max * 1.01);  // the bending stress of Eq. 15 on top
+  EXPECT_EQ(a.fi[0], b.fi[0]);                 // the forces are the same
 }
 
 }  // namespace
