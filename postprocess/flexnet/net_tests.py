@@ -5,8 +5,9 @@ Definitions (a mesh's curve is not linear: its rhombi close, then its wires stre
   peak force          the largest force of the curve (N), and the stroke at which it is reached
   free stroke         the stroke at which the force first reaches LOAD_FRACTION of the peak:
                       how far the mesh deforms almost without resistance (its mechanism)
-  stiffness           the slope of a straight line fitted to the curve between LOW and HIGH of
-                      the peak force, on the way up to the peak (N/m)
+  stiffness           the slope of a straight line fitted to the curve's first rise from LOW to
+                      HIGH of the peak force (N/m): a mesh whose wires break one by one loads
+                      again and again, and its first rise is the intact mesh's
   per metre           the tensile test's peak force over the strip's width (N/m), the way mesh
                       product data give a mesh's tensile strength
 """
@@ -45,8 +46,13 @@ def curve_numbers(stroke, force, low=LOW, high=HIGH, load_fraction=LOAD_FRACTION
     rising = np.arange(top + 1)
     loaded = rising[force[rising] >= load_fraction * peak]
     free = float(stroke[loaded[0]]) if peak > 0 and loaded.size else math.nan
-    band = rising[(force[rising] >= low * peak) & (force[rising] <= high * peak)]
     stiffness = math.nan
+    band = np.array([], dtype=int)
+    above_low = rising[force[rising] >= low * peak]
+    if above_low.size:
+        start = above_low[0]
+        above_high = rising[(rising >= start) & (force[rising] >= high * peak)]
+        band = np.arange(start, above_high[0] + 1)
     if peak > 0 and band.size >= 2 and np.ptp(stroke[band]) > 0:
         stiffness = float(np.polyfit(stroke[band], force[band], 1)[0])
     return {"peak_N": peak, "stroke_at_peak_m": float(stroke[top]), "free_stroke_m": free,

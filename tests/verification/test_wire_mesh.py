@@ -19,7 +19,13 @@ everywhere ('hinges'), against closed-form answers.
     as its wires in series and parallel, E A / m, within 5 %;
   * pinned at the knots only (the wires between knots welded): the same mechanism (at least
     90 % of the ideal stroke; the wires bend where they leave a knot), then stiffening towards
-    E A / m as those bends straighten: monotonically, and within 10 % of it at 400-800 N."""
+    E A / m as those bends straighten: monotonically, and within 10 % of it at 400-800 N.
+- The clamped net under a uniform pressure (decks/in.net_pressure: a 0.6 m square panel of the
+  wire mesh, held on its edges, 5 kPa) against the finer mesh of the same model: the paper's
+  amplified 75 mm mesh with the rule's 2.45 mm wire (calibration/README.md, "The net") against
+  the real 50 mm mesh with its 2 mm wire sags by the same amount (13.30 and 13.22 mm measured,
+  within 2 %) with the same stress in its wires (183 and 184 MPa, within 2 %): the
+  amplification keeps the membrane."""
 import math
 
 import pytest
@@ -148,3 +154,19 @@ def test_cell_pinned_at_its_knots_stiffens_towards_its_wires(tmp_path):
     tangent = [(f1 - f0) / (s1 - s0) for f0, f1, s0, s1 in zip(forces[1:], forces[2:], strokes[1:], strokes[2:])]
     assert tangent[0] < tangent[-1] < k_axial
     assert tangent[-1] == pytest.approx(k_axial, rel=0.10)
+
+
+def test_amplified_mesh_keeps_the_membrane_of_the_real_one(tmp_path):
+    results = {}
+    for mesh, spacing, diameter, wire in ((0.075, 0.015, 0.01, 0.00245), (0.05, 0.01, 0.0067, 0.002)):
+        folder = tmp_path / f"mesh{mesh}"
+        folder.mkdir()
+        last = run_deck("in.net_pressure", folder, {"mesh": mesh, "spacing": spacing, "diameter": diameter,
+                                                   "wire": wire, "gamma": 0.5, "t_run": 0.3}).blocks[-1][-1]
+        assert last["ke"] < 1e-4  # at rest
+        results[mesh] = (last["w0"], last["fnmax"] / (math.pi * wire**2 / 4))
+    (w_amplified, stress_amplified), (w_real, stress_real) = results[0.075], results[0.05]
+    assert w_real > 0.01  # a membrane's sag, not a plate's
+    assert w_amplified == pytest.approx(w_real, rel=0.02)
+    assert stress_amplified == pytest.approx(stress_real, rel=0.02)
+
