@@ -8,8 +8,12 @@ Time is counted from the first contact of the flow with the net, as the paper do
 which a grain is within one largest radius of the net plane.
 
 Writes passing_ratio.png (Fig. 8a / 10a / 11 of the paper: P against time since impact, one
-curve per run), deposition.png (Fig. 9: deposition height and net deflection against time) and
-summary.csv (per run: first-contact time, final P, largest deflection, final deposit height).
+curve per run), deposition.png (Fig. 9: deposition height and net deflection against time),
+net_loads.png (P and the net's deflection beside its loads: the grains' force on the net and
+what the anchors hold, normal to the net, and the largest wire tension; for runs whose time
+series has the load columns) and summary.csv (per run: first-contact time, final P, largest
+deflection, final deposit height and, with the load columns, the peaks of the load normal to
+the net, of the anchors' reaction and of the largest wire tension).
 """
 import sys
 from pathlib import Path
@@ -86,15 +90,28 @@ def largest_deflection(frame):
     return float(frame["deflection_m"].max())
 
 
+# the net's load columns (cases/common/in.barrier_outputs), in time series written since they were
+LOAD_COLUMNS = ("load_x_N", "R_x_N", "T_max_N")
+
+
+def has_loads(frame):
+    return all(column in frame.columns for column in LOAD_COLUMNS)
+
+
 def summary_row(label, frame):
-    """First-contact time, final P, largest net deflection and final deposit height."""
+    """First-contact time, final P, largest net deflection and final deposit height; with the
+    load columns, the peaks of load_x_N, R_x_N and T_max_N (NaN without them)."""
     t0 = first_contact_time(frame)
     last = frame.iloc[-1]
+    loads = has_loads(frame)
     return {"run": label, "t_contact_s": t0,
             "t_end_after_contact_s": float(last["time_s"] - t0) if not np.isnan(t0) else np.nan,
             "P_final_percent": float(last["P_percent"]),
             "deflection_max_m": largest_deflection(frame),
-            "deposit_final_m": float(last["deposit_m"])}
+            "deposit_final_m": float(last["deposit_m"]),
+            "load_x_peak_N": float(frame["load_x_N"].max()) if loads else np.nan,
+            "R_x_peak_N": float(frame["R_x_N"].max()) if loads else np.nan,
+            "T_max_peak_N": float(frame["T_max_N"].max()) if loads else np.nan}
 
 
 def plot_passing_ratio(runs, path, marks=()):
@@ -141,6 +158,34 @@ def plot_deposition(runs, path):
     save(fig, path)
 
 
+def plot_net_loads(runs, path):
+    """P, deflection, the net's load and its anchors' reaction normal to it, and the largest
+    wire tension against time since contact, one colour per run (runs: (label, frame since
+    contact), each with the load columns)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
+    (p_ax, d_ax), (f_ax, t_ax) = axes
+    for k, (label, frame) in enumerate(runs):
+        colour = f"C{k % 10}"
+        t = frame["t_impact_s"]
+        p_ax.plot(t, frame["P_percent"], color=colour, label=label)
+        d_ax.plot(t, 1e3 * frame["deflection_m"], color=colour)
+        f_ax.plot(t, 1e-3 * frame["load_x_N"], color=colour)
+        f_ax.plot(t, 1e-3 * frame["R_x_N"], color=colour, ls="--", lw=0.8)
+        t_ax.plot(t, 1e-3 * frame["T_max_N"], color=colour)
+    p_ax.set_ylabel("passing ratio P (%)")
+    d_ax.set_ylabel("net deflection along the slope (mm)")
+    f_ax.set_ylabel("normal to the net (kN)\nsolid: grains on the net, dashed: anchors")
+    t_ax.set_ylabel("largest wire tension (kN)")
+    for ax in axes.flat:
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("time since first contact (s)")
+    p_ax.legend(fontsize="small")
+    fig.suptitle("The net's loads beside P and its deflection")
+    save(fig, path)
+
+
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("timeseries", nargs="+", type=Path, help="timeseries.csv of each run")
@@ -163,6 +208,9 @@ def main(argv=None):
         marks = [(label, float(value)) for label, value in args.mark]
         plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks)
         plot_deposition(reached, args.out_dir / "deposition.png")
+        loaded = [(label, frame) for label, frame in reached if has_loads(frame)]
+        if loaded:
+            plot_net_loads(loaded, args.out_dir / "net_loads.png")
     print(summary.to_string(index=False))
     return 0
 

@@ -83,3 +83,20 @@ def test_a_resumed_run_replaces_the_rows_it_repeats(tmp_path):
     late = frame["time_s"] >= 2.0
     np.testing.assert_allclose(frame.loc[late, "P_percent"], first.loc[first["time_s"] >= 2.0, "P_percent"] + 0.5)
     np.testing.assert_allclose(frame.loc[~late, "P_percent"], first.loc[first["time_s"] < 2.0, "P_percent"])
+
+
+def test_net_loads_in_the_summary_and_their_plot(tmp_path):
+    frame = synthetic()
+    row = bp.summary_row("x", frame)
+    assert np.isnan(row["load_x_peak_N"])  # a time series from before the load columns
+    impact = np.where(frame["time_s"] >= 1.5, 1.0, 0.0)
+    frame["load_x_N"] = impact * 800.0 * (1 + np.exp(-(frame["time_s"] - 1.5)))
+    frame["R_x_N"] = frame["load_x_N"] * 1.01
+    frame["T_max_N"] = impact * 300.0
+    row = bp.summary_row("x", frame)
+    assert row["load_x_peak_N"] == pytest.approx(1600.0)
+    assert row["R_x_peak_N"] == pytest.approx(1616.0)
+    assert row["T_max_peak_N"] == pytest.approx(300.0)
+    frame.to_csv(tmp_path / "timeseries.csv", index=False)
+    assert bp.main([str(tmp_path / "timeseries.csv"), "--out-dir", str(tmp_path / "plots")]) == 0
+    assert (tmp_path / "plots" / "net_loads.png").stat().st_size > 10000
