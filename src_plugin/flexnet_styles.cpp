@@ -3,6 +3,8 @@
 ------------------------------------------------------------------------- */
 
 #include "flexnet_styles.h"
+#include "check_vars.h"
+#include "input.h"
 #include "lammps.h"
 #include "fix_bond_parallel.h"
 #include "fix_wirenet.h"
@@ -33,6 +35,8 @@ void flexnet::register_styles(LAMMPS_NS::LAMMPS *lmp)
   register_rolling_model_cdt_own();
   // Fix styles live in the Modify instance, which `clear` recreates: see README (restrictions).
   for (const FixStyle &style : kFixStyles) fix_map(lmp->modify)[style.name] = style.create;
+  // Commands live in the Input instance, which `clear` keeps.
+  command_map(lmp->input)["check_vars"] = &check_vars_command;
 }
 
 void flexnet::print_styles(FILE *out)
@@ -41,5 +45,6 @@ void flexnet::print_styles(FILE *out)
   fprintf(out, "%-32s", kCdtOwnName);
   fprintf(out, "\n\n* Fix styles (liggghts-flexnet):\n\n");
   for (const FixStyle &style : kFixStyles) fprintf(out, "%-32s", style.name);
+  fprintf(out, "\n\n* Commands (liggghts-flexnet):\n\ncheck_vars");
   fprintf(out, "\n\nDoc pages: src_plugin/doc/ of liggghts-flexnet.\n\n");
 }

@@ -2,7 +2,8 @@
    liggghts-flexnet: the one place that reaches private LIGGGHTS members.
 
    Modify::fix_map (style name -> creator) is private in LIGGGHTS 3.8 and the
-   library offers no plugin hook, yet lmp_auto must add its fix styles to it;
+   library offers no plugin hook, yet lmp_auto must add its fix styles to it
+   (and its command check_vars to Input's protected command_map);
    LAMMPS::help() (the -h listing) is private too, and lmp_auto calls it once
    its styles exist, to list them after LIGGGHTS's own. PairGran's list of
    contact-history values is protected, and the own contact loop must find
@@ -19,6 +20,7 @@
 #include <map>
 #include <string>
 #include <vector>
+#include "input.h"
 #include "lammps.h"
 #include "modify.h"
 #include "pair_gran.h"
@@ -57,6 +59,22 @@ inline void print_help(LAMMPS_NS::LAMMPS *lmp)
 inline FixMap &fix_map(LAMMPS_NS::Modify *modify)
 {
   return *(modify->*member_pointer(ModifyFixMapTag()));
+}
+
+typedef void (*CommandCreator)(LAMMPS_NS::LAMMPS *, int, char **);
+typedef std::map<std::string, CommandCreator> CommandMap;
+
+struct InputCommandMapTag {
+  typedef CommandMap *LAMMPS_NS::Input::*type;
+  friend type member_pointer(InputCommandMapTag);
+};
+
+template struct PrivateMember<InputCommandMapTag, &LAMMPS_NS::Input::command_map>;
+
+// The command table of an Input instance (commands such as run; `clear` keeps it).
+inline CommandMap &command_map(LAMMPS_NS::Input *input)
+{
+  return *(input->*member_pointer(InputCommandMapTag()));
 }
 
 // A protected member is reachable through a class derived from its owner (never instantiated).

@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 # The pure sources (no LIGGGHTS): kernels (*_kernel.cpp), the argument parser and the bond store
 # of fix bond/parallel, the Lanczos iteration. Each has its test, tests/unit/test_<source>.cpp.
-set(FLEXNET_PURE_SOURCES fix_wirenet_kernel fix_wirenet_args bond_parallel_kernel bond_parallel_substep_kernel
+set(FLEXNET_PURE_SOURCES fix_wirenet_kernel fix_wirenet_args check_vars_kernel bond_parallel_kernel bond_parallel_substep_kernel
     rolling_model_cdt_own_kernel pair_gran_contact_loop_kernel fix_bond_parallel_args fix_bond_parallel_store
     lanczos fix_bond_parallel_contacts)
 set(FLEXNET_UNIT_SOURCES "")

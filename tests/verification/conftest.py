@@ -10,6 +10,7 @@ import pytest
 from flexnet import runs
 
 HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]  # the repository
 DECKS = HERE / "decks"
 
 
