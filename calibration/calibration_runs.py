@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from flexnet import runs
+from flexnet import files, runs
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -79,13 +79,13 @@ def update_references():
                 keys = result_keys(path.name, merged.columns)
                 if keys and "settings" in keys:
                     merged["settings"] = merged["settings"].fillna("")
-                merged.drop_duplicates(subset=keys, keep="last").to_csv(target, index=False)
+                files.write_csv(merged.drop_duplicates(subset=keys, keep="last"), target)
             else:
                 shutil.copy2(path, target)
             copied.append(target)
     summary = reference() / "summary.csv"
     if summary.exists() and (output() / "summary.csv").exists():
-        (reference() / "summary.md").write_text(summary_markdown(
+        files.write_text(reference() / "summary.md", summary_markdown(
             pd.read_csv(summary), f"Merged by `calibration/run_calibration.py reference` on {time.strftime('%Y-%m-%d')} "
                                   "from the runs of every machine."))
         copied.append(reference() / "summary.md")
@@ -133,7 +133,7 @@ def save_runs(path, records, replace_label=None, keys=None):
         if not previous.empty:
             old = previous[keys].fillna("").astype(str).agg("|".join, axis=1)
             previous = previous[~old.isin(set(label))]
-    pd.concat([previous, records], ignore_index=True).to_csv(path, index=False)
+    files.write_csv(pd.concat([previous, records], ignore_index=True), path)
 
 
 def runs_table(name, part):
@@ -177,10 +177,10 @@ def write_summary(rows, nprocs):
         placed = {k for k in slots if k is not None}
         merged += [table.iloc[[k]] for k in range(len(table)) if k not in placed]
         table = pd.concat(merged, ignore_index=True)
-    table.to_csv(path, index=False)
+    files.write_csv(table, path, index=False)
     text = summary_markdown(table, f"Written by `calibration/run_calibration.py` on {time.strftime('%Y-%m-%d')}, "
                                    f"{nprocs} MPI rank(s) per run.")
-    (output() / "summary.md").write_text(text)
+    files.write_text(output() / "summary.md", text)
     print(text)
 
 

@@ -10,6 +10,7 @@ from calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless
                               variables_label, variables_tag)
 from dumps import read_last
 from flexnet.decks import deck_variables
+from flexnet import files
 
 SAND_PILE_DECK = "calibration/sand_pile/in.sand_pile"
 # silhouette bins of the side view (m): below the smallest real-size grain (37 mm)
@@ -75,10 +76,10 @@ def grid(opts, mu_s_values, mu_r_values, collect_only=False):
     out.mkdir(parents=True, exist_ok=True)
     save_runs(out / "grid.csv", piles, keys=["mu_r", "mu_s", "seed", "settings"])
     table = pile_map.angle_map(pd.DataFrame(piles))
-    table.to_csv(out / "grid_map.csv", index=False)
+    files.write_csv(table, out / "grid_map.csv", index=False)
     picks = {target: pile_map.pick_pair(table, target) for target in pile_map.TARGETS}
-    pd.DataFrame([{"target_deg": t, "mu_s": p[0], "mu_r": p[1], "rule": p[2]} for t, p in picks.items()]).to_csv(
-        out / "grid_pairs.csv", index=False)
+    files.write_csv(pd.DataFrame([{"target_deg": t, "mu_s": p[0], "mu_r": p[1], "rule": p[2]} for t, p in picks.items()]),
+                    out / "grid_pairs.csv")
     pile_map.plot_map(table, picks, out / "grid_map.png")
     print(table.to_string(index=False))
     for target, (mu_s, mu_r, rule) in picks.items():
@@ -122,7 +123,7 @@ def materials(opts, names, real_size=False):
     save_runs(out / record, piles, keys=["material", "seed", "settings"])
     if real_size:
         effect = scale_effect(recorded_runs("material_piles.csv"), recorded_runs(record))
-        effect.to_csv(out / "scale_effect.csv", index=False)
+        files.write_csv(effect, out / "scale_effect.csv", index=False)
         print(effect[["material", "reference_mean", "mean", "difference", "difference_ci_low",
                       "difference_ci_high", "verdict"]].to_string(index=False))
     return rows

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from plotting import command_line, pyplot, save
+from flexnet import files
 
 
 def read_timeseries(path):
@@ -203,7 +204,7 @@ def main(argv=None):
     reached = [(label, since_contact(frame)) for label, frame in frames
                if not np.isnan(first_contact_time(frame))]
     args.out_dir.mkdir(parents=True, exist_ok=True)
-    summary.to_csv(args.out_dir / "summary.csv", index=False)
+    files.write_csv(summary, args.out_dir / "summary.csv", index=False)
     if reached:
         marks = [(label, float(value)) for label, value in args.mark]
         plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks)

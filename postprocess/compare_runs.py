@@ -35,6 +35,7 @@ import numpy as np
 import pandas as pd
 
 from barrier_plots import largest_deflection, read_timeseries, since_contact
+from flexnet import files
 from flexnet.stats import welch_difference
 from plotting import command_line
 
@@ -136,16 +137,16 @@ def main(argv=None):
     parser.add_argument("--csv", help="write the comparison table here")
     args = parser.parse_args(argv)
     if args.ensemble is not None:
-        files = [args.reference] + args.runs
-        if not 2 <= args.ensemble <= len(files) - 2:
+        paths = [args.reference] + args.runs
+        if not 2 <= args.ensemble <= len(paths) - 2:
             parser.error("--ensemble N needs at least two runs on each side of the N-th file")
-        frames = [read_timeseries(path) for path in files]
+        frames = [read_timeseries(path) for path in paths]
         table = compare_ensembles(frames[:args.ensemble], frames[args.ensemble:],
                                   {"P_final_percent": args.tolerance_P,
                                    "deflection_max_m": args.tolerance_deflection,
                                    "deposit_final_m": args.tolerance_deposit})
         if args.csv:
-            table.to_csv(args.csv, index=False)
+            files.write_csv(table, args.csv, index=False)
         print(table.to_string(index=False))
         checked = table[table["verdict"] != ""]
         return 0 if (checked["verdict"] == "equivalent").all() else 1
@@ -161,7 +162,7 @@ def main(argv=None):
         rows.append(row)
     table = pd.DataFrame(rows)
     if args.csv:
-        table.to_csv(args.csv, index=False)
+        files.write_csv(table, args.csv, index=False)
     print(table.to_string(index=False))
     return 0 if table["within_tolerance"].all() else 1
 

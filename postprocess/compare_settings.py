@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from flexnet import stats
+from flexnet import files, stats
 from plotting import command_line
 from run_statistics import QUANTITIES
 
@@ -95,7 +95,7 @@ def main(argv=None):
     table = pd.concat([compare(selected(pd.read_csv(path), args.select), runs, label)
                        for path, label in zip(args.reference, labels)], ignore_index=True)
     if args.csv:
-        table.to_csv(args.csv, index=False)
+        files.write_csv(table, args.csv, index=False)
     print(table.drop(columns=["reference_ci_low", "reference_ci_high", "ci_low", "ci_high"])
           .to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     return 0

@@ -30,6 +30,7 @@ import pandas as pd
 from dumps import read_frames
 from plotting import command_line, pyplot, save
 from flexnet.run_description import fill_from_run
+from flexnet import files
 
 ROUTES = ("under", "through", "over")
 
@@ -151,9 +152,9 @@ def main(argv=None):
     shares = route_shares(crossings, args.total_kg)
     print(shares.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if args.csv:
-        crossings.to_csv(args.csv, index=False)
+        files.write_csv(crossings, args.csv, index=False)
     if args.by_time:
-        cumulative_by_time(crossings, args.total_kg, args.interval).to_csv(args.by_time, index=False)
+        files.write_csv(cumulative_by_time(crossings, args.total_kg, args.interval), args.by_time)
     if args.plot:
         plot_crossings(crossings, args.width, args.net_bottom, args.net_top, args.plot)
     return 0

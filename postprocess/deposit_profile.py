@@ -21,6 +21,7 @@ import pandas as pd
 from dumps import read_last
 from flexnet.run_description import fill_from_run
 from plotting import command_line, pyplot, save
+from flexnet import files
 
 SMALL_TYPES = (1, 2)
 LARGE_TYPES = (3, 4)
@@ -104,8 +105,8 @@ def main(argv=None):
     seg_length = args.length if args.seg_length is None else args.seg_length
     seg = segregation(atoms, args.x_net, seg_length, args.bin)
     args.out_dir.mkdir(parents=True, exist_ok=True)
-    profile.to_csv(args.out_dir / "deposit_profile.csv", index=False)
-    seg.to_csv(args.out_dir / "segregation.csv", index=False)
+    files.write_csv(profile, args.out_dir / "deposit_profile.csv", index=False)
+    files.write_csv(seg, args.out_dir / "segregation.csv", index=False)
     plot(profile, seg, args.out_dir / "deposit_profile.png")
     print(seg.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     return 0

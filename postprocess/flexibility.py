@@ -29,7 +29,7 @@ import pandas as pd
 
 import barrier_plots
 import run_statistics
-from flexnet import pairing, stats
+from flexnet import files, pairing, stats
 from plotting import command_line, pyplot, save
 
 QUANTITIES = ("P_final_percent", "P_under_percent", "P_through_percent", "P_over_percent", "t_stable_s",
@@ -112,7 +112,7 @@ def plot(table, title, path):
 
 def write_csv(frame, path):
     tmp = path.with_name(path.name + ".tmp")
-    frame.to_csv(tmp, index=False, float_format="%.6g")
+    files.write_csv(frame, tmp, index=False, float_format="%.6g")
     tmp.replace(path)
 
 

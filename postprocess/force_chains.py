@@ -46,6 +46,7 @@ import pandas as pd
 from dumps import read_last
 from flexnet.run_description import fill_from_run
 from plotting import command_line, pyplot, save
+from flexnet import files
 
 COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz"]
 WIRE_D = 0.010   # m: net particle (wire) diameter of the barrier decks
@@ -273,7 +274,7 @@ def main(argv=None):
                         f"{measures['arching_share']:.2f}; {local['n_local_arches']} openings "
                         f"bridged, share {local['local_arch_share']:.2f}", marks, net_at(path.parent, step))
     table = pd.DataFrame(rows).sort_values("step")
-    table.to_csv(args.out_dir / "force_chains.csv", index=False)
+    files.write_csv(table, args.out_dir / "force_chains.csv", index=False)
     print(table.to_string(index=False))
     return 0
 

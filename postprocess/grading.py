@@ -17,6 +17,7 @@ import pandas as pd
 
 from dumps import read_last
 from plotting import command_line
+from flexnet import files
 
 # sieve fractions before amplification (m)
 GROUP_BOUNDS = np.array([0.019, 0.022, 0.028, 0.0348, 0.04573])
@@ -79,7 +80,7 @@ def main(argv=None):
                              args.ampl)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     if args.csv:
-        table.to_csv(args.csv, index=False)
+        files.write_csv(table, args.csv, index=False)
     return 0
 
 

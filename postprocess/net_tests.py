@@ -12,7 +12,7 @@ the tensile strip's width, for the peak per metre, is --width (m, the deck's def
 import sys
 from pathlib import Path
 
-from flexnet import net_tests
+from flexnet import files, net_tests
 from plotting import command_line, pyplot, save
 
 NETS = ("bars", "thin_welded", "wire_mesh")
@@ -49,7 +49,7 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
     table = pd.DataFrame(rows)
     tmp = args.out / "net_tests.csv.tmp"
-    table.to_csv(tmp, index=False, float_format="%.6g")
+    files.write_csv(table, tmp, index=False, float_format="%.6g")
     tmp.replace(args.out / "net_tests.csv")
     plt = pyplot()
     titles = {"tensile": "Tensile test of a 0.3 m mesh strip (wires at 45 deg)",

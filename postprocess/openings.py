@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from dumps import read_last
-from flexnet import openings, run_description
+from flexnet import files, openings, run_description
 from plotting import command_line, pyplot, save
 
 
@@ -56,7 +56,7 @@ def main(argv=None):
     out = args.out_dir or args.run
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / "openings.csv.tmp"
-    shapes.to_csv(tmp, index=False, float_format="%.6g")
+    files.write_csv(shapes, tmp, index=False, float_format="%.6g")
     tmp.replace(out / "openings.csv")
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 5))

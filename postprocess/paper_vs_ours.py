@@ -22,7 +22,7 @@ import pandas as pd
 
 import barrier_plots
 import parametric_plots
-from flexnet import paper, stats
+from flexnet import files, paper, stats
 from flexnet.decks import ROOT, deck_variables
 from plotting import command_line
 
@@ -205,7 +205,7 @@ def main(argv=None):
         current = args.out.exists() and args.out.read_text() == text
         print(f"{args.out}: {'current' if current else 'NOT current: run postprocess/paper_vs_ours.py'}")
         return 0 if current else 1
-    args.out.write_text(text)
+    files.write_text(args.out, text)
     print(table.to_string(index=False))
     return 0
 

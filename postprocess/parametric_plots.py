@@ -46,7 +46,7 @@ import pandas as pd
 
 import run_statistics
 from barrier_plots import first_contact_time, plot_passing_ratio, read_timeseries, since_contact
-from flexnet import paper, stats
+from flexnet import files, paper, stats
 from flexnet.decks import ROOT, deck_variables
 from flexnet.runs import seed_folder
 from plotting import command_line, pyplot, save
@@ -547,19 +547,19 @@ def main(argv=None):
               f"(first: {next(iter(missing))}), so their P(t) curves are left out; each run's folder "
               "<case>_seed<seed> belongs beside the summary", file=sys.stderr)
     table = design_table(summary, args.d_rm)
-    table.to_csv(args.out_dir / "design_table.csv", index=False)
+    files.write_csv(table, args.out_dir / "design_table.csv", index=False)
     statistics = case_statistics(summary)
-    statistics.to_csv(args.out_dir / "case_statistics.csv", index=False)
+    files.write_csv(statistics, args.out_dir / "case_statistics.csv", index=False)
     if not statistics.empty:
-        (args.out_dir / "cases.md").write_text(case_table_markdown(statistics, summary))
+        files.write_text(args.out_dir / "cases.md", case_table_markdown(statistics, summary))
     label = "d90 of the grains" if args.d_rm == "grains" else "paper's d90 = 43 mm"
     plot_design_charts(table, args.out_dir / "design_charts.png", label)
     if (table["group"] == "drm").any():
         plot_drm_chart(table, args.out_dir / "drm_chart.png", label)
     print(table.to_string(index=False))
-    paper_statements_parts(summary).to_csv(args.out_dir / "statements.csv", index=False)
+    files.write_csv(paper_statements_parts(summary), args.out_dir / "statements.csv")
     statements = statements_markdown(paper_statements(summary))
-    (args.out_dir / "statements.md").write_text(statements)
+    files.write_text(args.out_dir / "statements.md", statements)
     print(statements)
     return 0
 

@@ -20,6 +20,7 @@ import pandas as pd
 
 from dumps import read_last
 from plotting import command_line, pyplot, save
+from flexnet import files
 
 
 def silhouette(atoms, along, bin_width):
@@ -139,7 +140,7 @@ def main(argv=None):
         print(f"mean angle of repose {table['repose_deg'].mean():.2f} deg, "
               f"spread (sample std) {table['repose_deg'].std():.2f} deg over {len(rows)} runs")
     if args.csv:
-        table.to_csv(args.csv, index=False)
+        files.write_csv(table, args.csv, index=False)
     return 0
 
 

@@ -34,7 +34,7 @@ import barrier_plots
 import crossings
 import deposit_profile
 from dumps import read_last
-from flexnet import run_description, stats
+from flexnet import files, run_description, stats
 from plotting import command_line
 
 # run.json fields that tell runs of one setting apart without making another setting
@@ -159,9 +159,9 @@ def main(argv=None):
     table = pd.DataFrame([run_row(folder, args.length) for folder in args.runs])
     result = statistics(table)
     if args.runs_csv:
-        table.to_csv(args.runs_csv, index=False)
+        files.write_csv(table, args.runs_csv, index=False)
     if args.csv:
-        result.to_csv(args.csv, index=False)
+        files.write_csv(result, args.csv, index=False)
     shown = result.drop(columns=["setting", "seeds"])
     print(shown.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     return 0

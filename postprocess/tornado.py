@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from flexnet import stats
+from flexnet import files, stats
 from plotting import command_line, pyplot, save
 
 PAPER_P = 1.7   # %: the paper's full-scale final P (Section 4)
@@ -142,7 +142,7 @@ def main(argv=None):
     runs = pd.concat([pd.read_csv(p) for p in args.runs], ignore_index=True)
     table = tornado_table(runs, args.baseline, args.paper, args.relative)
     if args.csv:
-        table.to_csv(args.csv, index=False)
+        files.write_csv(table, args.csv, index=False)
     if args.out:
         plot_tornado(table, args.out, args.relative)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))

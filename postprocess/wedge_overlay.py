@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 
 from plotting import command_line, pyplot, save
+from flexnet import files
 
 
 def wedge_length(profile, threshold):
@@ -89,7 +90,7 @@ def main(argv=None):
     table = pd.DataFrame([wedge_row(label, profile, seg, args.threshold)
                           for label, profile, seg in runs])
     args.out_dir.mkdir(parents=True, exist_ok=True)
-    table.to_csv(args.out_dir / f"{args.name}.csv", index=False)
+    files.write_csv(table, args.out_dir / f"{args.name}.csv", index=False)
     plot(runs, args.out_dir / f"{args.name}.png")
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     return 0

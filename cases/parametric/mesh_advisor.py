@@ -55,7 +55,7 @@ import pandas as pd
 
 import parametric_plots
 import run_sweep
-from flexnet import paper, stats
+from flexnet import files, paper, stats
 
 HERE = Path(__file__).resolve().parent
 
@@ -233,9 +233,9 @@ def report(rows, target, label):
     table = pd.DataFrame(rows)
     folder = run_sweep.ROOT / "cases/parametric/output" / f"advisor_{label}"
     folder.mkdir(parents=True, exist_ok=True)
-    table.to_csv(folder / "advice.csv", index=False)
+    files.write_csv(table, folder / "advice.csv", index=False)
     verdicts = mesh_verdicts(rows, target)
-    verdicts.to_csv(folder / "verdicts.csv", index=False)
+    files.write_csv(verdicts, folder / "verdicts.csv", index=False)
     print(table[["mesh_mm", "seed_grains", "D_rm", "P_final_percent", "t_stable_s", "deflection_max_m",
                  "wall_s"]].to_string(index=False))
     print(verdicts.to_string(index=False, float_format=lambda v: f"{v:.3g}"))

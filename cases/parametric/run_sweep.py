@@ -55,7 +55,7 @@ import crossings
 import dumps
 import grading
 import run_statistics
-from flexnet import paper, runs, slurm
+from flexnet import files, paper, runs, slurm
 from flexnet.decks import ROOT, deck_variables, t_end
 
 HERE = Path(__file__).resolve().parent
@@ -330,7 +330,7 @@ def summary(variables, path, seeds=()):
     table = pd.DataFrame(rows)
     if rows:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        table.to_csv(path, index=False)
+        files.write_csv(table, path, index=False)
         print(table.to_string(index=False))
     return table
 

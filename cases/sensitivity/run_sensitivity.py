@@ -30,7 +30,7 @@ import pandas as pd
 
 import run_statistics
 import tornado
-from flexnet import runs
+from flexnet import files, runs
 from flexnet.decks import ROOT
 
 HERE = Path(__file__).resolve().parent
@@ -135,11 +135,11 @@ def collect(settings, output=OUTPUT, full_scale_runs=FULL_SCALE_RUNS, committed=
                            committed)
     if table.empty:
         raise SystemExit(f"no finished runs in {output} and none committed in {committed}")
-    table.to_csv(Path(output) / "runs.csv", index=False)
-    run_statistics.statistics(table).to_csv(Path(output) / "statistics.csv", index=False)
+    files.write_csv(table, Path(output) / "runs.csv", index=False)
+    files.write_csv(run_statistics.statistics(table), Path(output) / "statistics.csv")
     joined, names = baselines(table, full_scale_runs)
     result = tornado.tornado_table(joined, names, relative=True)
-    result.to_csv(Path(output) / "tornado.csv", index=False)
+    files.write_csv(result, Path(output) / "tornado.csv", index=False)
     tornado.plot_tornado(result, Path(output) / "tornado.png", relative=True)
     print(result.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     return result
