@@ -5,6 +5,7 @@ two triangles (short triangles keep LIGGGHTS's mesh-neighbour search cheap)."""
 import argparse
 import math
 import sys
+from plotting import guarded
 
 
 def tube_triangles(radius, length, z0, segments, rings):
@@ -56,4 +57,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -80,6 +80,7 @@ from calibration_runs import (ROOT, RunOptions, invert_increasing, output, run_f
                               write_summary)
 from flexnet import paper
 from flexnet.decks import deck_variables
+from plotting import guarded
 
 
 # Table 1 of the paper: (mu_r, mu_s) and the angle of repose the paper's piles gave
@@ -416,4 +417,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet import files
 
 
@@ -29,13 +29,22 @@ def read_timeseries(path):
     """The time series of one run as a DataFrame (columns as written by the deck). A resumed
     run appends to its predecessor's file (after a '#' line) from its restart file's time on,
     so rows of the same time are replaced by the later ones."""
-    frame = pd.read_csv(path, comment="#")
+    try:
+        frame = pd.read_csv(path, comment="#")
+    except pd.errors.EmptyDataError:
+        raise ValueError(f"{path}: empty file") from None
     frame = frame.drop_duplicates("time_s", keep="last").sort_values("time_s", kind="stable")
     frame = frame.reset_index(drop=True)
-    missing = {"time_s", "P_percent", "deposit_m", "deflection_m", "near_net",
-               "door_open"} - set(frame.columns)
+    required = ["time_s", "P_percent", "deposit_m", "deflection_m", "near_net", "door_open"]
+    missing = set(required) - set(frame.columns)
     if missing:
         raise ValueError(f"{path}: missing columns {sorted(missing)}")
+    if frame.empty:
+        raise ValueError(f"{path}: no rows")
+    bad = [column for column in required if frame[column].isna().any()]
+    if bad:
+        first = int(frame[frame[bad[0]].isna()].index[0])
+        raise ValueError(f"{path}: NaN or an empty field in column {bad[0]} (row {first + 1})")
     return frame
 
 
@@ -217,4 +226,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

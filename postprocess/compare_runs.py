@@ -37,7 +37,7 @@ import pandas as pd
 from barrier_plots import largest_deflection, read_timeseries, since_contact
 from flexnet import files
 from flexnet.stats import welch_difference
-from plotting import command_line
+from plotting import command_line, guarded
 
 
 def compare(reference, run):
@@ -168,4 +168,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

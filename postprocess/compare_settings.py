@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from flexnet import files, stats
-from plotting import command_line
+from plotting import command_line, guarded
 from run_statistics import QUANTITIES
 
 COLUMNS = ["reference", "quantity", "reference_runs", "reference_mean", "reference_ci_low", "reference_ci_high",
@@ -102,4 +102,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

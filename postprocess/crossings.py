@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from dumps import read_frames
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet.run_description import fill_from_run
 from flexnet import files
 
@@ -161,4 +161,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -20,7 +20,7 @@ import pandas as pd
 
 from dumps import read_last
 from flexnet.run_description import fill_from_run
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet import files
 
 SMALL_TYPES = (1, 2)
@@ -113,4 +113,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -21,23 +21,47 @@ def step_files(folder, pattern):
 
 
 def snapshots(path):
-    """Each snapshot of the dump in file order, as (step, DataFrame of its atoms or entries)."""
+    """Each snapshot of the dump in file order, as (step, DataFrame of its atoms or entries).
+    ValueError naming the file for a snapshot with fewer rows than its header counts (a run
+    killed while writing it), a row of another length than the header's, or a value that is
+    not a number."""
     def table():
-        return pd.DataFrame(np.array(rows, dtype=float).reshape(-1, len(columns)), columns=columns)
+        if count is not None and len(rows) != count:
+            raise ValueError(f"{path}: truncated dump: the snapshot of step {step} has {len(rows)} of its "
+                             f"{count} rows")
+        if any(len(row) != len(columns) for row in rows):
+            raise ValueError(f"{path}: a row of the snapshot of step {step} has not the {len(columns)} "
+                             f"values its header names")
+        try:
+            values = np.array(rows, dtype=float)
+        except ValueError:
+            raise ValueError(f"{path}: the snapshot of step {step} holds a value that is not a number") from None
+        return pd.DataFrame(values.reshape(-1, len(columns)), columns=columns)
 
-    step, columns, rows = None, None, []
+    step, columns, rows, count = None, None, [], None
     lines = iter(open(path).read().splitlines())
     for line in lines:
         if line.startswith("ITEM: TIMESTEP"):
             if columns is not None:
                 yield step, table()
-            step, columns, rows = int(next(lines)), None, []
+            try:
+                step = int(next(lines))
+            except (StopIteration, ValueError):
+                raise ValueError(f"{path}: truncated dump: a TIMESTEP item without its step") from None
+            columns, rows, count = None, [], None
+        elif line.startswith("ITEM: NUMBER OF"):
+            try:
+                count = int(next(lines))
+            except (StopIteration, ValueError):
+                raise ValueError(f"{path}: truncated dump: a NUMBER item without its count") from None
         elif line.startswith("ITEM: ATOMS") or line.startswith("ITEM: ENTRIES"):
             columns = line.split()[2:]
         elif columns is not None and line.strip():
             rows.append(line.split())
     if columns is not None:
         yield step, table()
+    elif step is not None:
+        raise ValueError(f"{path}: truncated dump: the snapshot of step {step} has no ITEM: ATOMS section")
 
 
 def last_snapshot(path):

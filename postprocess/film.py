@@ -17,7 +17,7 @@ import numpy as np
 import side_view
 from dumps import last_snapshot, step_files
 from flexnet.run_description import load
-from plotting import command_line, pyplot
+from plotting import command_line, guarded, pyplot
 
 FRAME_PIXELS = (1280, 720)   # even sizes, as H.264's 4:2:0 colours need
 
@@ -85,4 +85,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -30,7 +30,7 @@ import pandas as pd
 import barrier_plots
 import run_statistics
 from flexnet import files, pairing, stats
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 
 QUANTITIES = ("P_final_percent", "P_under_percent", "P_through_percent", "P_over_percent", "t_stable_s",
               "deflection_max_m", "deflection_final_m", "deposit_final_m", "load_x_peak_N", "R_x_peak_N",
@@ -147,4 +147,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

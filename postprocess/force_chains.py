@@ -45,7 +45,7 @@ import pandas as pd
 
 from dumps import read_last
 from flexnet.run_description import fill_from_run
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet import files
 
 COLUMNS = ["x1", "y1", "z1", "x2", "y2", "z2", "id1", "id2", "periodic", "fx", "fy", "fz"]
@@ -280,4 +280,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -19,7 +19,7 @@ import numpy as np
 
 from dumps import last_snapshot, read_last
 from flexnet.run_description import load
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from side_view import GROUP_COLOURS, NET_TYPE, first_contact
 
 NET_COLOUR = "#222222"
@@ -104,4 +104,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

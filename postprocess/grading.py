@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from dumps import read_last
-from plotting import command_line
+from plotting import command_line, guarded
 from flexnet import files
 
 # sieve fractions before amplification (m)
@@ -85,4 +85,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

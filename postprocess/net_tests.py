@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from flexnet import files, net_tests
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 
 NETS = ("bars", "thin_welded", "wire_mesh")
 
@@ -75,4 +75,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

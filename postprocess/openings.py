@@ -16,7 +16,7 @@ import numpy as np
 
 from dumps import read_last
 from flexnet import files, openings, run_description
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 
 
 def run_openings(folder):
@@ -74,4 +74,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

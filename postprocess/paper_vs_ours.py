@@ -24,7 +24,7 @@ import barrier_plots
 import parametric_plots
 from flexnet import files, paper, stats
 from flexnet.decks import ROOT, deck_variables
-from plotting import command_line
+from plotting import command_line, guarded
 
 COLUMNS = ["quantity", "paper", "ours", "ci_low", "ci_high", "runs", "tolerance", "verdict", "source"]
 TABLE = ROOT / "cases" / "paper_vs_ours.csv"
@@ -211,4 +211,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -49,7 +49,7 @@ from barrier_plots import first_contact_time, plot_passing_ratio, read_timeserie
 from flexnet import files, paper, stats
 from flexnet.decks import ROOT, deck_variables
 from flexnet.runs import seed_folder
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 
 GROUP1 = ["1-1", "1-2", "1-3", "1-4"]
 GROUP2 = ["1-2", "2-2", "2-3", "150_flexible", "150_rnb"]
@@ -565,4 +565,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -23,6 +23,7 @@ from pathlib import Path
 from paraview import simple as pv
 
 from dumps import step_files
+from plotting import guarded
 
 
 def upright(source, slope_deg):
@@ -121,4 +122,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

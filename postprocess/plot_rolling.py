@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pandas as pd
+from plotting import guarded
 
 G = 9.81
 
@@ -75,4 +76,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -1,6 +1,8 @@
 """What the postprocessing scripts share: a headless pyplot, one way to save a figure, one
-way to start a command line."""
+way to start a command line and one way to end it on a bad input file."""
 import argparse
+import sys
+from pathlib import Path
 
 
 def pyplot():
@@ -22,3 +24,17 @@ def command_line(doc):
     """An argument parser whose --help prints the script's docstring as written."""
     return argparse.ArgumentParser(description=doc,
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
+def guarded(main, argv=None):
+    """main(argv), or, when it stops on a bad or missing input (ValueError, OSError, KeyError:
+    a truncated dump, an empty time series, a run.json of another format...), one line on
+    standard error naming the script and the problem, and exit status 1: never a traceback."""
+    name = Path(sys.argv[0]).stem
+    try:
+        return main(argv)
+    except KeyError as error:
+        print(f"{name}: a field it needs is missing: {error}", file=sys.stderr)
+    except (ValueError, OSError) as error:
+        print(f"{name}: {error}", file=sys.stderr)
+    return 1

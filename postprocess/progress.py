@@ -19,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-from plotting import command_line
+from plotting import command_line, guarded
 from flexnet.run_description import load
 
 WINDOW_S = 60.0
@@ -133,4 +133,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

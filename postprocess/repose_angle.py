@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from dumps import read_last
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet import files
 
 
@@ -145,4 +145,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

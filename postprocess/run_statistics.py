@@ -35,7 +35,7 @@ import crossings
 import deposit_profile
 from dumps import read_last
 from flexnet import files, run_description, stats
-from plotting import command_line
+from plotting import command_line, guarded
 
 # run.json fields that tell runs of one setting apart without making another setting
 PER_RUN = ("seed_grains", "out", "command_line_vars", "resume", "input")
@@ -168,4 +168,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -24,7 +24,7 @@ import numpy as np
 
 from dumps import snapshots, step_files
 from flexnet.run_description import load
-from plotting import command_line
+from plotting import command_line, guarded
 
 BOND_COLUMNS = ["id_lo", "id_hi", "length_m", "fn_N", "fs_N", "mt_Nm", "mb_Nm", "sigma_Pa", "tau_Pa", "stretch_m"]
 WALL_PARTS = {"bed": 0, "sides": 1, "back": 2, "door": 3, "catch": 4}
@@ -148,4 +148,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -21,7 +21,7 @@ import numpy as np
 
 from barrier_plots import first_contact_time, read_timeseries
 from dumps import last_snapshot
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 from flexnet.run_description import load
 
 GROUP_COLOURS = {1: "#1f77b4", 2: "#2ca02c", 3: "#ff7f0e", 4: "#d62728"}
@@ -142,4 +142,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

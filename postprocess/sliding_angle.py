@@ -21,6 +21,7 @@ import math
 import sys
 
 import pandas as pd
+from plotting import guarded
 
 V_SLIDE = 0.02      # m/s, twice the deck's default push kick
 MIN_RUN = 0.05      # m, half the tube's radius: more than any stick-slip event seen
@@ -98,4 +99,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -39,7 +39,7 @@ import numpy as np
 import pandas as pd
 
 from flexnet import files, stats
-from plotting import command_line, pyplot, save
+from plotting import command_line, guarded, pyplot, save
 
 PAPER_P = 1.7   # %: the paper's full-scale final P (Section 4)
 
@@ -150,4 +150,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

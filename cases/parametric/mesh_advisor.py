@@ -56,6 +56,7 @@ import pandas as pd
 import parametric_plots
 import run_sweep
 from flexnet import files, paper, stats
+from plotting import guarded
 
 HERE = Path(__file__).resolve().parent
 
@@ -254,4 +255,4 @@ def report(rows, target, label):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

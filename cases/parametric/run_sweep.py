@@ -57,6 +57,7 @@ import grading
 import run_statistics
 from flexnet import files, paper, runs, slurm
 from flexnet.decks import ROOT, deck_variables, t_end
+from plotting import guarded
 
 HERE = Path(__file__).resolve().parent
 # The D_rm family (paper.DRM_FAMILY): the paper's D_rm values (paper.D_RM_OF_MESH) given to our
@@ -398,4 +399,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

@@ -32,6 +32,7 @@ import run_statistics
 import tornado
 from flexnet import files, runs
 from flexnet.decks import ROOT
+from plotting import guarded
 
 HERE = Path(__file__).resolve().parent
 SETTINGS = HERE / "settings.csv"
@@ -173,4 +174,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(guarded(main))

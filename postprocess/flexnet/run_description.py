@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 FILE_NAME = "run.json"
+FORMAT = "liggghts-flexnet run description 1"  # cases/common/in.barrier_describe
 
 
 def find(path):
@@ -24,7 +25,14 @@ def load(path):
     found = path if path.name == FILE_NAME and path.exists() else find(path)
     if found is None:
         raise FileNotFoundError(f"no {FILE_NAME} next to {path}")
-    return json.loads(found.read_text())
+    try:
+        description = json.loads(found.read_text())
+    except ValueError as error:
+        raise ValueError(f"{found}: not a run description (truncated, or not JSON: {error})") from None
+    if not isinstance(description, dict) or description.get("format") != FORMAT:
+        got = description.get("format") if isinstance(description, dict) else type(description).__name__
+        raise ValueError(f"{found}: a run description of format {got!r}, not {FORMAT!r}")
+    return description
 
 
 # derived values the scripts ask for, from the description's own fields

@@ -100,7 +100,7 @@ def test_cumulative_shares_by_time():
 
 def write_run_description(folder, dt):
     """A run.json as a barrier deck writes it, with the fields crossings.py reads."""
-    (folder / "run.json").write_text(json.dumps({
+    (folder / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", 
         "dt_s": dt, "x_pass_m": 99.0, "gap_m": 0.05, "net_h_m": 1.45, "width_m": 1.5,
         "rho_grain_kg_per_m3": 2650, "mass_kg": 6025}))
 

@@ -124,7 +124,7 @@ def test_net_ids_from_log(tmp_path):
 def test_command_line(tmp_path):
     dump = synthetic_dump(tmp_path / "contacts.400000.local")
     # the time step comes from the run's run.json next to the dumps
-    (tmp_path / "run.json").write_text('{"dt_s": 2e-5, "x_net_m": 6.5, "mesh_m": 0.075}')
+    (tmp_path / "run.json").write_text('{"format": "liggghts-flexnet run description 1", "dt_s": 2e-5, "x_net_m": 6.5, "mesh_m": 0.075}')
     out = tmp_path / "plots"
     proc = subprocess.run([sys.executable, str(ROOT / "postprocess/force_chains.py"), str(dump),
                            "--x-net", str(X_NET), "--mesh", "0.075", "--net-ids", "1000", "1099",

@@ -35,7 +35,7 @@ def test_picture_shows_the_net_over_the_grains(tmp_path):
     write_dump(tmp_path / "grains.final.dump", grains)
     net = [(1000 + k, 5, 0.005, 2.5, -0.25 + 0.5 * (k % 20) / 19, 0.05 + 0.5 * (k // 20) / 9) for k in range(200)]
     write_dump(tmp_path / "net.final.dump", net)
-    (tmp_path / "run.json").write_text(json.dumps(RUN))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     out = front_view.render(tmp_path / "grains.final.dump", tmp_path / "front.png")
     image = front_view.pyplot().imread(out)
     assert image.shape[1] == 1700
@@ -61,7 +61,7 @@ def test_deposit_frame_is_around_the_deposit_and_the_net():
 def test_film_of_three_snapshots(tmp_path):
     # three grains dumps of a synthetic run: three frames, and an MP4 that ffmpeg wrote
     import film
-    (tmp_path / "run.json").write_text(json.dumps(RUN))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     for step in (100000, 150000, 200000):
         grains = [(1, 1, 0.02, 0.5 + step * 1e-5, 0.0, 0.05), (2, 4, 0.035, 0.4 + step * 1e-5, 0.1, 0.05)]
         (tmp_path / f"grains.{step}.dump").write_text(

@@ -41,7 +41,7 @@ def test_a_stretch_along_the_height_elongates_every_opening():
 def write_run(folder, stretch, particles=None):
     folder.mkdir()
     description = {"width_m": 0.3, "net_h_m": 0.3, "mesh_m": 0.075, "spacing_m": 0.015, "x_net_m": 2.0, "gap_m": 0.05}
-    (folder / "run.json").write_text(json.dumps(description))
+    (folder / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **description}))
     table, _ = openings.lattice(0.3, 0.3, 0.075, 0.015)
     rows = table if particles is None else table.iloc[:particles]
     lines = ["ITEM: TIMESTEP", "100", "ITEM: NUMBER OF ATOMS", str(len(rows)), "ITEM: BOX BOUNDS ff ff ff",

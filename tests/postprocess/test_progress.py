@@ -42,7 +42,7 @@ def test_line():
 
 
 def test_follows_a_run_to_its_end(tmp_path):
-    (tmp_path / "run.json").write_text(json.dumps({"t_end_s": 0.5, "t_settle_s": 0.1}))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", "t_end_s": 0.5, "t_settle_s": 0.1}))
     writer = subprocess.Popen([sys.executable, "-c", (
         "import time\n"
         "f = open('timeseries.csv', 'w'); f.write('time_s,P_percent\\n'); f.flush()\n"

@@ -20,7 +20,7 @@ def parser_with(*options):
 
 
 def test_found_from_folder_file_or_itself(tmp_path):
-    (tmp_path / "run.json").write_text(json.dumps(RUN))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     (tmp_path / "grains.final.dump").write_text("")
     for path in (tmp_path, tmp_path / "grains.final.dump", tmp_path / "run.json"):
         assert rd.load(path)["dt_s"] == 2e-5
@@ -39,7 +39,7 @@ def test_derived_net_edges():
 
 
 def test_command_line_wins_then_the_run(tmp_path):
-    (tmp_path / "run.json").write_text(json.dumps(RUN))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     parser = parser_with("--dt", "--x-net")
     args = parser.parse_args(["--x-net", "2.5"])
     rd.fill_from_run(args, parser, [("dt", "dt_s"), ("x_net", "x_net_m")], tmp_path)
@@ -51,7 +51,7 @@ def test_missing_everywhere_names_the_option(tmp_path, capsys):
     with pytest.raises(SystemExit):
         rd.fill_from_run(parser.parse_args([]), parser, [("dt", "dt_s")], tmp_path)
     assert "--dt is needed: no run.json next to" in capsys.readouterr().err
-    (tmp_path / "run.json").write_text("{}")
+    (tmp_path / "run.json").write_text('{"format": "liggghts-flexnet run description 1"}')
     with pytest.raises(SystemExit):
         rd.fill_from_run(parser.parse_args([]), parser, [("dt", "dt_s")], tmp_path)
     assert "--dt is needed: run.json has no dt_s" in capsys.readouterr().err

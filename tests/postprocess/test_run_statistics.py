@@ -44,7 +44,7 @@ def wedge_dump(path):
 
 def write_run(folder, seed, p_final, mesh=0.075):
     folder.mkdir(parents=True)
-    (folder / "run.json").write_text(json.dumps({
+    (folder / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", 
         "out": str(folder), "seed_grains": seed, "x_net_m": X_NET, "x_pass_m": X_NET + 0.2, "gap_m": 0.05,
         "net_h_m": 1.45, "rho_grain_kg_per_m3": 2650, "mesh_m": mesh, "material": "phi30",
         "grain_diameters_m": [0.03, 0.04]}))

@@ -25,7 +25,7 @@ BONDS = {0: [(1, 2, 0.1, 5.0), (2, 3, 0.1, 6.0), (2, 4, 0.1, 7.0)],
 
 def write_run(folder):
     folder.mkdir()
-    (folder / "run.json").write_text(json.dumps({"slope_deg": 35.0, "width_m": 0.5, "x_tank_m": 0.5,
+    (folder / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", "slope_deg": 35.0, "width_m": 0.5, "x_tank_m": 0.5,
                                                  "x_net_m": 2.5, "x_catch_m": 3.5, "net_h_m": 0.5,
                                                  "gap_m": 0.05}))
     for step, atoms in NET.items():

@@ -29,7 +29,7 @@ def test_picture(tmp_path):
     dump.write_text("ITEM: TIMESTEP\n470000\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS mm mm mm\n"
                     "0 4\n-1 1\n0 2\nITEM: ATOMS id type radius x y z\n"
                     + "".join(f"{i} {t} {r} {x} {y} {z}\n" for i, t, r, x, y, z in rows))
-    (tmp_path / "run.json").write_text(json.dumps(RUN))
+    (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     out = tmp_path / "side.png"
     assert side_view.main([str(dump), "--out", str(out)]) == 0
     image = side_view.pyplot().imread(out)
