@@ -3,9 +3,10 @@
 cases/common/in.nets, and the rigid netting barrier) over the same grain seeds, compared net by
 net against the first group given, seed by seed.
 
-Per run (postprocess/run_statistics.py's numbers, and from the time series the net's loads):
+Per run (postprocess/run_statistics.py's numbers, and from the time series the net's loads;
+finished: at the end of the flow or at rest):
 P_final_percent (and by route where the run has crossings), t_stable_s (NaN: never stable),
-deflection_max_m and the final deflection, deposit_final_m, and the peaks of the load of the
+deflection_max_m, the largest deflection in the first second after contact and the final one, deposit_final_m, and the peaks of the load of the
 grains normal to the net, of the anchors' reaction and of the largest wire tension. Per group
 and quantity, the mean and its 95 % interval; per group against the first, the paired
 difference over the seeds both have and the unpaired (Welch) one, the ratio of their interval
@@ -29,12 +30,13 @@ import pandas as pd
 
 import barrier_plots
 import run_statistics
-from flexnet import files, pairing, stats
+from flexnet import files, pairing, run_description, stats
+from flexnet import runs as flexnet_runs
 from plotting import command_line, guarded, pyplot, save
 
 QUANTITIES = ("P_final_percent", "P_under_percent", "P_through_percent", "P_over_percent", "t_stable_s",
-              "deflection_max_m", "deflection_final_m", "deposit_final_m", "load_x_peak_N", "R_x_peak_N",
-              "T_max_peak_N")
+              "deflection_max_m", "deflection_1s_m", "deflection_final_m", "deposit_final_m", "load_x_peak_N",
+              "R_x_peak_N", "T_max_peak_N")
 
 
 def run_numbers(folder):
@@ -43,6 +45,20 @@ def run_numbers(folder):
     frame = barrier_plots.read_timeseries(Path(folder) / "timeseries.csv")
     summary = barrier_plots.summary_row(Path(folder).name, frame)
     row["deflection_final_m"] = float(frame["deflection_m"].iloc[-1])
+    # the largest deflection within the first second after contact (Fig. 9a's first second)
+    t0 = barrier_plots.first_contact_time(frame)
+    first = frame[(frame["time_s"] >= t0) & (frame["time_s"] <= t0 + 1.0)]
+    column = "deflection_peak_m" if "deflection_peak_m" in frame else "deflection_m"
+    row["deflection_1s_m"] = float(first[column].max()) if len(first) else math.nan
+    # at the end of the flow, or ended early at rest (the deck's printed line, or for a folder of
+    # committed results without its log the grains' rms speed in the last row below rest_v): a
+    # run still going is left out of the statements (paper_vs_ours) but kept here
+    description = run_description.load(folder)
+    last = frame.iloc[-1]
+    rest_v = float(description.get("rest_v_m_per_s", 0.0))
+    v_rms = math.sqrt(2.0 * float(last["ke_J"]) / float(last["passed_kg"] + last["retained_kg"]))
+    row["finished"] = bool(flexnet_runs.ended_at_rest(folder) or last["time_s"] >= description.get("t_end_s", math.inf) - 1e-6
+                           or (rest_v > 0 and v_rms < rest_v))
     for key in ("load_x_peak_N", "R_x_peak_N", "T_max_peak_N"):
         row[key] = summary[key]
     return row
@@ -136,7 +152,7 @@ def main(argv=None):
     runs = pd.DataFrame(rows)
     table = group_table(runs)
     args.out.mkdir(parents=True, exist_ok=True)
-    keep = ["group", "run", "seed_grains"] + [q for q in QUANTITIES if q in runs] + ["t_end_s"]
+    keep = ["group", "run", "seed_grains"] + [q for q in QUANTITIES if q in runs] + ["t_end_s", "finished"]
     write_csv(runs[keep], args.out / "runs.csv")
     write_csv(table, args.out / "groups.csv")
     if runs["group"].nunique() > 1:

@@ -186,11 +186,65 @@ def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
              "source": source} for p in parts.itertuples()]
 
 
+# What flexibility does (issue 41): postprocess/flexibility.py's runs per net, committed here
+FLEXIBILITY = {"150": ROOT / "cases/parametric/reference/flexibility_150/runs.csv",
+               "135": ROOT / "cases/parametric/reference/flexibility_135/runs.csv",
+               "full": ROOT / "cases/full_scale/reference/flexibility/runs.csv"}
+NAMED_NETS = ("bars", "thin_welded", "wire_mesh")   # cases/common/in.nets
+
+
+def flexibility_runs(path, net, case):
+    """The runs of one net in a flexibility study's runs.csv as a summary of case `case` (what
+    parametric_plots' statement parts read); no rows while the file does not exist."""
+    columns = ["case", "seed_grains", "P_final_percent", "t_stable_s", "deflection_max_m", "deflection_1s_m",
+               "finished"]
+    if not Path(path).exists():
+        return pd.DataFrame(columns=columns)
+    runs = pd.read_csv(path)
+    runs = runs[runs["group"] == net].copy()
+    runs["case"] = case
+    return runs[[c for c in columns if c in runs]]
+
+
+def flexibility_rows():
+    """The paper's statements on flexibility judged net by net (Section 5.2: the 150 mm flexible
+    net never stabilises while the RNB does within 3 s; 135 mm needs about 4 s; Section 4.2: the
+    full-scale P of 1.7 % and a stable deposit within 2 s; Fig. 9a: a large deformation in the
+    first second), from the committed flexibility studies; "not run" while a study has no runs
+    of the net."""
+    rows = []
+    for net in NAMED_NETS:
+        parts = [parametric_plots.never_part(flexibility_runs(FLEXIBILITY["150"], net, f"150_flexible:{net}"),
+                                             f"the 150 mm flexible net never stabilises (net {net})",
+                                             f"150_flexible:{net}"),
+                 parametric_plots.band_part(flexibility_runs(FLEXIBILITY["135"], net, f"2-3:{net}"),
+                                            f"135 mm needs about 4 s (within {parametric_plots.ABOUT_4:g} s; net {net})",
+                                            f"2-3:{net}", "t_stable_s", 4.0 - parametric_plots.ABOUT_4,
+                                            4.0 + parametric_plots.ABOUT_4, "s",
+                                            f"t_stable(2-3, {net}) in 4 +- {parametric_plots.ABOUT_4:g} s")]
+        for part, key in zip(parts, ("150", "135")):
+            rows.append({"quantity": f"Section 5.2, {part['statement']}: {part['comparison']}", "paper": part["paper"],
+                         "ours": part["mean"], "ci_low": part["ci_low"], "ci_high": part["ci_high"],
+                         "runs": part["runs"], "tolerance": part["tolerance"],
+                         "verdict": "not measured" if part["verdict"] == "not run" else part["verdict"],
+                         "source": relative(FLEXIBILITY[key])})
+        full = flexibility_runs(FLEXIBILITY["full"], net, "full")
+        full = full[parametric_plots.finished_mask(full)] if len(full) else full
+        source = relative(FLEXIBILITY["full"])
+        rows.append(row(f"full-scale final P with net {net} (%)", 1.7, full["P_final_percent"], P_TOLERANCE, source))
+        rows.append(row(f"full-scale time from first contact to a stable deposit with net {net} (s; the paper: "
+                        "within 2 s)", 2.0, full["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True))
+        rows.append(row(f"full-scale largest deflection in the first second after contact with net {net} (m; the "
+                        "paper: a large deformation in the first second, Fig. 9a only)", float("nan"),
+                        full["deflection_1s_m"], float("nan"), source))
+    return rows
+
+
 def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
             + full_scale_rows() + calibrated_full_scale_rows()
             + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
-            + statement_rows())
+            + statement_rows() + flexibility_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
