@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Runs the parametric study of Table 5 (cases/parametric/in.<case>), or a chosen subset, one
-case after another on this machine or as one Slurm job per case, and writes
-cases/parametric/output/summary.csv.
+"""Runs the parametric study of Table 5 (cases/parametric/in.<case>), or a chosen subset, on
+this machine or as one Slurm job per case, and writes cases/parametric/output/summary.csv. Here
+it keeps the cores busy by itself: with at least as many runs (cases times seeds) as cores, one
+run per core at a time (--np 1, --jobs cores), else each run on all cores; --np and --jobs set
+either.
 
 Resumable: a finished case (its time series reaches the end of the flow, or its flow ended
 early at rest: `--var rest_v V`, see cases/common/in.barrier_run) is skipped unless --redo;
@@ -40,6 +42,7 @@ its slope) and small_low_minus_high_points (segregation; postprocess/run_statist
   /usr/bin/python3 cases/parametric/run_sweep.py 1-2 --seeds 1000003 1000033 1000037 --var rest_v 0.02
 """
 import argparse
+import concurrent.futures
 import os
 import shlex
 import subprocess
@@ -186,6 +189,24 @@ def run_local(case, nprocs, exe, redo, variables, every):
         raise RuntimeError(f"{case}: {shlex.join(cmd)} failed (exit {proc.returncode}); "
                            f"see {out / 'screen.txt'}")
     print(f"{case}: finished in {(time.time() - start) / 60:.1f} min", flush=True)
+
+
+def run_all(tasks, args):
+    """The (case, seed) runs, args.jobs at a time (each on args.np ranks), in the order given;
+    a failed run stops no other, and the first failure is raised once all have ended."""
+    def one(task):
+        case, seed = task
+        run_local(case, args.np, args.exe, args.redo, seed_variables(args.var, seed), args.every)
+
+    if args.jobs == 1:
+        for task in tasks:
+            one(task)
+        return
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = [pool.submit(one, task) for task in tasks]
+    errors = [f.exception() for f in futures if f.exception() is not None]
+    if errors:
+        raise errors[0]
 
 
 def submit_slurm(case, nprocs, exe, redo, variables):
@@ -342,9 +363,12 @@ def main(argv=None):
     parser.add_argument("cases", nargs="*", default=CASES,
                         help="cases to run (default: all of Table 5); 2-1 means 1-2")
     parser.add_argument("--np", type=int, default=None,
-                        help="MPI ranks per case (default: here all cores, as one case on 2 ranks "
-                             "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md; "
-                             "with --slurm 1)")
+                        help="MPI ranks per run (default: 1 when there are at least as many runs, cases "
+                             "times seeds, as cores, else all cores; with --slurm 1)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="runs at once on this machine (default: as many as fill the cores at --np "
+                             "ranks each, one when there is one run): the sweep keeps the cores busy by "
+                             "itself")
     parser.add_argument("--exe", default="lmp_auto", help="the lmp_auto to use")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every case (repeatable; ${test} in VALUE "
@@ -363,8 +387,14 @@ def main(argv=None):
     parser.add_argument("--summary", default=str(HERE / "output" / "summary.csv"),
                         help="summary CSV (default cases/parametric/output/summary.csv)")
     args = parser.parse_args(argv)
+    cores = os.cpu_count() or 1
+    n_runs = len(set("1-2" if c == "2-1" else c for c in args.cases)) * max(1, len(args.seeds))
     if args.np is None:
-        args.np = 1 if args.slurm else (os.cpu_count() or 1)
+        args.np = 1 if (args.slurm or n_runs >= cores) else cores
+    if args.jobs is None:
+        args.jobs = max(1, min(n_runs, cores // max(1, args.np)))
+    if args.np < 1 or args.jobs < 1:
+        parser.error("--np and --jobs must be at least 1")
     for key, value in args.var:
         if key == "out" and "${test}" not in value:
             parser.error("--var out needs ${test} in its value, so that each case has its own "
@@ -391,9 +421,8 @@ def main(argv=None):
                 return 0
             wait_slurm(jobs, args.every)
         else:
-            for case in cases:
-                for seed in args.seeds or [None]:
-                    run_local(case, args.np, args.exe, args.redo, seed_variables(args.var, seed), args.every)
+            tasks = [(case, seed) for case in cases for seed in args.seeds or [None]]
+            run_all(tasks, args)
     summary(args.var, args.summary, args.seeds)
     return 0
 

@@ -271,3 +271,42 @@ def test_an_out_folder_without_the_case_name_is_refused(capsys):
     with pytest.raises(SystemExit):
         rs.main(["1-2", "--var", "out", "/somewhere/1-2"])
     assert "--var out needs ${test}" in capsys.readouterr().err
+
+
+def test_runs_fill_the_cores_by_themselves(monkeypatch):
+    """--jobs 2 has two runs going at once (each waits at a barrier for the other: one after
+    the other, the first would wait in vain), --jobs 1 one after the other in order, and the
+    defaults give one rank per run when the runs are as many as the cores."""
+    import argparse
+    import threading
+    barrier, order = threading.Barrier(2, timeout=20), []
+
+    def concurrent_run(case, nprocs, exe, redo, variables, every):
+        barrier.wait()
+        order.append((case, nprocs))
+
+    monkeypatch.setattr(rs, "run_local", concurrent_run)
+    args = argparse.Namespace(jobs=2, np=1, exe="lmp_auto", redo=False, var=[], every=60)
+    rs.run_all([("1-3", None), ("150_rnb", None)], args)
+    assert sorted(order) == [("1-3", 1), ("150_rnb", 1)]
+    order.clear()
+    monkeypatch.setattr(rs, "run_local", lambda case, nprocs, *rest: order.append(case))
+    rs.run_all([("1-3", None), ("150_rnb", None), ("2-3", None)], argparse.Namespace(
+        jobs=1, np=2, exe="lmp_auto", redo=False, var=[], every=60))
+    assert order == ["1-3", "150_rnb", "2-3"]
+
+
+def test_a_failed_run_stops_no_other(monkeypatch):
+    import argparse
+    ran = []
+
+    def fake(case, *rest):
+        ran.append(case)
+        if case == "1-3":
+            raise RuntimeError("1-3 failed")
+
+    monkeypatch.setattr(rs, "run_local", fake)
+    with pytest.raises(RuntimeError, match="1-3 failed"):
+        rs.run_all([("1-3", None), ("150_rnb", None)], argparse.Namespace(jobs=2, np=1, exe="x", redo=False,
+                                                                         var=[], every=60))
+    assert sorted(ran) == ["1-3", "150_rnb"]
