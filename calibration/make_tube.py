@@ -5,7 +5,6 @@ two triangles (short triangles keep LIGGGHTS's mesh-neighbour search cheap)."""
 import argparse
 import math
 import sys
-from plotting import guarded
 
 
 def tube_triangles(radius, length, z0, segments, rings):
@@ -57,4 +56,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(guarded(main))
+    sys.exit(main())
