@@ -30,6 +30,8 @@ first contact until P grows by less than STABLE_RATE percentage points per secon
 later STABLE_WINDOW, see stabilisation_time; NaN while it still leaks at the end of the run),
 deflection_max_m, deposit_final_m, t_end_s (simulated), wall_s (the run's wall time over all
 the calls that ran it, see wall_seconds), finished (at the end of the flow or at rest),
+resumed and resumed_from_steps (how many times a call continued the run from a restart file,
+and from which steps: a resumed run is another realisation of the flow, counted like a seed),
 t_P95_s and t_P99_s (from first contact until P reaches 95 / 99 % of its final value), with
 crossings_every P_under/through/over_percent (P by route), and once finished the deposit's
 wedge_net_m, wedge_upstream_m, wedge_angle_deg (its surface at the net and 1 m upstream, and
@@ -141,6 +143,7 @@ def case_command(case, nprocs, exe, state, out, variables):
     """The command line that runs (or continues) one case from the repository root."""
     variables = list(variables)
     if state == "interrupted":
+        runs.record_resume(out, runs.resume_file(out))
         variables += runs.resume_variables(out, ROOT)
     return runs.deck_command(exe, os.path.relpath(case_deck(case), HERE.parents[1]), variables, nprocs)
 
@@ -305,6 +308,9 @@ def case_row(case, variables, d90=None):
     frame = barrier_plots.read_timeseries(out / "timeseries.csv")
     row = summary_row(case, values, frame, d90_of_run(out, values) if d90 is None else d90,
                       runs.wall_seconds(out), runs.ended_at_rest(out))
+    # a resumed run is another realisation of the chaotic flow (its atoms and sums ordered
+    # afresh from the restart file): counted as a sample like any seed, and said so here
+    row["resumed"], row["resumed_from_steps"] = runs.resumes(out)
     row["t_P95_s"] = run_statistics.time_to_share(frame, 95.0)
     row["t_P99_s"] = run_statistics.time_to_share(frame, 99.0)
     if (out / "crossings.dump").exists():

@@ -96,6 +96,63 @@ def resume_variables(out, root=ROOT):
     return [("resume", "1"), ("restart_file", os.path.relpath(resume_file(out), root))]
 
 
+RESUME_FILE = "resumes.csv"
+
+
+def restart_step(path):
+    """The step a LIGGGHTS 3.8 restart file was written at, read from its header: flagged
+    records, VERSION (a string), SMALLINT, TAGINT, BIGINT (ints), UNITS (a string), then
+    NTIMESTEP (a 64-bit int; LAMMPS's write_restart.cpp, flags 0 to 5); None if the file cannot
+    tell (another layout, or not a restart file)."""
+    import struct
+    try:
+        data = Path(path).read_bytes()[:4096]
+        offset = 0
+        while offset + 8 <= len(data):
+            flag, = struct.unpack_from("<i", data, offset)
+            offset += 4
+            if flag in (VERSION_FLAG, UNITS_FLAG):
+                length, = struct.unpack_from("<i", data, offset)
+                offset += 4 + length
+            elif flag in (1, 2, 3):
+                offset += 4
+            elif flag == NTIMESTEP_FLAG:
+                step, = struct.unpack_from("<q", data, offset)
+                return step if step >= 0 else None
+            else:
+                return None
+    except (OSError, struct.error):
+        return None
+    return None
+
+
+# LAMMPS's restart-file flags (write_restart.cpp): VERSION 0, SMALLINT 1, TAGINT 2, BIGINT 3,
+# UNITS 4, NTIMESTEP 5
+VERSION_FLAG, UNITS_FLAG, NTIMESTEP_FLAG = 0, 4, 5
+
+
+def record_resume(out, restart_file):
+    """Appends to the run's resumes.csv that a call continues it from restart_file, and the step
+    that file holds (empty when it cannot be read)."""
+    step = restart_step(restart_file)
+    path = Path(out) / RESUME_FILE
+    new = not path.exists()
+    with open(path, "a") as f:
+        if new:
+            f.write("restart_file,step\n")
+        f.write(f"{Path(restart_file).name},{'' if step is None else step}\n")
+
+
+def resumes(out):
+    """(how many times the run was continued from a restart file, the steps it continued
+    from, as text 'step step ...')."""
+    path = Path(out) / RESUME_FILE
+    if not path.exists():
+        return 0, ""
+    rows = [line.split(",") for line in path.read_text().splitlines()[1:] if line.strip()]
+    return len(rows), " ".join(row[1] if len(row) > 1 and row[1] else "?" for row in rows)
+
+
 def record_wall(out, call, elapsed):
     """Appends this call's wall time so far to the run's wall.csv (one row per record, which
     run_sweep makes every WALL_EVERY s and at the call's end; a call is named by its start

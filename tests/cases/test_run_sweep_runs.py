@@ -4,7 +4,7 @@ and net with 8 kg of grains, the net 2.2 m down the slope, 0.7 s, run in two pie
 steps: the first invocation leaves both cases interrupted, the second continues them from
 their restart files to the end, a third skips them; the time series are seamless and the
 summary rows have the contact, P (split by where the grains passed the net), the deposit's
-wedge and the runs' state."""
+wedge, the runs' state and how often and from which step each was resumed."""
 import os
 import subprocess
 import sys
@@ -68,6 +68,8 @@ def test_sweep_resumes_and_summarises(tmp_path):
     assert ((rows["t_contact_s"] > 0.1) & (rows["t_contact_s"] < 0.7)).all()
     assert ((rows["P_final_percent"] >= 0.0) & (rows["P_final_percent"] <= 100.0)).all()
     assert (rows["wall_s"] > 0.0).all()
+    # each run was continued once, from the restart file of its first piece's end
+    assert (rows["resumed"] == 1).all() and (rows["resumed_from_steps"].astype(str) == "17500").all()
     assert rows.loc["1-3", "mu_s"] == 0.364 and rows.loc["150_rnb", "rigid"] == 1
     # P split by route from the crossings dump, which the second piece appended to: the routes
     # add up to the grains past the plane at the end (none of those went back upstream)
