@@ -10,7 +10,8 @@ deflection_max_m, the largest deflection in the first second after contact and t
 grains normal to the net, of the anchors' reaction and of the largest wire tension. Per group
 and quantity, the mean and its 95 % interval; per group against the first, the paired
 difference over the seeds both have and the unpaired (Welch) one, the ratio of their interval
-widths and a verdict (higher, lower, not resolved) from the paired interval (flexnet.pairing).
+widths and a verdict (higher, lower, not resolved) from the narrower of the two intervals
+(basis: paired or unpaired; flexnet.pairing).
 
 Writes runs.csv, groups.csv, comparisons.csv and flexibility.png (P and the time to a stable
 deposit against the peak deflection, a point per group with its intervals, the rigid net at

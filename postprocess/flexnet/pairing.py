@@ -47,12 +47,15 @@ def verdict(low, high):
 
 def compare(a, b, level=0.95):
     """Paired and unpaired b - a and the ratio of their interval widths (paired over unpaired:
-    below 1, the pairing narrows it); the verdict from the paired interval where there are two
-    pairs or more, else from the unpaired one."""
+    below 1, the pairing narrows it); the verdict from the paired interval where it is the
+    narrower (basis "paired"), else from the unpaired one (few pairs have a wide t quantile:
+    two pairs one degree of freedom, 12.7)."""
     paired, unpaired = paired_difference(a, b, level), unpaired_difference(a, b, level)
     width_p, width_u = paired["high"] - paired["low"], unpaired["high"] - unpaired["low"]
     ratio = width_p / width_u if width_u > 0 else math.nan
-    use = paired if paired["pairs"] >= 2 else unpaired
+    basis = "paired" if paired["pairs"] >= 2 and (math.isnan(width_u) or width_p < width_u) else "unpaired"
+    use = paired if basis == "paired" else unpaired
     return {"pairs": paired["pairs"], "paired_mean": paired["mean"], "paired_low": paired["low"],
             "paired_high": paired["high"], "unpaired_mean": unpaired["mean"], "unpaired_low": unpaired["low"],
-            "unpaired_high": unpaired["high"], "width_ratio": ratio, "verdict": verdict(use["low"], use["high"])}
+            "unpaired_high": unpaired["high"], "width_ratio": ratio, "basis": basis,
+            "verdict": verdict(use["low"], use["high"])}

@@ -16,7 +16,11 @@ def test_a_shared_shift_is_resolved_by_pairing_only():
     assert 0.4 < result["paired_low"] < 0.525 < result["paired_high"] < 0.65
     assert result["unpaired_low"] < 0 < result["unpaired_high"]  # the scatter of 4 points hides it
     assert result["width_ratio"] < 0.05
-    assert result["verdict"] == "higher"
+    assert result["verdict"] == "higher" and result["basis"] == "paired"
+    # seeds whose differences scatter more than the samples (anti-correlated): the unpaired
+    # interval is the narrower one, and the verdict's basis
+    wide = pairing.compare({1: 1.0, 2: 1.2, 3: 1.1}, {1: 2.2, 2: 1.0, 3: 2.0})
+    assert wide["basis"] == "unpaired" and wide["width_ratio"] > 1
 
 
 def test_unmatched_seeds_and_nan_are_left_out():
