@@ -8,22 +8,14 @@
 #include <string>
 #include <vector>
 #include "fix_bond_parallel_args.h"
+#include "split_words.h"
 #include "style_args.h"
 
 namespace {
 
-std::vector<std::string> words(const std::string &text)
-{
-  std::istringstream in(text);
-  std::vector<std::string> out;
-  std::string w;
-  while (in >> w) out.push_back(w);
-  return out;
-}
-
 flexnet::BondParallelSettings parse(const std::string &text)
 {
-  return flexnet::parse_bond_parallel_args(words(text));
+  return flexnet::parse_bond_parallel_args(split_words(text));
 }
 
 std::string error_of(const std::string &text)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 #include "fix_wirenet_args.h"
+#include "split_words.h"
 #include "style_args.h"
 
 namespace {
@@ -14,18 +15,9 @@ namespace {
 const char *const kNet = "type 5 origin 2.0 -0.75 0.0 normal 2 0 0 width 1.5 height 1.45 mesh 0.075 spacing 0.015 "
                          "diameter 0.01 density 7650";
 
-std::vector<std::string> words(const std::string &text)
-{
-  std::istringstream in(text);
-  std::vector<std::string> out;
-  std::string w;
-  while (in >> w) out.push_back(w);
-  return out;
-}
-
 flexnet::WirenetSettings parse(const std::string &text, int ntypes = 5)
 {
-  return flexnet::parse_wirenet_args(words(text), ntypes);
+  return flexnet::parse_wirenet_args(split_words(text), ntypes);
 }
 
 std::string error_of(const std::string &text, int ntypes = 5)
