@@ -22,8 +22,8 @@ from pathlib import Path
 
 from paraview import simple as pv
 
-from dumps import step_files
-from plotting import guarded
+from flexnet.dumps import step_files
+from flexnet.plotting import guarded
 
 
 def upright(source, slope_deg):
@@ -92,7 +92,7 @@ def main(argv=None):
     dumps = list(args.run.glob("net_vtk.*.dump"))
     walls = args.run / "scene" / "walls.vtk"
     if dumps and (not walls.exists() or walls.stat().st_mtime < max(p.stat().st_mtime for p in dumps)):
-        import scene_vtk
+        from flexnet import scene_vtk
         scene_vtk.write_scene(args.run)
     view, steps, coloured = build_scene(args.run)
     scene = pv.GetAnimationScene()

@@ -24,12 +24,21 @@ RESTART_FILES = ("restart.end", "restart.a", "restart.b")
 WALL_FILE = "wall.csv"  # the runner's record of each call's wall time, per run
 
 
+def default_exe():
+    """The lmp_auto a runner starts unless told (--exe): the one src_plugin/setup.sh put in this
+    checkout's environment (.venv/bin/lmp_auto, or $FLEXNET_VENV's), else lmp_auto on PATH."""
+    own = Path(os.environ.get("FLEXNET_VENV", ROOT / ".venv")) / "bin" / "lmp_auto"
+    return str(own) if own.exists() else "lmp_auto"
+
+
 def mpirun_prefix(nprocs, oversubscribe=False):
     """The words before lmp_auto for nprocs MPI ranks (none for one); as root Open MPI needs
-    --allow-run-as-root, and oversubscribe lets tests run more ranks than cores."""
+    --allow-run-as-root, and oversubscribe lets tests run more ranks than cores. Never bound
+    to cores: Open MPI binds each job's ranks to the cores from the first one on, so two runs
+    started side by side (run_sweep --jobs) would share the first cores and leave the rest idle."""
     if nprocs <= 1:
         return []
-    cmd = ["mpirun", "-np", str(nprocs)]
+    cmd = ["mpirun", "-np", str(nprocs), "--bind-to", "none"]
     if oversubscribe:
         cmd.append("--oversubscribe")
     if os.geteuid() == 0:

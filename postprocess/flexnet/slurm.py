@@ -1,5 +1,6 @@
 """Running a deck as a Slurm job: the sbatch script, submitting it, and the job's state."""
 import shlex
+import shutil
 import subprocess
 
 
@@ -18,7 +19,11 @@ def job_script(name, nprocs, cmd, log, workdir):
 
 
 def submit(script):
-    """Submits an sbatch script; returns the job id, or raises with sbatch's message."""
+    """Submits an sbatch script; returns the job id, or raises with sbatch's message (OSError
+    saying how to get Slurm where there is no sbatch)."""
+    if shutil.which("sbatch") is None:
+        raise OSError("no sbatch on PATH: this machine has no Slurm (on a cluster, load its module; here, "
+                      "bash src_plugin/setup.sh --with cluster installs a one-node Slurm)")
     proc = subprocess.run(["sbatch", "--parsable", str(script)], capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"sbatch failed: {proc.stderr.strip()}")

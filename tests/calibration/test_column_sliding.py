@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-import sliding_angle
-from dumps import read_last
+from flexnet import sliding_angle
+from flexnet.dumps import read_last
 
 ROOT = Path(__file__).resolve().parents[2]
 

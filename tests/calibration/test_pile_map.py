@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import pile_map
+from flexnet import pile_map
 
 
 def synthetic_runs(ran_off=()):

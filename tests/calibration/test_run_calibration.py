@@ -7,9 +7,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import calibration_runs
-import run_calibration as rc
-import sand_pile_runs
+from flexnet import calibration_runs
+from flexnet import run_calibration as rc
+from flexnet import sand_pile_runs
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-import repose_angle
-from dumps import read_last
+from flexnet import repose_angle
+from flexnet.dumps import read_last
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -20,9 +20,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import dumps
+from flexnet import dumps
 from flexnet import runs
-import grading
+from flexnet import grading
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -104,8 +104,8 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     assert series["P_percent"].between(0.0, 100.0).all()
     assert (np.diff(series["P_percent"]) >= -1e-9).all()  # sums over ranks round differently
     assert series["P_percent"].iloc[-1] > 1.0
-    import barrier_plots
-    import deposit_profile
+    from flexnet import barrier_plots
+    from flexnet import deposit_profile
     assert barrier_plots.main([str(tmp_path / "timeseries.csv"), "--out-dir",
                                str(tmp_path / "plots")]) == 0
     assert deposit_profile.main([str(tmp_path / "grains.final.dump"), "--x-net", "1.5",
@@ -113,7 +113,7 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     summary = pd.read_csv(tmp_path / "plots" / "summary.csv")
     assert summary["P_final_percent"].iloc[0] == pytest.approx(series["P_percent"].iloc[-1])
     # every grain past x_pass at the end crossed it in the crossings dump, with a route
-    import crossings
+    from flexnet import crossings
     routes = crossings.classify(crossings.first_crossings(
         dumps.read_frames(tmp_path / "crossings.dump"), 1.7), 0.05, 0.55)
     passed = set(final["id"][final["x"] >= 1.7].astype(int))
@@ -160,7 +160,7 @@ def test_resumed_run_finishes_the_settling_and_the_flow(tmp_path, nprocs):
                       dict(piece, resume=1, restart_file=tmp_path / "restart.end"), nprocs)
     assert "443 bonds restored from the restart file" in screen
     assert "door removed at t = 0.05 s" in screen
-    import barrier_plots
+    from flexnet import barrier_plots
     series = barrier_plots.read_timeseries(tmp_path / "timeseries.csv")
     assert np.allclose(series["time_s"], np.arange(1, 21) * 0.005)   # one row per 1000 steps
     assert list(series["door_open"][series["time_s"] > 0.0501].unique()) == [1]
@@ -188,8 +188,8 @@ def test_demo_scene_and_pictures(demo_runs):
     # 412 net particles) at each of the 3 output steps, the net's 412 points and 443 intact
     # bonds, the 6 walls; and the front view with the net drawn (its dark particles)
     import vtk
-    import front_view
-    import scene_vtk
+    from flexnet import front_view
+    from flexnet import scene_vtk
     out = demo_runs[2][0]
     written = scene_vtk.write_scene(out)
     assert len(written["net"]) == 3

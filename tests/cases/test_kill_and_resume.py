@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-import run_sweep as rs
+from flexnet import run_sweep as rs
 
 ROOT = Path(__file__).resolve().parents[2]
 TINY = [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"), ("t_settle", "0.1"),

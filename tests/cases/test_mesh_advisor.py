@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-import mesh_advisor as ma
+from flexnet import mesh_advisor as ma
 
 ROOT = Path(__file__).resolve().parents[2]
 

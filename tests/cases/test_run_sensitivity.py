@@ -5,7 +5,7 @@ continuation; the baselines of the tornado (full_base, else the committed full-s
 import pandas as pd
 import pytest
 
-import run_sensitivity as rsens
+from flexnet import run_sensitivity as rsens
 from flexnet.decks import ROOT, deck_variables
 
 

@@ -11,8 +11,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import barrier_plots
-import run_sweep as rs
+from flexnet import barrier_plots
+from flexnet import run_sweep as rs
 from flexnet import runs, slurm
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -14,10 +14,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import barrier_plots
-from dumps import read_last
-import run_statistics
-import run_sweep as rs
+from flexnet import barrier_plots
+from flexnet.dumps import read_last
+from flexnet import run_statistics
+from flexnet import run_sweep as rs
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import barrier_plots as bp
+from flexnet import barrier_plots as bp
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import compare_runs as cr
+from flexnet import compare_runs as cr
 from flexnet.stats import t_quantile
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-import compare_settings as cs
+from flexnet import compare_settings as cs
 
 ROOT = Path(__file__).resolve().parents[2]
 # Welch, a = (1, 2, 3), b = (4, 5, 6): difference 3, standard error sqrt(1/3 + 1/3), 4 degrees

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-import crossings
-import dumps
+from flexnet import crossings
+from flexnet import dumps
 
 ROOT = Path(__file__).resolve().parents[2]
 

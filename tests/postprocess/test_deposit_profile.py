@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-import deposit_profile as dp
+from flexnet import deposit_profile as dp
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-import dumps
+from flexnet import dumps
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import flexibility
+from flexnet import flexibility
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -1,10 +1,13 @@
 """postprocess/flexnet, the package the drivers share: the mpirun prefix and -var arguments,
 LIGGGHTS's loop timer read from a log, a deck's variables as LIGGGHTS sets them, Student's t
 intervals against textbook values and a sample worked by hand, the paper's tables against the
-case decks that reproduce them; and that no file of the repository edits sys.path to import."""
+case decks that reproduce them; that every script is a thin wrapper of a command of its own
+checkout's package, and the flexnet command."""
 import math
 import os
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -26,7 +29,7 @@ def test_loop_times_reads_every_run():
 def test_mpirun_prefix_and_var_arguments():
     assert runs.mpirun_prefix(1) == []
     two = runs.mpirun_prefix(2, oversubscribe=True)
-    assert two[:4] == ["mpirun", "-np", "2", "--oversubscribe"]
+    assert two[:6] == ["mpirun", "-np", "2", "--bind-to", "none", "--oversubscribe"]
     assert ("--allow-run-as-root" in two) == (os.geteuid() == 0)
     assert runs.var_args({"mu_s": 0.6, "out": "a b"}) == ["-var", "mu_s", "0.6", "-var", "out", "a b"]
     assert runs.deck_command("lmp_auto", "in.x", [("seed", 7)]) == ["lmp_auto", "-in", "in.x", "-var", "seed", "7"]
@@ -69,14 +72,74 @@ def test_table5_is_what_the_case_decks_run(case):
         assert (float(values["mu_s"]), float(values["mu_r"])) == (pair.mu_s, pair.mu_r)
 
 
-def test_no_file_edits_sys_path():
-    # the package and modules are imported by name (src_plugin/setup.sh installs a .pth file,
-    # tests/pytest.ini names the folders): a script that edits sys.path hides a broken install
+# scripts that are not wrappers: a ParaView script (pvbatch's own Python) and the decks' helper
+# that LIGGGHTS runs with the first python3 on PATH (no package of ours, no guard)
+NOT_WRAPPERS = {"postprocess/paraview_scene.py", "calibration/make_tube.py"}
+
+
+def scripts():
+    """Every Python file outside the package and the tests, by its path from the root."""
+    found = [p for folder in ("postprocess", "cases", "calibration", "src_plugin") for p in (ROOT / folder).rglob("*.py")]
+    return {str(p.relative_to(ROOT)): p for p in found if "flexnet" not in p.relative_to(ROOT).parts}
+
+
+def test_every_script_is_a_thin_wrapper_of_its_checkouts_package():
+    # issue 42: the code is postprocess/flexnet, and an old script name only runs one of its
+    # commands, from the checkout the script is in (its own postprocess/ first on sys.path),
+    # so that no script imports another and no checkout runs another checkout's code
+    for name, path in scripts().items():
+        if name in NOT_WRAPPERS:
+            continue
+        text = path.read_text()
+        assert len(text.splitlines()) <= 12, name
+        assert "from flexnet.launch import run" in text and "sys.exit(run(" in text, name
+        depth = len(path.relative_to(ROOT).parts) - 1
+        own = ("Path(__file__).resolve().parent)" if depth == 1 and path.parent.name == "postprocess" else
+               f'Path(__file__).resolve().parents[{depth}] / "postprocess")')
+        assert f"sys.path.insert(0, str({own})" in text, name
+
+
+def test_no_module_of_the_package_edits_sys_path():
     edit = re.compile(r"sys\.path\.(insert|append)\(")
-    offenders = [str(path.relative_to(ROOT)) for folder in ("postprocess", "cases", "calibration", "tests", "src_plugin")
-                 for path in (ROOT / folder).rglob("*.py") if edit.search(path.read_text(errors="replace"))
-                 and path.name != "test_flexnet.py"]
+    offenders = [p.name for p in (ROOT / "postprocess" / "flexnet").glob("*.py") if edit.search(p.read_text())]
     assert offenders == []
+
+
+def test_every_command_is_a_module_of_the_package_with_a_main():
+    from flexnet import cli
+    for name, (module, what) in cli.COMMANDS.items():
+        text = (ROOT / "postprocess" / "flexnet" / f"{module}.py").read_text()
+        assert "\ndef main(argv=None):" in text and what, name
+    wrapped = {re.search(r'sys\.exit\(run\("(\w+)"\)\)', p.read_text()).group(1)
+               for name, p in scripts().items() if name not in NOT_WRAPPERS}
+    assert wrapped <= {module for module, _ in cli.COMMANDS.values()}
+
+
+def test_flexnet_command_lists_and_runs_its_sub_commands(tmp_path):
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "postprocess"))
+    listing = subprocess.run([sys.executable, "-m", "flexnet", "--help"], capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert listing.returncode == 0
+    from flexnet import cli
+    for name in cli.COMMANDS:
+        assert f"\n  {name} " in listing.stdout, name
+    sweep = subprocess.run([sys.executable, "-m", "flexnet", "sweep", "--help"], capture_output=True, text=True, env=env,
+                           cwd=tmp_path)
+    assert sweep.returncode == 0 and sweep.stdout.startswith("usage: flexnet sweep"), sweep.stdout[:200]
+    wrong = subprocess.run([sys.executable, "-m", "flexnet", "sweeep"], capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert wrong.returncode == 2 and wrong.stderr.count("\n") == 1 and "sweeep" in wrong.stderr
+
+
+def test_a_python_without_pandas_gets_one_line(tmp_path):
+    # a stand-in pandas that cannot be imported, first on the path: the command names what is
+    # missing and the Debian package, in one line, and no traceback
+    (tmp_path / "pandas").mkdir()
+    (tmp_path / "pandas" / "__init__.py").write_text("raise ModuleNotFoundError('no pandas here', name='pandas')\n")
+    env = dict(os.environ, PYTHONPATH=f"{tmp_path}:{ROOT / 'postprocess'}")
+    proc = subprocess.run([sys.executable, str(ROOT / "postprocess" / "barrier_plots.py"), "x.csv", "--out-dir", "y"],
+                          capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert proc.returncode == 1 and proc.stderr.count("\n") == 1, proc.stderr
+    assert "cannot import pandas" in proc.stderr and "python3-pandas" in proc.stderr
+    assert not (tmp_path / "y").exists()
 
 
 @pytest.mark.parametrize("variables, expected", [((), ("phi30", "0.6", "0.125", "30", "0.4")),

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import force_chains as fc
+from flexnet import force_chains as fc
 
 ROOT = Path(__file__).resolve().parents[2]
 

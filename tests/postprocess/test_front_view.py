@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import front_view
-import side_view
+from flexnet import front_view
+from flexnet import side_view
 
 RUN = {"input": "cases/demo/in.barrier", "dt_s": 1e-5, "slope_deg": 35.0, "width_m": 0.5, "x_net_m": 2.5,
        "x_catch_m": 3.5, "gap_m": 0.05, "net_h_m": 0.5, "grain_diameters_m": [0.0368, 0.0446, 0.0561, 0.0716]}
@@ -60,7 +60,7 @@ def test_deposit_frame_is_around_the_deposit_and_the_net():
 
 def test_film_of_three_snapshots(tmp_path):
     # three grains dumps of a synthetic run: three frames, and an MP4 that ffmpeg wrote
-    import film
+    from flexnet import film
     (tmp_path / "run.json").write_text(json.dumps({"format": "liggghts-flexnet run description 1", **RUN}))
     for step in (100000, 150000, 200000):
         grains = [(1, 1, 0.02, 0.5 + step * 1e-5, 0.0, 0.05), (2, 4, 0.035, 0.4 + step * 1e-5, 0.1, 0.05)]

@@ -6,8 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import dumps
-import grading
+from flexnet import dumps
+from flexnet import grading
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import net_tests as command
+from flexnet import net_test_plots as command
 from flexnet import net_tests
 
 ROOT = Path(__file__).resolve().parents[2]

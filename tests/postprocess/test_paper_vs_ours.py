@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-import paper_vs_ours as pvo
+from flexnet import paper_vs_ours as pvo
 
 
 @pytest.mark.parametrize("low, high, runs, expected", [

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import parametric_plots as pp
+from flexnet import parametric_plots as pp
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import plot_rolling as demo
+from flexnet import plot_rolling as demo
 
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-import progress
+from flexnet import progress
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import repose_angle as ra
+from flexnet import repose_angle as ra
 
 ROOT = Path(__file__).resolve().parents[2]
 

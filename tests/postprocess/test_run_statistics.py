@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import run_statistics as rs
+from flexnet import run_statistics as rs
 
 ROOT = Path(__file__).resolve().parents[2]
 X_NET, R = 6.5, 0.01

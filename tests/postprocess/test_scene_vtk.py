@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-import scene_vtk
+from flexnet import scene_vtk
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = {0: [(1, 2.5, -0.1, 0.1), (2, 2.5, 0.0, 0.1), (3, 2.5, 0.1, 0.1), (4, 2.5, 0.0, 0.2)],
@@ -94,7 +94,7 @@ def start_xvfb(number):
 def test_paraview_opens_the_scene_headless(tmp_path):
     write_run(tmp_path / "run")       # the script writes the scene itself: one command
     if shutil.which("Xvfb") is None or shutil.which("pvbatch") is None:
-        pytest.fail("pvbatch and Xvfb are needed: apt-get install paraview xvfb (or bash src_plugin/setup.sh)")
+        pytest.fail("pvbatch and Xvfb are needed: apt-get install paraview xvfb (or bash src_plugin/setup.sh --with view)")
     cmd = ["pvbatch", str(ROOT / "postprocess/paraview_scene.py"), str(tmp_path / "run"),
            "--screenshot", str(tmp_path / "scene.png"), "--size", "400", "300"]
     # Debian's ParaView 5.11 under Xvfb now and then fails to open the display at its first

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-import side_view
+from flexnet import side_view
 
 ROOT = Path(__file__).resolve().parents[2]
 

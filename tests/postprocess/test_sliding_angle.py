@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import sliding_angle
+from flexnet import sliding_angle
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import tornado
+from flexnet import tornado
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import wedge_overlay as wo
+from flexnet import wedge_overlay as wo
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -3,12 +3,10 @@ runout), the amplified (mu_s, mu_r) grid with its map and picked pairs, and the 
 sets, in the amplified or the real-size pile."""
 import pandas as pd
 
-import compare_settings
-import pile_map
-import repose_angle
-from calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs,
+from flexnet import compare_settings, pile_map, repose_angle
+from flexnet.calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs,
                               variables_label, variables_tag)
-from dumps import read_last
+from flexnet.dumps import read_last
 from flexnet.decks import deck_variables
 from flexnet import files
 

@@ -5,21 +5,19 @@ summary."""
 import shutil
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from flexnet import files, runs
-
-ROOT = Path(__file__).resolve().parents[1]
+from flexnet.decks import ROOT
 
 
 @dataclass
 class RunOptions:
     """How every run of a call is made: the lmp_auto, MPI ranks per run, whether runs that are
     done run again, the deck variables (--var pairs) every run gets, seeds per case."""
-    exe: str = "lmp_auto"
+    exe: str = field(default_factory=runs.default_exe)
     nprocs: int = 1
     redo: bool = False
     variables: list = field(default_factory=list)

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from flexnet import paper, stats
-from plotting import pyplot, save
+from flexnet.plotting import pyplot, save
 
 AMPLIFIED_PILE = [("ampl", "1.8"), ("tube_d", "0.36"), ("tube_l", "2.7"), ("lift_v", "0.0671"),
                   ("base_d", "0.036774"), ("base_w", "3.6"), ("box_half", "1.9"), ("dt", "8.8e-6"),

@@ -26,11 +26,12 @@ def command_line(doc):
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
 
 
-def guarded(main, argv=None):
+def guarded(main, argv=None, name=None):
     """main(argv), or, when it stops on a bad or missing input (ValueError, OSError, KeyError:
     a truncated dump, an empty time series, a run.json of another format...), one line on
-    standard error naming the script and the problem, and exit status 1: never a traceback."""
-    name = Path(sys.argv[0]).stem
+    standard error naming the command (name, else the script's) and the problem, and exit
+    status 1: never a traceback."""
+    name = name or Path(sys.argv[0]).stem
     try:
         return main(argv)
     except KeyError as error:

@@ -1,0 +1,266 @@
+#!/usr/bin/env python3
+"""The one validation table: every comparison of ours with the paper, made from the committed
+reference results (never typed by hand), as cases/paper_vs_ours.csv with the columns
+quantity, paper, ours, ci_low, ci_high, runs, tolerance, verdict, source.
+
+ours is the mean over the runs (seeds) and [ci_low, ci_high] its 95 % Student's t interval
+(flexnet.stats). The verdict: "agrees" when the interval lies within paper +- tolerance,
+"disagrees" when it lies wholly outside, "not resolved" otherwise (more seeds narrow it) or with
+one run only. A quantity the paper bounds ("a stable deposit within 2 s") agrees when the
+interval lies below the bound plus the tolerance and disagrees when it lies wholly above; "not measured" where the committed data have no run yet (the row says which file
+will hold it); "no number in the paper" where the paper shows the quantity only in a figure.
+
+  /usr/bin/python3 postprocess/paper_vs_ours.py              # writes cases/paper_vs_ours.csv
+  /usr/bin/python3 postprocess/paper_vs_ours.py --check      # exit 1 if the file is not current
+"""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from flexnet import barrier_plots, files, paper, parametric_plots, stats
+from flexnet.decks import ROOT, deck_variables
+from flexnet.plotting import command_line, guarded
+
+COLUMNS = ["quantity", "paper", "ours", "ci_low", "ci_high", "runs", "tolerance", "verdict", "source"]
+TABLE = ROOT / "cases" / "paper_vs_ours.csv"
+# the real-size pile protocol whose piles the issue and calibration/README.md quote for Table 1's
+# pairs as printed (a tube of the paper's size on a base of fixed spheres)
+TABLE1_PROTOCOL = "ampl=1.0 lift_v=0.05 t_max=45 base_spheres=1 base_own=1 base_w=1.6"
+ANGLE_TOLERANCE = 1.0       # deg: the calibration's target
+P_TOLERANCE = 0.5           # percentage points: "around 1.7 %"
+STABLE_TOLERANCE = 0.5      # s: "within 2 seconds"
+MATERIALS = ROOT / "calibration/sand_pile/reference/material_piles.csv"
+
+
+def verdict(paper_value, ci_low, ci_high, tolerance, runs, upper_bound=False):
+    """agrees / disagrees / not resolved / not measured / no number in the paper (see above);
+    with upper_bound the paper's value is a bound the quantity stays below."""
+    if runs == 0:
+        return "not measured"
+    if paper_value is None or (isinstance(paper_value, float) and math.isnan(paper_value)):
+        return "no number in the paper"
+    if runs < 2 or math.isnan(ci_low):
+        return "not resolved"
+    if upper_bound:
+        if ci_high <= paper_value + tolerance:
+            return "agrees"
+        return "disagrees" if ci_low > paper_value + tolerance else "not resolved"
+    if paper_value - tolerance <= ci_low and ci_high <= paper_value + tolerance:
+        return "agrees"
+    if ci_high < paper_value - tolerance or ci_low > paper_value + tolerance:
+        return "disagrees"
+    return "not resolved"
+
+
+def row(quantity, paper_value, values, tolerance, source, upper_bound=False):
+    """A row from the runs' values of one quantity (upper_bound: see verdict)."""
+    values = [v for v in values if not pd.isna(v)]
+    mean, low, high = stats.mean_interval(values) if values else (float("nan"),) * 3
+    return {"quantity": quantity, "paper": paper_value, "ours": mean, "ci_low": low, "ci_high": high,
+            "runs": len(values), "tolerance": tolerance,
+            "verdict": verdict(paper_value, low, high, tolerance, len(values), upper_bound), "source": source}
+
+
+def relative(path):
+    return str(Path(path).relative_to(ROOT))
+
+
+def calibrated_angle_rows(path=MATERIALS, real_size=ROOT / "calibration/sand_pile/reference/material_piles_real.csv"):
+    """The angle of repose of each calibrated set (its verification piles) against its target,
+    and of the sets piled at real size too (the scale effect: the real material stands at 30)."""
+    def piles(file):
+        return pd.read_csv(file) if Path(file).exists() else pd.DataFrame(columns=["material", "repose_deg"])
+
+    amplified, real = piles(path), piles(real_size)
+    rows = [row(f"angle of repose of material phi{target:g}, amplified pile (deg)", target,
+                amplified[amplified["material"] == f"phi{target:g}"]["repose_deg"].tolist(), ANGLE_TOLERANCE,
+                relative(path)) for target in (p.phi_deg for p in paper.TABLE1)]
+    for name in sorted(real["material"].unique()):
+        target = float(name[3:]) if name.startswith("phi") else float("nan")
+        rows.append(row(f"angle of repose of material {name}, real-size pile (deg)", target,
+                        real[real["material"] == name]["repose_deg"].tolist(), ANGLE_TOLERANCE, relative(real_size)))
+    return rows
+
+
+def calibrated_sliding_row(path=ROOT / "calibration/column_sliding/reference/inverse.csv", material="phi30"):
+    """The column of the amplified grains sliding at the calibrated set's mu_sc."""
+    mu_sc = float(deck_variables(ROOT / "calibration/column_sliding/in.column_sliding", [("material", material)])["mu_sc"])
+    runs = pd.read_csv(path, dtype={"settings": str}) if Path(path).exists() else pd.DataFrame(
+        columns=["mu_sc", "settings", "sliding_deg"])
+    runs = runs[np.isclose(runs["mu_sc"].astype(float), mu_sc) & runs["settings"].fillna("").str.contains("ampl=1.8")]
+    return row(f"column sliding angle at material {material}'s mu_sc {mu_sc:g}, amplified grains (deg)",
+               paper.INTERFACE_FRICTION_DEG, runs["sliding_deg"].tolist(), ANGLE_TOLERANCE, relative(path))
+
+
+def table1_rows(path=ROOT / "calibration/sand_pile/reference/angles.csv"):
+    """Table 1's pairs as printed: our real-size piles against the paper's angles."""
+    piles = pd.read_csv(path, dtype={"settings": str})
+    piles = piles[piles["settings"].fillna("") == TABLE1_PROTOCOL]
+    rows = []
+    for pair in paper.TABLE1:
+        hit = piles[np.isclose(piles["mu_s"], pair.mu_s) & np.isclose(piles["mu_r"], pair.mu_r)]
+        rows.append(row(f"angle of repose at Table 1's mu_s {pair.mu_s:g}, mu_r {pair.mu_r:g}, real-size pile (deg)",
+                        pair.phi_deg, hit["repose_deg"].tolist(), ANGLE_TOLERANCE, relative(path)))
+    return rows
+
+
+def sliding_row(path=ROOT / "calibration/column_sliding/reference/angles.csv"):
+    """The column's continuous-sliding tilt at the paper's mu_sc (deck defaults, real-size grains)."""
+    runs = pd.read_csv(path, dtype={"settings": str})
+    runs = runs[(runs["settings"].fillna("") == "") & np.isclose(runs["mu_sc"], paper.SLIDING_MU_SC)]
+    return row(f"column sliding angle at mu_sc {paper.SLIDING_MU_SC:g}, real-size grains (deg)",
+               paper.INTERFACE_FRICTION_DEG, runs["sliding_deg"].tolist(), ANGLE_TOLERANCE, relative(path))
+
+
+def amplification_row(path=ROOT / "calibration/reference/summary.csv"):
+    """Table 2's choice: the paper found the 1.8-times amplified system (C2-3) to retain like
+    the original one (C1-2); ours is the difference of their final P, with its Welch interval
+    from the summary's means and standard deviations."""
+    summary = pd.read_csv(path)
+
+    def case(test):
+        hit = summary[summary["quantity"].str.startswith(f"final P of {test} ")]
+        return hit.iloc[-1] if len(hit) else None
+
+    a, b = case(paper.AMPLIFICATION_CHOICE), case("C1-2")
+    quantity = f"final P of {paper.AMPLIFICATION_CHOICE} (x1.8) minus C1-2 (original size), scale-down domain (points)"
+    if a is None or b is None:
+        return row(quantity, 0.0, [], P_TOLERANCE, relative(path))
+    diff, _, _, low, high = stats.welch_difference(b["ours"], b["spread"], b["runs"], a["ours"], a["spread"], a["runs"])
+    runs = int(min(a["runs"], b["runs"]))
+    return {"quantity": quantity, "paper": 0.0, "ours": diff, "ci_low": low, "ci_high": high,
+            "runs": runs, "tolerance": P_TOLERANCE,
+            "verdict": verdict(0.0, low, high, P_TOLERANCE, runs), "source": relative(path)}
+
+
+def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
+    """The full-scale case (Section 4): final P, the time to a stable deposit (the project's
+    criterion, barrier_plots.stabilisation_time), the peak deflection and the final deposit
+    height, from its committed time series (one run per committed series)."""
+    frame = barrier_plots.read_timeseries(folder / "timeseries.csv")
+    source = relative(folder / "timeseries.csv")
+    figures = barrier_plots.summary_row("full scale", frame)
+    return [row("full-scale final P (%)", 1.7, [figures["P_final_percent"]], P_TOLERANCE, source),
+            row("full-scale time from first contact to a stable deposit (s; the paper: within 2 s)", 2.0,
+                [barrier_plots.stabilisation_time(frame)], STABLE_TOLERANCE, source, upper_bound=True),
+            row("full-scale peak net deflection (m; the paper: Fig. 9a only)", float("nan"),
+                [figures["deflection_max_m"]], float("nan"), source),
+            row("full-scale final deposit height at the net (m; the paper: Fig. 9b only)", float("nan"),
+                [figures["deposit_final_m"]], float("nan"), source)]
+
+
+def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30"):
+    """The full-scale case with a material set (phi30, the calibrated one; paper30, Table 1's
+    printed pair): one row per quantity over its runs to rest (postprocess/run_statistics.py's
+    rows, one per grain seed); "not measured" rows while the file does not exist."""
+    runs = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=[
+        "P_final_percent", "t_stable_s", "t_P95_s", "deflection_max_m", "deposit_final_m"])
+    source = relative(path)
+    quantity = "full-scale {} with " + material + " ({})"
+    return [row(quantity.format("final P", "%"), 1.7, runs["P_final_percent"], P_TOLERANCE, source),
+            row(quantity.format("time from first contact to a stable deposit",
+                                "s; the project's criterion; the paper: within 2 s"), 2.0,
+                runs["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True),
+            row(quantity.format("time from first contact until P reaches 95 % of its final value",
+                                "s; the paper: within 2 s"), 2.0, runs["t_P95_s"], STABLE_TOLERANCE, source,
+                upper_bound=True),
+            row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"), float("nan"),
+                runs["deflection_max_m"], float("nan"), source),
+            row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"), float("nan"),
+                runs["deposit_final_m"], float("nan"), source)]
+
+
+def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
+    """Section 5's statements, one row per comparison they need (parametric_plots
+    .paper_statements_parts, judged by 95 % intervals over each case's seeds) from the
+    parametric sweep's committed summary (one row per run)."""
+    parts = parametric_plots.paper_statements_parts(pd.read_csv(path))
+    source = relative(path)
+    return [{"quantity": f"Section 5, {p.statement}: {p.comparison}", "paper": p.paper, "ours": p.mean,
+             "ci_low": p.ci_low, "ci_high": p.ci_high, "runs": p.runs, "tolerance": p.tolerance, "verdict": p.verdict,
+             "source": source} for p in parts.itertuples()]
+
+
+# What flexibility does (issue 41): postprocess/flexibility.py's runs per net, committed here
+FLEXIBILITY = {"150": ROOT / "cases/parametric/reference/flexibility_150/runs.csv",
+               "135": ROOT / "cases/parametric/reference/flexibility_135/runs.csv",
+               "full": ROOT / "cases/full_scale/reference/flexibility/runs.csv"}
+NAMED_NETS = ("bars", "thin_welded", "wire_mesh")   # cases/common/in.nets
+
+
+def flexibility_runs(path, net, case):
+    """The runs of one net in a flexibility study's runs.csv as a summary of case `case` (what
+    parametric_plots' statement parts read); no rows while the file does not exist."""
+    columns = ["case", "seed_grains", "P_final_percent", "t_stable_s", "deflection_max_m", "deflection_1s_m",
+               "finished"]
+    if not Path(path).exists():
+        return pd.DataFrame(columns=columns)
+    runs = pd.read_csv(path)
+    runs = runs[runs["group"] == net].copy()
+    runs["case"] = case
+    return runs[[c for c in columns if c in runs]]
+
+
+def flexibility_rows():
+    """The paper's statements on flexibility judged net by net (Section 5.2: the 150 mm flexible
+    net never stabilises while the RNB does within 3 s; 135 mm needs about 4 s; Section 4.2: the
+    full-scale P of 1.7 % and a stable deposit within 2 s; Fig. 9a: a large deformation in the
+    first second), from the committed flexibility studies; "not run" while a study has no runs
+    of the net."""
+    rows = []
+    for net in NAMED_NETS:
+        parts = [parametric_plots.never_part(flexibility_runs(FLEXIBILITY["150"], net, f"150_flexible:{net}"),
+                                             f"the 150 mm flexible net never stabilises (net {net})",
+                                             f"150_flexible:{net}"),
+                 parametric_plots.band_part(flexibility_runs(FLEXIBILITY["135"], net, f"2-3:{net}"),
+                                            f"135 mm needs about 4 s (within {parametric_plots.ABOUT_4:g} s; net {net})",
+                                            f"2-3:{net}", "t_stable_s", 4.0 - parametric_plots.ABOUT_4,
+                                            4.0 + parametric_plots.ABOUT_4, "s",
+                                            f"t_stable(2-3, {net}) in 4 +- {parametric_plots.ABOUT_4:g} s")]
+        for part, key in zip(parts, ("150", "135")):
+            rows.append({"quantity": f"Section 5.2, {part['statement']}: {part['comparison']}", "paper": part["paper"],
+                         "ours": part["mean"], "ci_low": part["ci_low"], "ci_high": part["ci_high"],
+                         "runs": part["runs"], "tolerance": part["tolerance"],
+                         "verdict": "not measured" if part["verdict"] == "not run" else part["verdict"],
+                         "source": relative(FLEXIBILITY[key])})
+        full = flexibility_runs(FLEXIBILITY["full"], net, "full")
+        full = full[parametric_plots.finished_mask(full)] if len(full) else full
+        source = relative(FLEXIBILITY["full"])
+        rows.append(row(f"full-scale final P with net {net} (%)", 1.7, full["P_final_percent"], P_TOLERANCE, source))
+        rows.append(row(f"full-scale time from first contact to a stable deposit with net {net} (s; the paper: "
+                        "within 2 s)", 2.0, full["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True))
+        rows.append(row(f"full-scale largest deflection in the first second after contact with net {net} (m; the "
+                        "paper: a large deformation in the first second, Fig. 9a only)", float("nan"),
+                        full["deflection_1s_m"], float("nan"), source))
+    return rows
+
+
+def comparison_table():
+    rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
+            + full_scale_rows() + calibrated_full_scale_rows()
+            + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
+            + statement_rows() + flexibility_rows())
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def main(argv=None):
+    parser = command_line(__doc__)
+    parser.add_argument("--out", type=Path, default=TABLE, help="the CSV to write (default cases/paper_vs_ours.csv)")
+    parser.add_argument("--check", action="store_true", help="only check that --out is what the data give")
+    args = parser.parse_args(argv)
+    table = comparison_table()
+    text = table.to_csv(index=False, float_format="%.6g")
+    if args.check:
+        current = args.out.exists() and args.out.read_text() == text
+        print(f"{args.out}: {'current' if current else 'NOT current: run postprocess/paper_vs_ours.py'}")
+        return 0 if current else 1
+    files.write_text(args.out, text)
+    print(table.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(guarded(main))
