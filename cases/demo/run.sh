@@ -8,8 +8,10 @@
 # film: LIGGGHTS keeps the first -var of a name, and this script gives those first).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-python="$(bash "$root/src_plugin/setup.sh")"
-lmp="${FLEXNET_PREFIX:-/usr/local}/bin/lmp_auto"
+with=(--with film)   # ffmpeg, for the film
+[ "${DEMO_FILM:-1}" = 0 ] && with=()
+python="$(bash "$root/src_plugin/setup.sh" "${with[@]}")"
+lmp="${FLEXNET_PREFIX:-${FLEXNET_VENV:-$root/.venv}}/bin/lmp_auto"   # where src_plugin/setup.sh put it
 cd "$root"
 out="${DEMO_OUT:-cases/demo/output}"
 mkdir -p "$out"

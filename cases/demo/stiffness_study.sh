@@ -7,7 +7,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 python="$(bash "$root/src_plugin/setup.sh")"
-lmp="${FLEXNET_PREFIX:-/usr/local}/bin/lmp_auto"
+lmp="${FLEXNET_PREFIX:-${FLEXNET_VENV:-$root/.venv}}/bin/lmp_auto"   # where src_plugin/setup.sh put it
 cd "$root"
 base=cases/demo/output/stiffness
 mkdir -p "$base"

@@ -23,7 +23,7 @@ def cpp_sources():
 def test_cpp_is_clang_formatted():
     exe = shutil.which("clang-format")
     if exe is None:
-        pytest.fail("clang-format is not installed: apt-get install clang-format (or bash src_plugin/setup.sh)")
+        pytest.fail("clang-format is not installed: apt-get install clang-format (or bash src_plugin/setup.sh --with test)")
     files = cpp_sources()
     assert len(files) > 30
     proc = subprocess.run([exe, f"--style=file:{STYLE}", "--dry-run", "--Werror"] + [str(f) for f in files],
@@ -36,5 +36,5 @@ def test_python_has_no_pyflakes_findings():
     proc = subprocess.run([sys.executable, "-m", "pyflakes", "postprocess", "cases", "calibration", "tests"],
                           cwd=ROOT, capture_output=True, text=True)
     if "No module named pyflakes" in proc.stderr:
-        pytest.fail("pyflakes is not installed: apt-get install python3-pyflakes (or bash src_plugin/setup.sh)")
+        pytest.fail("pyflakes is not installed: apt-get install python3-pyflakes (or bash src_plugin/setup.sh --with test)")
     assert proc.returncode == 0 and proc.stdout == "", proc.stdout[-3000:] + proc.stderr[-1000:]
