@@ -52,3 +52,41 @@ DRM_FAMILY = ("2-3", "drm_195", "drm_240", "drm_270", "drm_270_rnb")
 ANGLE_OF_REPOSE_DEG = 30.0          # the real material's pile
 INTERFACE_FRICTION_DEG = 21.0       # the column sliding test on the steel plate
 SLIDING_MU_SC = 0.488               # the paper's (EDEM) mu_s,c for it
+
+# Section 4.2: the full-scale simulation against the large-scale test
+FULL_SCALE_P_PERCENT = 1.7          # the final passing ratio
+FULL_SCALE_STABLE_WITHIN_S = 2.0    # the deposit is stable within 2 s of first contact
+
+# Section 5's statements on the parametric study (Table 5) and the conclusions' design rule,
+# with the numbers each names
+STATEMENTS = {
+    "friction": "lower friction gives a higher P",
+    "dam": "phi >= 30 deg forms a stable dam within 2 s of first contact",
+    "low_friction_p": "19-24 deg give P around 5 %",
+    "clog": "75 and 105 mm clog within 2.5 s of first contact",
+    "mesh_135": "135 mm needs about 4 s",
+    "flexible_150": "the 150 mm flexible net never stabilises: it leaks continuously",
+    "rnb_150": "the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s",
+    "majority": "conclusions: a flexible mesh of about 3 d90 traps the majority of the grains (P < 50 %)",
+    "arches": "conclusions: at 3.5 d90 a flexible mesh never forms stable arches: it leaks continuously",
+}
+DAM_WITHIN_S = 2.0                  # "dam"
+LOW_FRICTION_P_PERCENT = 5.0        # "low_friction_p"
+CLOG_WITHIN_S = 2.5                 # "clog"
+MESH_135_ABOUT_S = 4.0              # "mesh_135"
+RNB_150_WITHIN_S = 3.0              # "rnb_150"
+MAJORITY_P_PERCENT = 50.0           # "majority"
+
+# How the validation table (cases/paper_vs_ours.csv) reads the paper's words: one rule per kind
+# of statement, the same in every row.
+#   "around X %" (a passing ratio)   agrees when the 95 % interval lies within X +- AROUND_POINTS
+#   "about X s" (a time)             agrees when the interval lies within X +- ABOUT_SECONDS
+#   "within N s", "below N %"        a bound, no tolerance: agrees when the interval lies below
+#                                    N, disagrees when it lies wholly above
+#   "never stabilises"               agrees when no run (of two or more) stabilised, disagrees
+#                                    when every run did
+# Everywhere: disagrees when the interval lies wholly outside what the words allow, else not
+# resolved; a run whose deposit never stabilised lies beyond every time, and a time statement
+# disagrees when every run lies outside what it allows.
+AROUND_POINTS = 0.5
+ABOUT_SECONDS = 0.5

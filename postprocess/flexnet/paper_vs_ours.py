@@ -4,14 +4,16 @@ reference results (never typed by hand), as cases/paper_vs_ours.csv with the col
 quantity, paper, ours, ci_low, ci_high, runs, tolerance, verdict, source.
 
 ours is the mean over the runs (seeds) and [ci_low, ci_high] its 95 % Student's t interval
-(flexnet.stats). The verdict: "agrees" when the interval lies within paper +- tolerance,
-"disagrees" when it lies wholly outside, "not resolved" otherwise (more seeds narrow it) or with
-one run only. A quantity the paper bounds ("a stable deposit within 2 s") agrees when the
-interval lies below the bound plus the tolerance and disagrees when it lies wholly above; "not measured" where the committed data have no run yet (the row says which file
-will hold it); "no number in the paper" where the paper shows the quantity only in a figure.
+(flexnet.stats). The verdict: "agrees" when the interval lies within what the paper's words
+allow, "disagrees" when it lies wholly outside, "not resolved" otherwise (more seeds narrow it)
+or with one run only; how each kind of words is read ("around 1.7 %": within 0.5 points;
+"about 4 s": within 0.5 s; "within 2 s": a bound with no tolerance; "never stabilises") is
+one rule per kind, in flexnet.paper. "not measured" where the committed data have no run yet
+(the row says which file will hold it); "no number in the paper" where the paper shows the
+quantity only in a figure.
 
-  /usr/bin/python3 postprocess/paper_vs_ours.py              # writes cases/paper_vs_ours.csv
-  /usr/bin/python3 postprocess/paper_vs_ours.py --check      # exit 1 if the file is not current
+  flexnet table              # writes cases/paper_vs_ours.csv
+  flexnet table --check      # exit 1 if the file is not current
 """
 import math
 import sys
@@ -20,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from flexnet import barrier_plots, files, paper, parametric_plots, stats
+from flexnet import files, paper, parametric_plots, stats
 from flexnet.decks import ROOT, deck_variables
 from flexnet.plotting import command_line, guarded
 
@@ -30,8 +32,11 @@ TABLE = ROOT / "cases" / "paper_vs_ours.csv"
 # pairs as printed (a tube of the paper's size on a base of fixed spheres)
 TABLE1_PROTOCOL = "ampl=1.0 lift_v=0.05 t_max=45 base_spheres=1 base_own=1 base_w=1.6"
 ANGLE_TOLERANCE = 1.0       # deg: the calibration's target
-P_TOLERANCE = 0.5           # percentage points: "around 1.7 %"
-STABLE_TOLERANCE = 0.5      # s: "within 2 seconds"
+# how the paper's words are read, the same rule in every row (flexnet.paper): "around X %"
+# within AROUND_POINTS, a bound ("within 2 s") with no tolerance
+P_TOLERANCE = paper.AROUND_POINTS
+BOUND_TOLERANCE = 0.0
+FULL_P, FULL_WITHIN = paper.FULL_SCALE_P_PERCENT, paper.FULL_SCALE_STABLE_WITHIN_S
 MATERIALS = ROOT / "calibration/sand_pile/reference/material_piles.csv"
 
 
@@ -136,37 +141,22 @@ def amplification_row(path=ROOT / "calibration/reference/summary.csv"):
             "verdict": verdict(0.0, low, high, P_TOLERANCE, runs), "source": relative(path)}
 
 
-def full_scale_rows(folder=ROOT / "cases/full_scale/reference"):
-    """The full-scale case (Section 4): final P, the time to a stable deposit (the project's
-    criterion, barrier_plots.stabilisation_time), the peak deflection and the final deposit
-    height, from its committed time series (one run per committed series)."""
-    frame = barrier_plots.read_timeseries(folder / "timeseries.csv")
-    source = relative(folder / "timeseries.csv")
-    figures = barrier_plots.summary_row("full scale", frame)
-    return [row("full-scale final P (%)", 1.7, [figures["P_final_percent"]], P_TOLERANCE, source),
-            row("full-scale time from first contact to a stable deposit (s; the paper: within 2 s)", 2.0,
-                [barrier_plots.stabilisation_time(frame)], STABLE_TOLERANCE, source, upper_bound=True),
-            row("full-scale peak net deflection (m; the paper: Fig. 9a only)", float("nan"),
-                [figures["deflection_max_m"]], float("nan"), source),
-            row("full-scale final deposit height at the net (m; the paper: Fig. 9b only)", float("nan"),
-                [figures["deposit_final_m"]], float("nan"), source)]
-
-
 def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30"):
     """The full-scale case with a material set (phi30, the calibrated one; paper30, Table 1's
     printed pair): one row per quantity over its runs to rest (postprocess/run_statistics.py's
     rows, one per grain seed); "not measured" rows while the file does not exist."""
     runs = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=[
-        "P_final_percent", "t_stable_s", "t_P95_s", "deflection_max_m", "deposit_final_m"])
+        "P_final_percent", "t_stable_s", "t_P95_s", "t_P99_s", "deflection_max_m", "deposit_final_m"])
     source = relative(path)
     quantity = "full-scale {} with " + material + " ({})"
-    return [row(quantity.format("final P", "%"), 1.7, runs["P_final_percent"], P_TOLERANCE, source),
-            row(quantity.format("time from first contact to a stable deposit",
-                                "s; the project's criterion; the paper: within 2 s"), 2.0,
-                runs["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True),
-            row(quantity.format("time from first contact until P reaches 95 % of its final value",
-                                "s; the paper: within 2 s"), 2.0, runs["t_P95_s"], STABLE_TOLERANCE, source,
-                upper_bound=True),
+    within = f"the paper: within {FULL_WITHIN:g} s"
+    return [row(quantity.format("final P", "%"), FULL_P, runs["P_final_percent"], P_TOLERANCE, source),
+            row(quantity.format("time from first contact to a stable deposit", f"s; the project's criterion; {within}"),
+                FULL_WITHIN, runs["t_stable_s"], BOUND_TOLERANCE, source, upper_bound=True),
+            row(quantity.format("time from first contact until P reaches 95 % of its final value", f"s; {within}"),
+                FULL_WITHIN, runs["t_P95_s"], BOUND_TOLERANCE, source, upper_bound=True),
+            row(quantity.format("time from first contact until P reaches 99 % of its final value", f"s; {within}"),
+                FULL_WITHIN, runs["t_P99_s"], BOUND_TOLERANCE, source, upper_bound=True),
             row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"), float("nan"),
                 runs["deflection_max_m"], float("nan"), source),
             row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"), float("nan"),
@@ -211,15 +201,15 @@ def flexibility_rows():
     first second), from the committed flexibility studies; "not run" while a study has no runs
     of the net."""
     rows = []
+    t135, about = paper.MESH_135_ABOUT_S, paper.ABOUT_SECONDS
     for net in NAMED_NETS:
         parts = [parametric_plots.never_part(flexibility_runs(FLEXIBILITY["150"], net, f"150_flexible:{net}"),
                                              f"the 150 mm flexible net never stabilises (net {net})",
                                              f"150_flexible:{net}"),
                  parametric_plots.band_part(flexibility_runs(FLEXIBILITY["135"], net, f"2-3:{net}"),
-                                            f"135 mm needs about 4 s (within {parametric_plots.ABOUT_4:g} s; net {net})",
-                                            f"2-3:{net}", "t_stable_s", 4.0 - parametric_plots.ABOUT_4,
-                                            4.0 + parametric_plots.ABOUT_4, "s",
-                                            f"t_stable(2-3, {net}) in 4 +- {parametric_plots.ABOUT_4:g} s")]
+                                            f"{paper.STATEMENTS['mesh_135']} (within {about:g} s; net {net})",
+                                            f"2-3:{net}", "t_stable_s", t135 - about, t135 + about, "s",
+                                            f"t_stable(2-3, {net}) in {t135:g} +- {about:g} s")]
         for part, key in zip(parts, ("150", "135")):
             rows.append({"quantity": f"Section 5.2, {part['statement']}: {part['comparison']}", "paper": part["paper"],
                          "ours": part["mean"], "ci_low": part["ci_low"], "ci_high": part["ci_high"],
@@ -229,18 +219,29 @@ def flexibility_rows():
         full = flexibility_runs(FLEXIBILITY["full"], net, "full")
         full = full[parametric_plots.finished_mask(full)] if len(full) else full
         source = relative(FLEXIBILITY["full"])
-        rows.append(row(f"full-scale final P with net {net} (%)", 1.7, full["P_final_percent"], P_TOLERANCE, source))
+        rows.append(row(f"full-scale final P with net {net} (%)", FULL_P, full["P_final_percent"], P_TOLERANCE, source))
         rows.append(row(f"full-scale time from first contact to a stable deposit with net {net} (s; the paper: "
-                        "within 2 s)", 2.0, full["t_stable_s"], STABLE_TOLERANCE, source, upper_bound=True))
+                        f"within {FULL_WITHIN:g} s)", FULL_WITHIN, full["t_stable_s"], BOUND_TOLERANCE, source,
+                        upper_bound=True))
         rows.append(row(f"full-scale largest deflection in the first second after contact with net {net} (m; the "
                         "paper: a large deformation in the first second, Fig. 9a only)", float("nan"),
                         full["deflection_1s_m"], float("nan"), source))
     return rows
 
 
+VERDICTS = (("agrees", "agree"), ("disagrees", "disagree"), ("not resolved", "not resolved"),
+            ("not measured", "not measured"), ("no number in the paper", "with no number in the paper"))
+
+
+def verdict_counts(counts):
+    """The table's verdicts in one line, as the README quotes them (counts: verdict -> rows)."""
+    parts = [f"{int(counts.get(verdict, 0))} {words}" for verdict, words in VERDICTS]
+    return ", ".join(parts) + f" ({int(sum(counts.values))} rows)"
+
+
 def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
-            + full_scale_rows() + calibrated_full_scale_rows()
+            + calibrated_full_scale_rows()
             + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
             + statement_rows() + flexibility_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
@@ -255,10 +256,11 @@ def main(argv=None):
     text = table.to_csv(index=False, float_format="%.6g")
     if args.check:
         current = args.out.exists() and args.out.read_text() == text
-        print(f"{args.out}: {'current' if current else 'NOT current: run postprocess/paper_vs_ours.py'}")
+        print(f"{args.out}: {'current' if current else 'NOT current: run flexnet table'}")
         return 0 if current else 1
     files.write_text(args.out, text)
     print(table.to_string(index=False))
+    print(f"verdicts: {verdict_counts(table['verdict'].value_counts())}")
     return 0
 
 

@@ -285,11 +285,8 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     save(fig, path)
 
 
-# Section 5's statements and the numbers that test them. "Around 5 %" is read as within
-# AROUND_5 percentage points of 5 %; "about 4 s" as within ABOUT_4 s of 4 s.
-AROUND_5 = 2.0
-ABOUT_4 = 1.0
-# a comparison is resolved when its 95 % interval lies on one side of the statement's bound;
+# Section 5's statements, the numbers they name and how their words are read are
+# flexnet.paper's (STATEMENTS, AROUND_POINTS, ABOUT_SECONDS); a comparison is resolved when its 95 % interval lies on one side of the statement's bound;
 # the seeds per case that would resolve one follow from its measured spread (searched up to
 # MAX_SEEDS)
 MAX_SEEDS = 1000
@@ -374,7 +371,11 @@ def band_part(runs, statement, case, column, lo, hi, unit, label):
         verdict = "disagrees" if np.isfinite(hi) and len(v) >= 2 else "not resolved"
         return _part(statement, label, [case], text, np.inf, np.inf, np.inf, verdict, ([v], np.nan), bound)
     if never.any() or len(v) < 2:
-        return _part(statement, label, [case], text, np.nanmean(v), np.nan, np.nan, "not resolved", ([v], np.nan),
+        # a run that never stabilised lies beyond every bound: with every run outside [lo, hi]
+        # (two or more) the statement disagrees whatever the mean of the others
+        outside = never | (v < lo) | (v > hi)
+        verdict = "disagrees" if len(v) >= 2 and outside.all() and np.isfinite(hi) else "not resolved"
+        return _part(statement, label, [case], text, np.nanmean(v), np.nan, np.nan, verdict, ([v], np.nan),
                      bound)
     mean, low, high = stats.mean_interval(v)
     verdict = _judged(low, high, lo, hi)
@@ -431,27 +432,27 @@ def paper_statements_parts(runs):
     (seeds of the case with fewest), verdict (agrees, disagrees, not resolved, not run),
     seeds_to_resolve (per case, from the measured spread, where not resolved), and what the
     statement asks (paper, tolerance: _part)."""
-    s1 = "lower friction gives a higher P"
-    s2 = "phi >= 30 deg forms a stable dam within 2 s of first contact"
-    s3 = f"19-24 deg give P around 5 % (within {AROUND_5:g} points)"
-    s4 = "75 and 105 mm clog within 2.5 s of first contact"
-    s5 = f"135 mm needs about 4 s (within {ABOUT_4:g} s)"
-    s6 = "the 150 mm flexible net never stabilises: it leaks continuously"
-    s7 = "the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s"
-    s8 = "conclusions: a flexible mesh of about 3 d90 traps the majority of the grains (P < 50 %)"
-    s9 = "conclusions: at 3.5 d90 a flexible mesh never forms stable arches: it leaks continuously"
+    s = paper.STATEMENTS
+    around, about = paper.AROUND_POINTS, paper.ABOUT_SECONDS
+    p5, t135 = paper.LOW_FRICTION_P_PERCENT, paper.MESH_135_ABOUT_S
+    s1, s2, s4, s6, s7, s8, s9 = (s[k] for k in ("friction", "dam", "clog", "flexible_150", "rnb_150", "majority",
+                                                  "arches"))
+    s3 = f"{s['low_friction_p']} (within {around:g} points)"
+    s5 = f"{s['mesh_135']} (within {about:g} s)"
     parts = []
     for high, low in zip(GROUP1, GROUP1[1:]):   # 35 > 30 > 24 > 19 deg
         parts.append(difference_part(runs, s1, high, low, f"P({low}) - P({high}) > 0"))
     for case in ("1-1", "1-2"):
-        parts.append(band_part(runs, s2, case, "t_stable_s", -np.inf, 2.0, "s", f"t_stable({case}) <= 2 s"))
+        parts.append(band_part(runs, s2, case, "t_stable_s", -np.inf, paper.DAM_WITHIN_S, "s",
+                               f"t_stable({case}) <= {paper.DAM_WITHIN_S:g} s"))
     for case in ("1-3", "1-4"):
-        parts.append(band_part(runs, s3, case, "P_final_percent", 5.0 - AROUND_5, 5.0 + AROUND_5, "%",
-                               f"P({case}) in 5 +- {AROUND_5:g} %"))
+        parts.append(band_part(runs, s3, case, "P_final_percent", p5 - around, p5 + around, "%",
+                               f"P({case}) in {p5:g} +- {around:g} %"))
     for case in ("1-2", "2-2"):
-        parts.append(band_part(runs, s4, case, "t_stable_s", -np.inf, 2.5, "s", f"t_stable({case}) <= 2.5 s"))
-    parts.append(band_part(runs, s5, "2-3", "t_stable_s", 4.0 - ABOUT_4, 4.0 + ABOUT_4, "s",
-                           f"t_stable(2-3) in 4 +- {ABOUT_4:g} s"))
+        parts.append(band_part(runs, s4, case, "t_stable_s", -np.inf, paper.CLOG_WITHIN_S, "s",
+                               f"t_stable({case}) <= {paper.CLOG_WITHIN_S:g} s"))
+    parts.append(band_part(runs, s5, "2-3", "t_stable_s", t135 - about, t135 + about, "s",
+                           f"t_stable(2-3) in {t135:g} +- {about:g} s"))
     parts.append(never_part(runs, s6, "150_flexible"))
     smaller = ["1-2", "2-2", "2-3"]
     means = {c: np.nanmean(case_values(runs, c, "P_final_percent")) for c in smaller
@@ -459,10 +460,12 @@ def paper_statements_parts(runs):
     largest = max(means, key=means.get) if len(means) == len(smaller) else "2-3"
     parts.append(difference_part(runs, s7, largest, "150_rnb", f"P(150_rnb) - P({largest}, the largest of 75-135 mm) > 0",
                                  smaller + ["150_rnb"]))
-    parts.append(band_part(runs, s7, "150_rnb", "t_stable_s", -np.inf, 3.0, "s", "t_stable(150_rnb) <= 3 s"))
+    parts.append(band_part(runs, s7, "150_rnb", "t_stable_s", -np.inf, paper.RNB_150_WITHIN_S, "s",
+                           f"t_stable(150_rnb) <= {paper.RNB_150_WITHIN_S:g} s"))
     # the conclusions' design rule, stated in D_rm, tested on the D_rm family (the paper's D_rm
     # for our grains): drm_240 stands at D_rm 3.10, drm_270 at 3.49
-    parts.append(band_part(runs, s8, "drm_240", "P_final_percent", -np.inf, 50.0, "%", "P(drm_240) < 50 %"))
+    parts.append(band_part(runs, s8, "drm_240", "P_final_percent", -np.inf, paper.MAJORITY_P_PERCENT, "%",
+                           f"P(drm_240) < {paper.MAJORITY_P_PERCENT:g} %"))
     parts.append(never_part(runs, s9, "drm_270"))
     return pd.DataFrame(parts)
 

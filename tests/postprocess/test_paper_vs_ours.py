@@ -3,6 +3,7 @@ and interval worked by hand, and cases/paper_vs_ours.csv being exactly what the 
 give (regenerated here: a change to a reference result must come with the table's update)."""
 import math
 
+import pandas as pd
 import pytest
 
 from flexnet import paper_vs_ours as pvo
@@ -39,11 +40,18 @@ def test_row_by_hand():
 
 
 def test_committed_table_is_current():
-    assert pvo.main(["--check"]) == 0, "cases/paper_vs_ours.csv is stale: run postprocess/paper_vs_ours.py"
+    assert pvo.main(["--check"]) == 0, "cases/paper_vs_ours.csv is stale: run flexnet table"
 
 
 def test_full_scale_rows_of_a_set_not_run_yet():
     # a material whose runs file does not exist yet has its rows, each "not measured"
     rows = pvo.calibrated_full_scale_rows(pvo.ROOT / "cases/full_scale/reference/none/runs.csv", "paper35")
-    assert len(rows) == 5 and all(r["verdict"] == "not measured" and r["runs"] == 0 for r in rows)
+    assert len(rows) == 6 and all(r["verdict"] == "not measured" and r["runs"] == 0 for r in rows)
     assert all("with paper35" in r["quantity"] for r in rows)
+
+
+def test_readme_counts_are_the_tables():
+    # the README's summary of the verdicts is the committed table's, never typed apart from it
+    counts = pd.read_csv(pvo.TABLE)["verdict"].value_counts()
+    text = " ".join((pvo.ROOT / "README.md").read_text().split())
+    assert f"Its verdicts today: {pvo.verdict_counts(counts)}." in text

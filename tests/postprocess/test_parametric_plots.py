@@ -17,8 +17,8 @@ from flexnet import parametric_plots as pp
 ROOT = Path(__file__).resolve().parents[2]
 
 # case: (phi, mesh mm, rigid, final P, stabilisation time)
-CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.0, 2.5),
-         "1-4": (19, 75, 0, 5.5, 3.0), "2-2": (30, 105, 0, 2.5, 2.2), "2-3": (30, 135, 0, 6.0, 4.0),
+CASES = {"1-1": (35, 75, 0, 0.8, 1.2), "1-2": (30, 75, 0, 1.5, 1.6), "1-3": (24, 75, 0, 4.8, 2.5),
+         "1-4": (19, 75, 0, 5.2, 3.0), "2-2": (30, 105, 0, 2.5, 2.2), "2-3": (30, 135, 0, 6.0, 4.0),
          "150_flexible": (30, 150, 0, 15.0, np.nan), "150_rnb": (30, 150, 1, 9.0, 2.5),
          "drm_195": (30, 195, 0, 20.0, np.nan), "drm_240": (30, 240, 0, 22.0, np.nan),
          "drm_270": (30, 270, 0, 24.0, np.nan), "drm_270_rnb": (30, 270, 1, 25.0, 3.5)}
@@ -132,17 +132,17 @@ def test_paper_statements_verdicts(tmp_path):
     # the synthetic sweep is built to agree with every statement of Section 5 and the design rule
     table = pp.paper_statements(summary)
     assert len(table) == 9 and set(table["verdict"]) == {"agrees"}
-    assert "1-4: 5.40, 5.50, 5.60 %" in table.loc[2, "ours"]
+    assert "1-4: 5.10, 5.20, 5.30 %" in table.loc[2, "ours"]
     assert "3 of 3 never" in table.loc[5, "ours"]
     parts = pp.paper_statements_parts(summary).set_index("comparison")
-    # P(19) - P(24): 1.5 points, Welch's interval with sd 0.1 on both sides (4 dof)
+    # P(19) - P(24): 0.4 points, Welch's interval with sd 0.1 on both sides (4 dof)
     friction = parts.loc["P(1-4) - P(1-3) > 0"]
-    assert friction["mean"] == pytest.approx(1.5)
+    assert friction["mean"] == pytest.approx(0.4)
     half = 2.776445 * np.sqrt(2 * SPREAD ** 2 / 3)
-    assert friction["ci_low"] == pytest.approx(1.5 - half, rel=1e-6) and friction["runs"] == 3
+    assert friction["ci_low"] == pytest.approx(0.4 - half, rel=1e-6) and friction["runs"] == 3
     # the largest P of 75-135 mm is 2-3's
     assert "P(150_rnb) - P(2-3, the largest of 75-135 mm) > 0" in parts.index
-    # 24 deg passing more than 19 deg breaks the friction trend and "around 5 %" (9 - 5 > 2)
+    # 24 deg passing more than 19 deg breaks the friction trend and "around 5 %" (9.8 - 5 > 0.5)
     summary.loc[summary["case"] == "1-3", "P_final_percent"] += 5.0
     # a 150 mm flexible net that stabilises at 3.5 s contradicts "leaks continuously"
     summary.loc[summary["case"] == "150_flexible", "t_stable_s"] = 3.5
@@ -193,8 +193,8 @@ def test_case_statistics(tmp_path):
     table = pp.case_statistics(summary).set_index(["case", "quantity"])
     assert "1-4" not in table.index.get_level_values("case") and "2-2" not in table.index.get_level_values("case")
     row = table.loc[("1-3", "P_final_percent")]
-    assert (row["runs"], row["mean"], row["sd"]) == pytest.approx((3, 4.0, SPREAD))
-    assert row["ci_high"] - 4.0 == pytest.approx(4.302653 * SPREAD / np.sqrt(3.0), rel=1e-6)
+    assert (row["runs"], row["mean"], row["sd"]) == pytest.approx((3, 4.8, SPREAD))
+    assert row["ci_high"] - 4.8 == pytest.approx(4.302653 * SPREAD / np.sqrt(3.0), rel=1e-6)
     assert table.loc[("150_rnb", "t_stable_s"), "mean"] == pytest.approx(2.5)
     never = table.loc[("150_flexible", "t_stable_s")]
     assert never["runs"] == 0 and never["never_stable"] == 3 and np.isnan(never["mean"])
@@ -205,12 +205,12 @@ def test_case_statistics(tmp_path):
 
 def test_run_series_reads_each_seeds_folder(tmp_path):
     path = sweep(tmp_path)
-    # seed 1000005 is 1-3's third run, at 4.0 + SPREAD % in its own folder
+    # seed 1000005 is 1-3's third run, at 4.8 + SPREAD % in its own folder
     frame = pp.run_series(path, {"case": "1-3", "seed_grains": 1000005.0})
-    assert frame["P_percent"].iloc[-1] == pytest.approx(4.0 + SPREAD)
+    assert frame["P_percent"].iloc[-1] == pytest.approx(4.8 + SPREAD)
     # a summary row from before seeds (no seed) is the case's own folder
     (tmp_path / "1-3_seed1000005").rename(tmp_path / "1-3")
-    assert pp.run_series(path, {"case": "1-3", "seed_grains": np.nan})["P_percent"].iloc[-1] == pytest.approx(4.1)
+    assert pp.run_series(path, {"case": "1-3", "seed_grains": np.nan})["P_percent"].iloc[-1] == pytest.approx(4.9)
     with pytest.raises(FileNotFoundError):
         pp.run_series(path, {"case": "1-3", "seed_grains": 1000005})
 
@@ -221,9 +221,23 @@ def test_case_table_markdown(tmp_path):
     text = pp.case_table_markdown(pp.case_statistics(summary), summary)
     rows = {line.split(" | ")[0][2:]: line for line in text.splitlines()[2:]}
     assert len(rows) == len(CASES) and text.count("\n") == len(CASES) + 2
-    # 1-3: P 4.0 +- t(2) 0.1 / sqrt(3) = [3.75, 4.25], three runs; no routes in this summary
-    assert rows["1-3"].startswith("| 1-3 | 24 | 75 | flexible | 3 | 4.00 [3.75, 4.25] | - |")
+    # 1-3: P 4.8 +- t(2) 0.1 / sqrt(3) = [4.55, 5.05], three runs; no routes in this summary
+    assert rows["1-3"].startswith("| 1-3 | 24 | 75 | flexible | 3 | 4.80 [4.55, 5.05] | - |")
     assert "| never (3) |" in rows["150_flexible"] and "| RNB |" in rows["150_rnb"]
     # one run of three never stabilised: the other two's mean and interval (2.2, 2.3 s), and the one
     half = 12.706205 * 0.1 / np.sqrt(2) / np.sqrt(2)
     assert f"| 2.25 [{2.25 - half:.2f}, {2.25 + half:.2f}]; never (1) |" in rows["2-2"]
+
+
+def test_about_4_s_disagrees_when_every_run_is_outside(tmp_path):
+    # flexnet.paper's rule: a run that never stabilised lies beyond every time, and "about 4 s"
+    # disagrees when every run lies outside 4 +- 0.5 s, whatever the mean of the others (the
+    # committed 135 mm runs: 2.41 s, never, 2.37 s); with one run inside it stays open
+    summary = pd.read_csv(sweep(tmp_path))
+    rows = summary["case"] == "2-3"
+    summary.loc[rows, "t_stable_s"] = [2.41, np.nan, 2.37]
+    part = pp.paper_statements_parts(summary).set_index("comparison").loc["t_stable(2-3) in 4 +- 0.5 s"]
+    assert part["verdict"] == "disagrees"
+    summary.loc[rows, "t_stable_s"] = [2.41, np.nan, 4.2]
+    part = pp.paper_statements_parts(summary).set_index("comparison").loc["t_stable(2-3) in 4 +- 0.5 s"]
+    assert part["verdict"] == "not resolved"
