@@ -30,8 +30,8 @@ if ! wait "$run"; then
   exit 1
 fi
 echo "demo: run finished; plotting"
-"$python" postprocess/barrier_plots.py "$out/timeseries.csv" --labels demo --out-dir "$out"
-"$python" postprocess/deposit_profile.py "$out/grains.final.dump" --out-dir "$out"
+"$python" postprocess/barrier_plots.py "$out/timeseries.csv" --labels demo --out "$out"
+"$python" postprocess/deposit_profile.py "$out/grains.final.dump" --out "$out"
 "$python" postprocess/grading.py "$out/grains.initial.dump" --csv "$out/grading.csv"
 "$python" postprocess/side_view.py "$out/grains.final.dump" --out "$out/side_view.png" > /dev/null
 "$python" postprocess/side_view.py "$out/grains.final.dump" --deposit --out "$out/deposit_view.png" > /dev/null

@@ -201,7 +201,7 @@ def main(argv=None):
     parser.add_argument("timeseries", nargs="+", type=Path, help="timeseries.csv of each run")
     parser.add_argument("--labels", nargs="+",
                         help="a label per run (default: folder names); runs of one label share a colour")
-    parser.add_argument("--out-dir", type=Path, required=True, help="where the plots go")
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True, help="where the plots go")
     parser.add_argument("--mark", nargs=2, action="append", metavar=("LABEL", "P"), default=[],
                         help="a reference passing ratio (%%) to draw, e.g. --mark 'paper' 1.7")
     args = parser.parse_args(argv)

@@ -16,12 +16,19 @@ from flexnet.decks import ROOT
 @dataclass
 class RunOptions:
     """How every run of a call is made: the lmp_auto, MPI ranks per run, whether runs that are
-    done run again, the deck variables (--var pairs) every run gets, seeds per case."""
+    done run again, the deck variables (--var pairs) every run gets, seeds per case: the
+    first `seeds` of a part's own seed list, or exactly `chosen` (--seeds) when given."""
     exe: str = field(default_factory=runs.default_exe)
     nprocs: int = 1
     redo: bool = False
     variables: list = field(default_factory=list)
     seeds: int = 3
+    chosen: list = None
+
+
+def seed_list(opts, own):
+    """The seeds a part runs: opts.chosen if given, else the first opts.seeds of its own list."""
+    return list(opts.chosen) if opts.chosen else list(own[:opts.seeds])
 
 
 def output(part=""):

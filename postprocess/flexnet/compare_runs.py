@@ -12,7 +12,7 @@ net (postprocess/barrier_plots.py's definition):
 and, with --tolerance-P and --tolerance-deflection, whether each run is within them (the exit
 code is 1 if one is not). Writes a CSV (--csv) and prints a table.
 
-  /usr/bin/python3 postprocess/compare_runs.py REF.csv RUN.csv [RUN.csv ...] --labels ref a b
+  flexnet compare REF.csv RUN.csv [RUN.csv ...] --labels ref a b
 
 A granular flow is chaotic: another time step or seed is another realisation, and two single
 runs differ by the realisations' spread (in the demo, about 2 points of P). With --ensemble N
@@ -26,7 +26,7 @@ lies within the tolerance, "different" when it lies wholly outside it, "not reso
 otherwise (more seeds narrow the interval). The exit code is 1 unless every quantity with a
 tolerance is equivalent.
 
-  /usr/bin/python3 postprocess/compare_runs.py --ensemble 3 A1.csv A2.csv A3.csv B1.csv B2.csv \
+  flexnet compare --ensemble 3 A1.csv A2.csv A3.csv B1.csv B2.csv \
       --tolerance-P 1.0 --tolerance-deflection 0.1 --tolerance-deposit 0.05
 """
 import sys

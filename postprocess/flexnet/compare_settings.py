@@ -15,9 +15,9 @@ compared setting; the rows of all go into one CSV. --select PATTERN (repeatable)
 the runs whose name (the run column) matches one of the patterns (fnmatch), in every file:
 the way to take one setting out of a file that holds several.
 
-  /usr/bin/python3 postprocess/compare_settings.py paper30/runs.csv \\
+  flexnet settings paper30/runs.csv \\
       --reference phi30/runs.csv --label phi30 --csv paper30/compare_phi30.csv
-  /usr/bin/python3 postprocess/compare_settings.py paper30/runs.csv \\
+  flexnet settings paper30/runs.csv \\
       --reference cases/sensitivity/reference/runs.csv --label phi30 \\
       --select 'full_base_*' --select 'paper30_*'
 """

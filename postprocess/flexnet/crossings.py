@@ -19,7 +19,7 @@ The geometry, the grains' density and total mass and the time step come from the
 run.json (next to the dump); an option given on the command line overrides it.
 
 Example (from the repository root, after a full-scale run with -var crossings_every 200):
-  /usr/bin/python3 postprocess/crossings.py cases/full_scale/output/crossings.dump \\
+  flexnet crossings cases/full_scale/output/crossings.dump \\
       --csv crossings.csv --plot crossings.png
 """
 import sys

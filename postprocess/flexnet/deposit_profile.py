@@ -97,7 +97,7 @@ def main(argv=None):
     parser.add_argument("--bin", type=float, default=0.05, help="bin size (m, default 0.05)")
     parser.add_argument("--v-rest", type=float, default=0.05,
                         help="speed below which a grain is at rest (m/s, default 0.05)")
-    parser.add_argument("--out-dir", type=Path, required=True)
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True)
     args = parser.parse_args(argv)
     fill_from_run(args, parser, [("x_net", "x_net_m")], args.dump)
     atoms = at_rest(read_last(args.dump), args.v_rest)

@@ -4,7 +4,7 @@ of the run (written with -var dump_every N), one frame each in a fixed frame aro
 channel, the time stamped, encoded by ffmpeg (Debian's ffmpeg) as an H.264 MP4 that browsers and
 players open.
 
-  /usr/bin/python3 postprocess/film.py cases/demo/output --out cases/demo/output/film.mp4
+  flexnet film cases/demo/output --out cases/demo/output/film.mp4
 """
 import shutil
 import subprocess

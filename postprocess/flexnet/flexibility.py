@@ -17,7 +17,7 @@ Writes runs.csv, groups.csv, comparisons.csv and flexibility.png (P and the time
 deposit against the peak deflection, a point per group with its intervals, the rigid net at
 zero deflection) into --out.
 
-  /usr/bin/python3 postprocess/flexibility.py --title "150 mm, 30 deg" \\
+  flexnet flexibility --title "150 mm, 30 deg" \\
       --group bars cases/parametric/reference/150_flexible_seed* \\
       --group wire_mesh other/cases/parametric/output/150_flexible_seed* \\
       --group RNB cases/parametric/reference/150_rnb_seed* --out flexibility_150

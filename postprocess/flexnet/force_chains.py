@@ -32,9 +32,9 @@ the openings the chains bridge show.
 Net particles are told from grains by their atom IDs (a range), read from the run's log
 (the "fix wirenet: created ... atom IDs A-B" line) or given with --net-ids.
 
-  /usr/bin/python3 postprocess/force_chains.py cases/parametric/output/2-3/contacts.*.local \
+  flexnet forces cases/parametric/output/2-3/contacts.*.local \
       --x-net 6.5 --mesh 0.135 --log cases/parametric/output/2-3/log.liggghts \
-      --out-dir cases/parametric/output/2-3
+      --out cases/parametric/output/2-3
 """
 import re
 import sys
@@ -247,7 +247,7 @@ def main(argv=None):
     group.add_argument("--log", type=Path,
                        help="the run's log.liggghts (for the net's IDs; default: the one next to the dumps)")
     group.add_argument("--net-ids", nargs=2, type=int, metavar=("FIRST", "LAST"))
-    parser.add_argument("--out-dir", type=Path, required=True,
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True,
                         help="where force_chains.csv and the front views go")
     parser.add_argument("--dt", type=float, help="time step (s), for the time column (default: the run's)")
     args = parser.parse_args(argv)

@@ -8,7 +8,7 @@ shown are those within --depth metres upstream of the net's plane, nearest last.
 The geometry comes from the run's run.json; the net from net.final.dump (written at the end of
 every barrier run) or --net.
 
-  /usr/bin/python3 postprocess/front_view.py cases/demo/output/grains.final.dump \\
+  flexnet front cases/demo/output/grains.final.dump \\
       --out cases/demo/output/front_view.png
 """
 import math

@@ -5,8 +5,8 @@ the full-scale channel with 3012.5 kg and a 0.9667 m net) with a flexible net of
 asked for, and reports P and the stabilisation time of each and the largest mesh that still
 clogs (stable) with a final P at or below the target.
 
-  /usr/bin/python3 cases/parametric/mesh_advisor.py my_gravel.csv --phi 30 --target 5 \
-      --meshes 75 105 135 150 --np 2 --label my_gravel --seeds 1000003 1000033 1000037
+  flexnet advise my_gravel.csv --phi 30 --target 5 \
+      --meshes 0.075 0.105 0.135 0.15 --np 2 --label my_gravel --seeds 1000003 1000033 1000037
 
 The grading CSV has the columns diameter_mm and mass_fraction, four rows (the decks' four size
 groups; the diameters are those of the real material: the deck multiplies them by its
@@ -42,12 +42,11 @@ advises from the flexible nets of a sweep's summary (run_sweep.py's, one row per
 angle --phi, finished runs only: for the study's own grading, the committed sweep
 (cases/parametric/reference/summary.csv: Group 2 and the D_rm family at 30 deg) answers at once.
 
-  /usr/bin/python3 cases/parametric/mesh_advisor.py --from-summary \
+  flexnet advise --from-summary \
       cases/parametric/reference/summary.csv --phi 30 --target 5 --label study
 """
 import argparse
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -179,11 +178,12 @@ def main(argv=None):
     parser.add_argument("--pairs", choices=("calibrated", "paper"), default="calibrated",
                         help="the (mu_s, mu_r) pairs --phi is interpolated between: the sets calibrated in "
                              "this engine (default) or Table 1's printed ones")
-    parser.add_argument("--meshes", nargs="+", type=float, default=[75, 105, 135, 150],
-                        help="mesh sizes to try (mm, multiples of 15; default 75 105 135 150)")
+    parser.add_argument("--meshes", nargs="+", type=float, default=[0.075, 0.105, 0.135, 0.15],
+                        help="mesh sizes to try (m, multiples of the net's 0.015 m spacing; default 0.075 0.105 "
+                             "0.135 0.15)")
     parser.add_argument("--label", default="custom", help="name of this study's output folder")
-    parser.add_argument("--np", type=int, default=os.cpu_count() or 1,
-                        help="MPI ranks per run (default: all cores; one run on 2 ranks "
+    parser.add_argument("--np", type=int, default=runs.default_np(),
+                        help="MPI ranks per run (default: all cores, the one default of every runner; one run on 2 ranks "
                              "makes as many steps per hour as two on 1 rank each, tests/benchmarks/results.md)")
     parser.add_argument("--exe", default=runs.default_exe(),
                         help="the lmp_auto to use (default: this checkout's, .venv/bin/lmp_auto, else the one on PATH)")
@@ -211,11 +211,16 @@ def main(argv=None):
         friction_pair(args.phi, pairs)
     except ValueError as err:
         parser.error(str(err))
-    for mesh_mm in args.meshes:
-        if abs(mesh_mm / 15.0 - round(mesh_mm / 15.0)) > 1e-9:
-            parser.error(f"mesh {mesh_mm:g} mm is not a whole number of 15 mm spacings")
+    meshes_mm = []
+    for mesh in args.meshes:
+        if mesh >= 1.0:
+            parser.error(f"--meshes {mesh:g}: mesh sizes are in m, as every length on the command line "
+                         f"({mesh / 1e3:g} for {mesh:g} mm)")
+        if abs(mesh / 0.015 - round(mesh / 0.015)) > 1e-6:
+            parser.error(f"mesh {mesh:g} m is not a whole number of 0.015 m spacings")
+        meshes_mm.append(15 * round(mesh / 0.015))
     rows = []
-    for mesh_mm in sorted(args.meshes):
+    for mesh_mm in sorted(meshes_mm):
         # the user's --var first: LIGGGHTS keeps the first definition of a variable
         mine = variables_for(grading, args.phi, mesh_mm / 1e3, args.label, pairs)
         user = [(key, value) for key, value in args.var]

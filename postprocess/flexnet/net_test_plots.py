@@ -7,7 +7,7 @@ stroke and the stiffness (definitions in postprocess/flexnet/net_tests.py), as o
 A run folder is named <test>[_across]_<net> (what calibration/net/README's commands write);
 the tensile strip's width, for the peak per metre, is --width (m, the deck's default 0.3).
 
-  /usr/bin/python3 postprocess/net_tests.py calibration/net/output/* --out calibration/net/output
+  flexnet net-tests calibration/net/output/* --out calibration/net/output
 """
 import sys
 from pathlib import Path

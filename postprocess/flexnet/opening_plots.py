@@ -7,7 +7,7 @@ its centre across and up the net, diagonals, elongation, area over the made one)
 openings.png (the elongation over the net, as seen from upstream), and prints the summary
 (mean, largest, lower and upper third, area). The rigid netting barrier does not deform.
 
-  /usr/bin/python3 postprocess/openings.py cases/parametric/output/150_flexible_seed1000003
+  flexnet openings cases/parametric/output/150_flexible_seed1000003
 """
 import sys
 from pathlib import Path
@@ -46,7 +46,7 @@ def run_openings(folder):
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("run", type=Path, help="a barrier run's output folder")
-    parser.add_argument("--out-dir", type=Path, help="where openings.csv and openings.png go (default: the run's)")
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, help="where openings.csv and openings.png go (default: the run's)")
     args = parser.parse_args(argv)
     try:
         shapes, numbers = run_openings(args.run)

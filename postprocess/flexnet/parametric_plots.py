@@ -27,8 +27,8 @@ cases/parametric/run_sweep.py writes and each case's time series:
                        seeds per case that the measured spread says would resolve it
   statements.csv       every comparison behind them, one row each (paper_statements_parts)
 
-  /usr/bin/python3 postprocess/parametric_plots.py cases/parametric/output/summary.csv \
-      --out-dir cases/parametric/output [--d-rm paper]
+  flexnet parametric cases/parametric/output/summary.csv \
+      --out cases/parametric/output [--d-rm paper]
 
 --d-rm chooses the D_rm on the charts' axis: `grains` (default: d_m over the d90 of the grains
 the runs generated) or `paper` (d_m over the paper's d90 of 43 mm, the values it quotes).
@@ -523,7 +523,7 @@ def run_series(summary_path, row):
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("summary", type=Path, help="summary.csv of cases/parametric/run_sweep.py")
-    parser.add_argument("--out-dir", type=Path, required=True, help="where the plots go")
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True, help="where the plots go")
     parser.add_argument("--d-rm", choices=["grains", "paper"], default="grains",
                         help="which D_rm the charts use (default: grains)")
     args = parser.parse_args(argv)

@@ -12,7 +12,7 @@ run may end before t_end, so the time left is an upper bound then.
 
 Example (cases/demo/run.sh does this):
   lmp_auto -in cases/demo/in.barrier > cases/demo/output/screen.txt &
-  /usr/bin/python3 postprocess/progress.py cases/demo/output --pid $!
+  flexnet progress cases/demo/output --pid $!
 """
 import os
 import sys

@@ -14,7 +14,7 @@ Parts:
   amplification  the particle/mesh amplification tests of Table 2 (Section 3.3) on the
               scale-down domain of cases/demo/in.barrier: C1-1, C1-2 (original sizes, 50 mm
               mesh) and C2-1 ... C2-4 (amplified 1.5-1.8 times, 75 mm mesh), their final P
-              (mean and spread over --seeds grain seeds, at most 3) and which amplified case
+              (mean and spread over --repeats grain seeds, at most 3, or the --seeds given) and which amplified case
               retains like the original system (the paper: C2-3); P(t) of all six (first
               seed) in calibration/amplification/output/passing_ratio.png.
 
@@ -24,28 +24,28 @@ Parts:
               each: the angles' means must agree within --stiffness-tolerance degrees.
 
   invert      the inverse calibration, by bisection over --range to within --tolerance
-              degrees, each value measured as the mean over --seeds seeds: with --test
+              degrees, each value measured as the mean over --repeats seeds: with --test
               sand_pile (default) the mu_s that gives a sand pile of the target angle
               (--target, deg) with a given mu_r (--mu-r); with --test sliding the mu_sc whose
               column slides at the target tilt.
 
 Run from the repository root:
-  /usr/bin/python3 calibration/run_calibration.py sand_pile --seeds 3
-  /usr/bin/python3 calibration/run_calibration.py sand_pile --var base_spheres 0 --var base_own 0
-  /usr/bin/python3 calibration/run_calibration.py sliding --seeds 3
-  /usr/bin/python3 calibration/run_calibration.py invert --test sliding --target 21 --range 0.2 0.6
-  /usr/bin/python3 calibration/run_calibration.py stiffness --mu-r 0.068 --mu-s 0.6 --seeds 2
-  /usr/bin/python3 calibration/run_calibration.py invert --target 22 --range 0.364 0.6
+  flexnet calibrate sand_pile --repeats 3
+  flexnet calibrate sand_pile --var base_spheres 0 --var base_own 0
+  flexnet calibrate sliding --repeats 3
+  flexnet calibrate invert --test sliding --target 21 --range 0.2 0.6
+  flexnet calibrate stiffness --mu-r 0.068 --mu-s 0.6 --repeats 2
+  flexnet calibrate invert --target 22 --range 0.364 0.6
 
   grid        the amplified grains' sand pile (calibration/pile_map.py: tube, base, lift and
-              step scaled with the grains) over a (--grid-mu-s, --grid-mu-r) grid, --seeds
+              step scaled with the grains) over a (--grid-mu-s, --grid-mu-r) grid, --repeats
               seeds per point: the map of the mean angle with its 95 % interval (grid_map.csv
               and .png in sand_pile/output/) and the pair picked per Table 1 angle on its
               iso-angle curve (grid_pairs.csv); invert --test sand_pile_mu_r then finds the
               mu_r of a target angle at a held mu_s (the second parameter).
 
   materials   named material sets (--materials phi30 ..., cases/common/in.materials) in the
-              amplified scaled pile, or with --real-size in the real-size one, --seeds seeds:
+              amplified scaled pile, or with --real-size in the real-size one, --repeats seeds:
               the check of a calibrated set (sand_pile/output/material_piles.csv), and its
               scale effect (material_piles_real.csv; scale_effect.csv: each set's real-size
               angle against its amplified one, the difference with its 95 % interval).
@@ -55,10 +55,10 @@ Run from the repository root:
               reference folders: the one deliberate step that changes the repository's data.
 
 Run from the repository root:
-  /usr/bin/python3 calibration/run_calibration.py grid --seeds 3
-  /usr/bin/python3 calibration/run_calibration.py invert --test sand_pile_mu_r --mu-s 0.6 --target 30 \
+  flexnet calibrate grid --repeats 3
+  flexnet calibrate invert --test sand_pile_mu_r --mu-s 0.6 --target 30 \
       --range 0.1 0.2 --var ampl 1.8 ...   (the grid's AMPLIFIED_PILE variables)
-  /usr/bin/python3 calibration/run_calibration.py reference
+  flexnet calibrate reference
 
 Each run goes to calibration/<part>/output/<case>_seed<seed>[_<var><value>...]/ and each
 part's results to calibration/<part>/output/ (angles.csv, inverse.csv, the plots; git ignores
@@ -75,9 +75,9 @@ import pandas as pd
 
 from flexnet import paper, runs, sliding_angle
 from flexnet.sand_pile_runs import SAND_PILE_DECK, SEEDS, grid, materials, pile_angles
-from flexnet.calibration_runs import (ROOT, RunOptions, invert_increasing, output, run_folder,
-                              run_unless_done, save_runs, update_references, variables_label, variables_tag,
-                              write_summary)
+from flexnet.calibration_runs import (ROOT, RunOptions, invert_increasing, output, run_folder, run_unless_done,
+                                      save_runs, seed_list, update_references, variables_label, variables_tag,
+                                      write_summary)
 from flexnet.decks import deck_variables
 from flexnet.plotting import guarded
 
@@ -90,12 +90,11 @@ def sand_pile(opts):
     """Rows of the sand-pile part: one per Table 1 pair, with mean and spread over seeds."""
     deck = SAND_PILE_DECK
     label = variables_label(opts.variables)
-    seeds = opts.seeds
     rows, piles = [], []
     for mu_r, mu_s, paper_deg in TABLE1:
         angles = []
-        for seed in SEEDS[:seeds]:
-            result = pile_angles(opts, mu_r, mu_s, seed, plot=seed == SEEDS[0])
+        for seed in seed_list(opts, SEEDS):
+            result = pile_angles(opts, mu_r, mu_s, seed, plot=seed == seed_list(opts, SEEDS)[0])
             piles.append(result)
             angles.append(result["repose_deg"])
         series = pd.Series(angles)
@@ -103,7 +102,7 @@ def sand_pile(opts):
                      "paper": paper_deg, "ours": series.mean(),
                      "spread": series.std() if len(series) > 1 else float("nan"),
                      "runs": len(series), "deck": f"{deck} {label}".strip(),
-                     "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
+                     "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
     save_runs(output("sand_pile") / "angles.csv", piles, label)
     return rows
 
@@ -122,11 +121,10 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
     variables' stiffness and at `factor` times it, and the difference of their means, which
     passes when within `tolerance` degrees."""
     paper_deg = {(r, s): a for r, s, a in TABLE1}.get((mu_r, mu_s), float("nan"))
-    seeds = opts.seeds
     stiff = stiffer_variables(opts.variables, factor)
     means, rows = {}, []
     for which in (opts.variables, stiff):
-        piles = [pile_angles(opts, mu_r, mu_s, seed, variables=which) for seed in SEEDS[:seeds]]
+        piles = [pile_angles(opts, mu_r, mu_s, seed, variables=which) for seed in seed_list(opts, SEEDS)]
         # kept with the other piles, so that a new machine does not build them again
         save_runs(output("sand_pile") / "angles.csv", piles, keys=["mu_r", "mu_s", "seed", "settings"])
         angles = pd.Series([pile["repose_deg"] for pile in piles])
@@ -136,7 +134,7 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
                      "paper": paper_deg, "ours": angles.mean(),
                      "spread": angles.std() if len(angles) > 1 else float("nan"),
                      "runs": len(angles), "deck": f"{SAND_PILE_DECK} {variables_label(which)}".strip(),
-                     "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
+                     "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
         print(f"stiffness: E_scale {e_scale}: angles {', '.join(f'{a:.2f}' for a in angles)} deg, "
               f"mean {angles.mean():.2f}", flush=True)
     (soft, soft_mean), (hard, hard_mean) = means.items()
@@ -147,8 +145,8 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
     rows.append({"quantity": f"angle of repose at E_scale {hard} minus at {soft}, mu_s {mu_s} "
                              f"(deg; tolerance {tolerance:g})",
                  "paper": float("nan"), "ours": difference, "spread": float("nan"),
-                 "runs": 2 * seeds, "deck": f"{SAND_PILE_DECK} {variables_label(opts.variables)}".strip(),
-                 "seeds": " ".join(str(s) for s in SEEDS[:seeds])})
+                 "runs": 2 * len(seed_list(opts, SEEDS)), "deck": f"{SAND_PILE_DECK} {variables_label(opts.variables)}".strip(),
+                 "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
     return rows
 
 
@@ -180,7 +178,7 @@ def sliding(opts):
     and spread over seeds (a column that never slid counts as missing and is named)."""
     mu_sc, paper_deg = PAPER_SLIDING
     mu_r = float(dict(opts.variables).get("mu_r", 0.068))
-    columns = [sliding_run(opts, mu_r, mu_sc, seed, plot=seed == SEEDS[0]) for seed in SEEDS[:opts.seeds]]
+    columns = [sliding_run(opts, mu_r, mu_sc, seed, plot=seed == seed_list(opts, SEEDS)[0]) for seed in seed_list(opts, SEEDS)]
     angles = pd.Series([r["sliding_deg"] for r in columns]).dropna()
     for r in columns:
         print(f"column sliding: seed {r['seed']}: first slip {r['first_slip_deg']:.1f} deg, "
@@ -229,7 +227,7 @@ def invert(opts, search):
     def measure(x):
         x = round(x, 4)
         angles = []
-        for seed in SEEDS[:opts.seeds]:
+        for seed in seed_list(opts, SEEDS):
             if test == "sand_pile":
                 result = pile_angles(opts, mu_r, x, seed)
             elif test == "sand_pile_mu_r":
@@ -302,11 +300,10 @@ def amplification(opts):
     of the first seed's runs in amplification/output/passing_ratio.png."""
     from flexnet import barrier_plots
     mean_p, series, labels, rows = {}, [], [], []
-    seeds = min(opts.seeds, len(GRAIN_SEEDS))
     label = variables_label(opts.variables)
     for test, mesh, mass, ampl in TABLE2:
         finals = []
-        for seed in GRAIN_SEEDS[:seeds]:
+        for seed in seed_list(opts, GRAIN_SEEDS):
             out = run_folder("amplification", f"{test}_seed{seed}", opts.variables)
             variables = dict(opts.variables)
             variables.update(amplification_variables(mesh, mass, ampl), seed_grains=seed)
@@ -315,7 +312,7 @@ def amplification(opts):
                             f"grain seed {seed}", variables)
             frame = barrier_plots.read_timeseries(out / "timeseries.csv")
             finals.append(float(frame["P_percent"].iloc[-1]))
-            if seed == GRAIN_SEEDS[0]:
+            if seed == seed_list(opts, GRAIN_SEEDS)[0]:
                 series.append(barrier_plots.since_contact(frame))
                 labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
         finals = pd.Series(finals)
@@ -324,7 +321,7 @@ def amplification(opts):
                      "paper": float("nan"), "ours": finals.mean(),
                      "spread": finals.std() if len(finals) > 1 else float("nan"),
                      "runs": len(finals), "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
-                     "seeds": " ".join(str(s) for s in GRAIN_SEEDS[:seeds])})
+                     "seeds": " ".join(str(s) for s in seed_list(opts, GRAIN_SEEDS))})
     barrier_plots.plot_passing_ratio(list(zip(labels, series)),
                                      output("amplification") / "passing_ratio.png")
     differences, best = closest_to_original(mean_p)
@@ -359,7 +356,7 @@ def main(argv=None):
                         help="grid: the sliding frictions (default 0.3 0.6 0.9)")
     parser.add_argument("--grid-mu-r", type=float, nargs="+", default=[0.07, 0.1, 0.15, 0.2],
                         help="grid: the rolling frictions (default 0.07 0.1 0.15 0.2)")
-    parser.add_argument("--collect-only", action="store_true",
+    parser.add_argument("--collect", "--collect-only", dest="collect_only", action="store_true",
                         help="grid: map the piles done so far, run none")
     parser.add_argument("--materials", nargs="+", default=["phi30"],
                         help="materials: the sets of cases/common/in.materials to pile (default phi30)")
@@ -375,23 +372,33 @@ def main(argv=None):
                         help="invert: stop within this many degrees of the target (default 1)")
     parser.add_argument("--max-runs", type=int, default=8,
                         help="invert: most mu_s values measured (default 8)")
-    parser.add_argument("--seeds", type=int, default=3, help="repetitions per case (1-5)")
-    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--seeds", type=int, nargs="+", default=None,
+                        help="the seeds of every case (primes above 10000; default: the first --repeats of "
+                             "each part's own seeds)")
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="without --seeds: how many of each part's own seeds (1-5; the amplification "
+                             "part has 3)")
+    parser.add_argument("--np", type=int, default=runs.default_np(),
+                        help="MPI ranks per run (default: all cores, the one default of every runner)")
     parser.add_argument("--redo", action="store_true", help="run again what is done")
     parser.add_argument("--exe", default=runs.default_exe(),
                         help="the lmp_auto to use (default: this checkout's, .venv/bin/lmp_auto, else the one on PATH)")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every run (repeatable)")
     args = parser.parse_args(argv)
-    if not 1 <= args.seeds <= len(SEEDS):
-        parser.error(f"--seeds must be between 1 and {len(SEEDS)}")
+    if not 1 <= args.repeats <= len(SEEDS):
+        parser.error(f"--repeats must be between 1 and {len(SEEDS)}")
+    if args.seeds and min(args.seeds) <= 10000:
+        parser.error(f"--seeds {' '.join(map(str, args.seeds))}: seeds, not a count (primes above 10000, as every "
+                     f"flexnet command takes them); --repeats {args.seeds[0]} runs that many of each part's own")
     if args.parts == ["reference"]:
         for path in update_references():
             print(f"reference: {path.relative_to(ROOT)}")
         return 0
     if "reference" in args.parts:
         parser.error("reference copies what earlier calls left in the output folders: give it alone")
-    opts = RunOptions(exe=args.exe, nprocs=args.np, redo=args.redo, variables=args.var, seeds=args.seeds)
+    opts = RunOptions(exe=args.exe, nprocs=args.np, redo=args.redo, variables=args.var,
+                      seeds=len(args.seeds) if args.seeds else args.repeats, chosen=args.seeds)
     if "invert" in args.parts:
         if args.target is None:
             parser.error("invert needs --target (deg)")

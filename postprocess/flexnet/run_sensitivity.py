@@ -17,8 +17,8 @@ with postprocess/tornado.py in per cent of each baseline's P, output/tornado.csv
 output/tornado.png. Its first baseline, whose P is compared with the paper's 1.7 %, is
 full_base if it has runs, else the committed full-scale runs (--full-scale-runs).
 
-  /usr/bin/python3 cases/sensitivity/run_sensitivity.py demo_base demo_e_grain0.6 --seeds 1000003 1000033
-  /usr/bin/python3 cases/sensitivity/run_sensitivity.py --collect
+  flexnet sensitivity demo_base demo_e_grain0.6 --seeds 1000003 1000033
+  flexnet sensitivity --collect
 """
 import argparse
 import shlex
@@ -150,7 +150,8 @@ def main(argv=None):
     parser.add_argument("settings", nargs="*", help="settings to run (default: none; see settings.csv)")
     parser.add_argument("--seeds", nargs="+", type=int, default=SEEDS,
                         help="grain seeds (default: the demo ensembles' first eight)")
-    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run (default 1)")
+    parser.add_argument("--np", type=int, default=runs.default_np(),
+                        help="MPI ranks per run (default: all cores, the one default of every runner)")
     parser.add_argument("--exe", default=runs.default_exe(),
                         help="the lmp_auto to use (default: this checkout's, .venv/bin/lmp_auto, else the one on PATH)")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),

@@ -21,7 +21,7 @@ and grains.final.dump):
                          > 0: small grains low, the reverse segregation of Fig. 10b)
 Runs are grouped into a setting by every run.json field except the seed and the output folder.
 
-  /usr/bin/python3 postprocess/run_statistics.py cases/full_scale/output/phi30_seed* \\
+  flexnet statistics cases/full_scale/output/phi30_seed* \\
       --runs-csv runs.csv --csv statistics.csv
 """
 import sys

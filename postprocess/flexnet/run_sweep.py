@@ -37,11 +37,11 @@ crossings_every P_under/through/over_percent (P by route), and once finished the
 wedge_net_m, wedge_upstream_m, wedge_angle_deg (its surface at the net and 1 m upstream, and
 its slope) and small_low_minus_high_points (segregation; postprocess/run_statistics.py).
 
-  /usr/bin/python3 cases/parametric/run_sweep.py                    # all, each on all cores
-  /usr/bin/python3 cases/parametric/run_sweep.py 1-3 2-3 --np 2     # a subset on 2 ranks
-  /usr/bin/python3 cases/parametric/run_sweep.py --slurm --np 16    # one sbatch job per case
-  /usr/bin/python3 cases/parametric/run_sweep.py --summary-only     # collect what is there
-  /usr/bin/python3 cases/parametric/run_sweep.py 1-2 --seeds 1000003 1000033 1000037 --var rest_v 0.02
+  flexnet sweep                    # all, each on all cores
+  flexnet sweep 1-3 2-3 --np 2     # a subset on 2 ranks
+  flexnet sweep --slurm --np 16    # one sbatch job per case
+  flexnet sweep --collect     # collect what is there
+  flexnet sweep 1-2 --seeds 1000003 1000033 1000037 --var rest_v 0.02
 """
 import argparse
 import concurrent.futures
@@ -364,8 +364,8 @@ def main(argv=None):
     parser.add_argument("cases", nargs="*", default=CASES,
                         help="cases to run (default: all of Table 5); 2-1 means 1-2")
     parser.add_argument("--np", type=int, default=None,
-                        help="MPI ranks per run (default: 1 when there are at least as many runs, cases "
-                             "times seeds, as cores, else all cores; with --slurm 1)")
+                        help="MPI ranks per run (default: all cores, shared among the runs at once: 1 "
+                             "when there are at least as many runs, cases times seeds, as cores; with --slurm 1)")
     parser.add_argument("--jobs", type=int, default=None,
                         help="runs at once on this machine (default: as many as fill the cores at --np "
                              "ranks each, one when there is one run): the sweep keeps the cores busy by "
@@ -382,14 +382,15 @@ def main(argv=None):
     parser.add_argument("--slurm", action="store_true",
                         help="submit one sbatch job per case instead of running here")
     parser.add_argument("--no-wait", action="store_true",
-                        help="with --slurm: submit and return (collect later with --summary-only)")
-    parser.add_argument("--summary-only", action="store_true", help="only collect the summary")
+                        help="with --slurm: submit and return (collect later with --collect)")
+    parser.add_argument("--collect", "--summary-only", dest="summary_only", action="store_true",
+                        help="run nothing: collect the summary from the run folders (--summary-only: the old spelling)")
     parser.add_argument("--every", type=float, default=60.0,
                         help="seconds between progress lines (default 60)")
     parser.add_argument("--summary", default=str(HERE / "output" / "summary.csv"),
                         help="summary CSV (default cases/parametric/output/summary.csv)")
     args = parser.parse_args(argv)
-    cores = os.cpu_count() or 1
+    cores = runs.default_np()
     n_runs = len(set("1-2" if c == "2-1" else c for c in args.cases)) * max(1, len(args.seeds))
     if args.np is None:
         args.np = 1 if (args.slurm or n_runs >= cores) else cores

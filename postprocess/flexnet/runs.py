@@ -31,6 +31,12 @@ def default_exe():
     return str(own) if own.exists() else "lmp_auto"
 
 
+def default_np():
+    """The MPI ranks per run of every runner unless told (--np): all the cores, for a runner
+    that runs one deck at a time (run_sweep shares them among the runs it runs at once)."""
+    return os.cpu_count() or 1
+
+
 def mpirun_prefix(nprocs, oversubscribe=False):
     """The words before lmp_auto for nprocs MPI ranks (none for one); as root Open MPI needs
     --allow-run-as-root, and oversubscribe lets tests run more ranks than cores. Never bound

@@ -4,8 +4,7 @@ sets, in the amplified or the real-size pile."""
 import pandas as pd
 
 from flexnet import compare_settings, pile_map, repose_angle
-from flexnet.calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs,
-                              variables_label, variables_tag)
+from flexnet.calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs, seed_list, variables_label, variables_tag)
 from flexnet.dumps import read_last
 from flexnet.decks import deck_variables
 from flexnet import files
@@ -68,7 +67,7 @@ def grid(opts, mu_s_values, mu_r_values, collect_only=False):
     campaign's state so far). Returns the picks {target: (mu_s, mu_r, rule)}."""
     variables = list(dict(pile_map.AMPLIFIED_PILE, **dict(opts.variables)).items())
     piles = [pile_angles(opts, mu_r, mu_s, seed, variables=variables, record="grid.csv", run=not collect_only)
-             for seed in SEEDS[:opts.seeds] for mu_r in mu_r_values for mu_s in mu_s_values]
+             for seed in seed_list(opts, SEEDS) for mu_r in mu_r_values for mu_s in mu_s_values]
     piles = [pile for pile in piles if pile is not None]
     out = output("sand_pile")
     out.mkdir(parents=True, exist_ok=True)
@@ -104,7 +103,7 @@ def materials(opts, names, real_size=False):
         values = deck_variables(ROOT / SAND_PILE_DECK, [("material", name)])
         mu_s, mu_r, target = float(values["mu_s"]), float(values["mu_r"]), float(values["phi_deg"])
         angles = []
-        for seed in SEEDS[:opts.seeds]:
+        for seed in seed_list(opts, SEEDS):
             pile = pile_angles(opts, mu_r, mu_s, seed, variables=variables, record=record)
             pile["material"] = name
             piles.append(pile)
@@ -115,7 +114,7 @@ def materials(opts, names, real_size=False):
                      "paper": target, "ours": series.mean(),
                      "spread": series.std() if len(series) > 1 else float("nan"), "runs": len(series),
                      "deck": f"{SAND_PILE_DECK} {variables_label(variables)}", "seeds": " ".join(
-                         str(seed) for seed in SEEDS[:opts.seeds])})
+                         str(seed) for seed in seed_list(opts, SEEDS))})
     out = output("sand_pile")
     out.mkdir(parents=True, exist_ok=True)
     save_runs(out / record, piles, keys=["material", "seed", "settings"])

@@ -15,7 +15,7 @@ local output (bonds.<step>.local); the geometry comes from the run's run.json.
                   4 catch end); in the run's slope coordinates (x down the slope, z normal to
                   the bed), as the particles are: postprocess/paraview_scene.py turns them all.
 
-  /usr/bin/python3 postprocess/scene_vtk.py cases/demo/output
+  flexnet scene cases/demo/output
 """
 import sys
 from pathlib import Path

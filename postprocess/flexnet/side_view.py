@@ -10,7 +10,7 @@ With --deposit the view is framed on the deposit behind the net (the paper's Fig
 the net up the slope as far as the deposit reaches, up to 1.5 times the net's top.
 
 Example (from the repository root, after bash cases/demo/run.sh):
-  /usr/bin/python3 postprocess/side_view.py cases/demo/output/grains.final.dump \\
+  flexnet side cases/demo/output/grains.final.dump \\
       --out cases/demo/output/side_view.png
 """
 import math

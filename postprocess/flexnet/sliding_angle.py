@@ -13,7 +13,7 @@ Definitions (the paper: "the final tilting angle for continuous sliding of the c
 v_slide must be above the velocity kick of one push (a_push * push_len of the deck, 0.01 m/s by
 default), so that a push alone never counts; the default 0.02 m/s is twice that.
 
-  /usr/bin/python3 postprocess/sliding_angle.py calibration/column_sliding/output/sliding.csv \
+  flexnet sliding calibration/column_sliding/output/sliding.csv \
       --plot sliding.png
 """
 import argparse

@@ -26,9 +26,9 @@ gap, on the assumption, stated with the chart, that an input changes P by the sa
 there. The interval divides Welch's by the baseline's mean, whose own scatter (a few per
 cent with eight seeds) it leaves out.
 
-  /usr/bin/python3 postprocess/tornado.py runs.csv --baseline phi30_seed1000003 \\
+  flexnet tornado runs.csv --baseline phi30_seed1000003 \\
       --csv tornado.csv --out tornado.png
-  /usr/bin/python3 postprocess/tornado.py full.csv demo.csv --relative \\
+  flexnet tornado full.csv demo.csv --relative \\
       --baseline full_base_seed1000003 --baseline demo_base_seed1000003 --out tornado.png
 """
 import sys

@@ -10,8 +10,8 @@ the segregation and in its upper half (the bins above half the highest; small lo
 high is reverse segregation). wedges.png: the surfaces over each other (left) and the small
 groups' share along the height (right).
 
-  /usr/bin/python3 postprocess/wedge_overlay.py cases/parametric/output/1-{1,2,3,4}_seed1000003 \\
-      --labels "35 deg" "30 deg" "24 deg" "19 deg" --out-dir cases/parametric/output
+  flexnet wedge cases/parametric/output/1-{1,2,3,4}_seed1000003 \\
+      --labels "35 deg" "30 deg" "24 deg" "19 deg" --out cases/parametric/output
 """
 import sys
 from pathlib import Path
@@ -81,7 +81,7 @@ def main(argv=None):
     parser.add_argument("--threshold", type=float, default=0.1,
                         help="surface height where the wedge ends (m, default 0.1)")
     parser.add_argument("--name", default="wedges", help="file names: NAME.csv, NAME.png")
-    parser.add_argument("--out-dir", type=Path, required=True)
+    parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True)
     args = parser.parse_args(argv)
     labels = args.labels or [f.name for f in args.folders]
     if len(labels) != len(args.folders):

@@ -106,10 +106,10 @@ def test_passing_run_conserves_mass_and_postprocesses(tmp_path, nprocs):
     assert series["P_percent"].iloc[-1] > 1.0
     from flexnet import barrier_plots
     from flexnet import deposit_profile
-    assert barrier_plots.main([str(tmp_path / "timeseries.csv"), "--out-dir",
+    assert barrier_plots.main([str(tmp_path / "timeseries.csv"), "--out",
                                str(tmp_path / "plots")]) == 0
     assert deposit_profile.main([str(tmp_path / "grains.final.dump"), "--x-net", "1.5",
-                                 "--out-dir", str(tmp_path / "plots")]) == 0
+                                 "--out", str(tmp_path / "plots")]) == 0
     summary = pd.read_csv(tmp_path / "plots" / "summary.csv")
     assert summary["P_final_percent"].iloc[0] == pytest.approx(series["P_percent"].iloc[-1])
     # every grain past x_pass at the end crossed it in the crossings dump, with a route

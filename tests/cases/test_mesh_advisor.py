@@ -87,7 +87,7 @@ def test_tiny_advisor_run(tmp_path):
     grading = write(tmp_path / "g.csv", [20, 25, 31, 40], [0.1, 0.2, 0.3, 0.4])
     label = f"test{os.getpid()}"
     cmd = [sys.executable, str(ROOT / "cases/parametric/mesh_advisor.py"), str(grading),
-           "--phi", "27", "--target", "50", "--meshes", "150", "75", "--label", label,
+           "--phi", "27", "--target", "50", "--meshes", "0.15", "0.075", "--label", label,
            "--every", "5", "--exe", os.environ.get("LMP_AUTO", "lmp_auto"),
            "--var", "out", str(tmp_path) + "/${test}"]
     for key, value in [("width", "0.3"), ("net_h", "0.3"), ("mass", "8"), ("x_net", "2.2"),

@@ -226,7 +226,7 @@ def test_summary_keeps_cases_run_by_earlier_calls(tmp_path, monkeypatch):
     ran = {"1-2": 5.6, "1-3": 7.1}
     monkeypatch.setattr(rs, "case_row", lambda case, overrides:
                         {"case": case, "P_final_percent": ran[case]} if case in ran else None)
-    rs.main(["1-3", "--summary-only", "--summary", str(tmp_path / "summary.csv")])
+    rs.main(["1-3", "--collect", "--summary", str(tmp_path / "summary.csv")])
     table = pd.read_csv(tmp_path / "summary.csv")
     assert list(table["case"]) == ["1-2", "1-3"] and list(table["P_final_percent"]) == [5.6, 7.1]
 
@@ -239,7 +239,7 @@ def test_summary_keeps_rows_whose_output_has_gone(tmp_path, monkeypatch):
     here = {"2-2": 9.3, "2-3": 12.0}
     monkeypatch.setattr(rs, "case_row", lambda case, overrides:
                         {"case": case, "P_final_percent": here[case]} if case in here else None)
-    rs.main(["--summary-only", "--summary", str(path)])
+    rs.main(["--collect", "--summary", str(path)])
     table = pd.read_csv(path, dtype={"case": str})
     assert list(table["case"]) == ["1-1", "2-2", "2-3"]
     assert list(table["P_final_percent"]) == [4.1, 9.3, 12.0]

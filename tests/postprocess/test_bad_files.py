@@ -84,18 +84,18 @@ def test_bad_file_ends_in_one_line(case, tmp_path):
     folder = make_run(tmp_path / "run", **options)
     out = tmp_path / "out"
     if name == "openings.py":
-        proc = script(name, folder, "--out-dir", out)
+        proc = script(name, folder, "--out", out)
     elif name == "barrier_plots.py":
-        proc = script(name, folder / "timeseries.csv", "--out-dir", out)
+        proc = script(name, folder / "timeseries.csv", "--out", out)
     elif name == "run_statistics.py":
         proc = script(name, folder, "--csv", out / "statistics.csv")
     else:
-        proc = script(name, folder / "grains.final.dump", "--x-net", 2.0, "--out-dir", out)
+        proc = script(name, folder / "grains.final.dump", "--x-net", 2.0, "--out", out)
     assert_one_line(proc, *words)
     assert not out.exists() or not any(out.iterdir())  # nothing that looks complete
 
 
 def test_the_good_run_passes(tmp_path):
     folder = make_run(tmp_path / "run")
-    assert script("openings.py", folder, "--out-dir", tmp_path / "o").returncode == 0
-    assert script("barrier_plots.py", folder / "timeseries.csv", "--out-dir", tmp_path / "b").returncode == 0
+    assert script("openings.py", folder, "--out", tmp_path / "o").returncode == 0
+    assert script("barrier_plots.py", folder / "timeseries.csv", "--out", tmp_path / "b").returncode == 0

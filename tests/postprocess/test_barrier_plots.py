@@ -60,7 +60,7 @@ def test_command_line_writes_plots(tmp_path):
     path = tmp_path / "run" / "timeseries.csv"
     path.parent.mkdir()
     synthetic().to_csv(path, index=False)
-    assert bp.main([str(path), "--out-dir", str(tmp_path / "plots"),
+    assert bp.main([str(path), "--out", str(tmp_path / "plots"),
                     "--mark", "paper: simulation and test", "1.7"]) == 0
     for name in ("passing_ratio.png", "deposition.png", "summary.csv"):
         assert (tmp_path / "plots" / name).stat().st_size > 0
@@ -98,5 +98,5 @@ def test_net_loads_in_the_summary_and_their_plot(tmp_path):
     assert row["R_x_peak_N"] == pytest.approx(1616.0)
     assert row["T_max_peak_N"] == pytest.approx(300.0)
     frame.to_csv(tmp_path / "timeseries.csv", index=False)
-    assert bp.main([str(tmp_path / "timeseries.csv"), "--out-dir", str(tmp_path / "plots")]) == 0
+    assert bp.main([str(tmp_path / "timeseries.csv"), "--out", str(tmp_path / "plots")]) == 0
     assert (tmp_path / "plots" / "net_loads.png").stat().st_size > 10000

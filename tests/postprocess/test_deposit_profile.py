@@ -47,5 +47,5 @@ def test_command_line(tmp_path):
     header = ("ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n{n}\nITEM: BOX BOUNDS ff ff ff\n"
               "0 6\n-1 1\n0 2\nITEM: ATOMS {cols}\n").format(n=len(atoms), cols=" ".join(atoms.columns))
     dump.write_text(header + atoms.to_csv(sep=" ", header=False, index=False))
-    assert dp.main([str(dump), "--x-net", str(X_NET), "--out-dir", str(tmp_path / "out")]) == 0
+    assert dp.main([str(dump), "--x-net", str(X_NET), "--out", str(tmp_path / "out")]) == 0
     assert (tmp_path / "out" / "deposit_profile.png").stat().st_size > 0

@@ -128,7 +128,7 @@ def test_command_line(tmp_path):
     out = tmp_path / "plots"
     proc = subprocess.run([sys.executable, str(ROOT / "postprocess/force_chains.py"), str(dump),
                            "--x-net", str(X_NET), "--mesh", "0.075", "--net-ids", "1000", "1099",
-                           "--out-dir", str(out)], capture_output=True, text=True)
+                           "--out", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert (out / "force_chains.400000.png").stat().st_size > 10000
     table = pd.read_csv(out / "force_chains.csv")

@@ -98,7 +98,7 @@ def test_command_line(tmp_path):
     path = sweep(tmp_path)
     out = tmp_path / "plots"
     proc = subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"), str(path),
-                           "--out-dir", str(out)], capture_output=True, text=True)
+                           "--out", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     for name in ("passing_group1.png", "passing_group2.png", "design_charts.png", "drm_chart.png"):
         assert (out / name).stat().st_size > 10000, name
@@ -120,7 +120,7 @@ def test_command_line_without_the_run_folders(tmp_path):
     path.write_text(sweep(tmp_path).read_text())
     out = tmp_path / "plots"
     proc = subprocess.run([sys.executable, str(ROOT / "postprocess/parametric_plots.py"), str(path),
-                           "--out-dir", str(out)], capture_output=True, text=True)
+                           "--out", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert "no time series" in proc.stderr and "_seed" in proc.stderr
     assert not (out / "passing_group1.png").exists()

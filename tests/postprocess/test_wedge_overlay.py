@@ -47,11 +47,11 @@ def test_row_and_command_line(tmp_path):
     assert row["small_lowest_bin_percent"] == 50.0
     # upper half: the bins at 0.125 and 0.175 m (above 0.0875), mass 3 and 1
     assert row["small_upper_half_percent"] == pytest.approx((3 * 10.0 + 1 * 8.0) / 4)
-    assert wo.main(folders + ["--labels", "a", "b", "--out-dir", str(tmp_path / "out")]) == 0
+    assert wo.main(folders + ["--labels", "a", "b", "--out", str(tmp_path / "out")]) == 0
     table = pd.read_csv(tmp_path / "out" / "wedges.csv")
     assert list(table["run"]) == ["a", "b"] and table["length_m"].iloc[0] == pytest.approx(1.6)
     assert (tmp_path / "out" / "wedges.png").stat().st_size > 0
-    assert wo.main(folders + ["--name", "group", "--out-dir", str(tmp_path / "out")]) == 0
+    assert wo.main(folders + ["--name", "group", "--out", str(tmp_path / "out")]) == 0
     assert list(pd.read_csv(tmp_path / "out" / "group.csv")["run"]) == ["run0", "run1"]
     with pytest.raises(SystemExit):
-        wo.main(folders + ["--labels", "a", "--out-dir", str(tmp_path / "out")])
+        wo.main(folders + ["--labels", "a", "--out", str(tmp_path / "out")])
