@@ -69,6 +69,11 @@ STATEMENTS = {
     "rnb_150": "the 150 mm RNB has a higher P than 75-135 mm but is stable within 3 s",
     "majority": "conclusions: a flexible mesh of about 3 d90 traps the majority of the grains (P < 50 %)",
     "arches": "conclusions: at 3.5 d90 a flexible mesh never forms stable arches: it leaks continuously",
+    # Fig. 10b, Group 1's final deposits
+    "wedge_higher": "Fig. 10b, with a lower mu_s the deposition wedge is higher",
+    "wedge_shorter": "Fig. 10b, with a lower mu_s the deposition wedge is shorter",
+    "over_top": "Fig. 10b, with a lower mu_s more particles pass over the wedge, through the upper openings",
+    "reverse_segregation": "Fig. 10b, reverse segregation: the small particles deposit low behind the net",
 }
 DAM_WITHIN_S = 2.0                  # "dam"
 LOW_FRICTION_P_PERCENT = 5.0        # "low_friction_p"

@@ -120,25 +120,39 @@ def sliding_row(path=ROOT / "calibration/column_sliding/reference/angles.csv"):
                paper.INTERFACE_FRICTION_DEG, runs["sliding_deg"].tolist(), ANGLE_TOLERANCE, relative(path))
 
 
-def amplification_row(path=ROOT / "calibration/reference/summary.csv"):
-    """Table 2's choice: the paper found the 1.8-times amplified system (C2-3) to retain like
-    the original one (C1-2); ours is the difference of their final P, with its Welch interval
-    from the summary's means and standard deviations."""
+def amplification_rows(path=ROOT / "calibration/reference/summary.csv"):
+    """Table 2 on the scale-down domain: each test's final P minus the original-size system's
+    (C1-2), with its Welch interval from the summary's means and standard deviations. The
+    paper's choice (C2-3: particles x1.8 with the mesh x1.5) retains like C1-2 (0 within the P
+    tolerance); the other pairs are Fig. 6's, with no number in the paper."""
     summary = pd.read_csv(path)
 
     def case(test):
         hit = summary[summary["quantity"].str.startswith(f"final P of {test} ")]
         return hit.iloc[-1] if len(hit) else None
 
-    a, b = case(paper.AMPLIFICATION_CHOICE), case("C1-2")
-    quantity = f"final P of {paper.AMPLIFICATION_CHOICE} (x1.8) minus C1-2 (original size), scale-down domain (points)"
-    if a is None or b is None:
-        return row(quantity, 0.0, [], P_TOLERANCE, relative(path))
-    diff, _, _, low, high = stats.welch_difference(b["ours"], b["spread"], b["runs"], a["ours"], a["spread"], a["runs"])
-    runs = int(min(a["runs"], b["runs"]))
-    return {"quantity": quantity, "paper": 0.0, "ours": diff, "ci_low": low, "ci_high": high,
-            "runs": runs, "tolerance": P_TOLERANCE,
-            "verdict": verdict(0.0, low, high, P_TOLERANCE, runs), "source": relative(path)}
+    original = "C1-2"
+    rows = []
+    for test in [t.test for t in paper.TABLE2 if t.test != original]:
+        spec = {t.test: t for t in paper.TABLE2}[test]
+        chosen = test == paper.AMPLIFICATION_CHOICE
+        what = "the paper's choice, " if chosen else ""
+        quantity = (f"final P of {test} ({what}mesh {spec.mesh_m * 1e3:g} mm, {spec.mass_kg:g} kg, particles "
+                    f"x{spec.ampl:g}) minus {original} (original size), scale-down domain (points"
+                    + ("" if chosen else "; the paper: Fig. 6 only") + ")")
+        paper_value = 0.0 if chosen else float("nan")
+        tolerance = P_TOLERANCE if chosen else float("nan")
+        a, b = case(test), case(original)
+        if a is None or b is None:
+            rows.append(row(quantity, paper_value, [], tolerance, relative(path)))
+            continue
+        diff, _, _, low, high = stats.welch_difference(b["ours"], b["spread"], b["runs"], a["ours"], a["spread"],
+                                                       a["runs"])
+        runs = int(min(a["runs"], b["runs"]))
+        rows.append({"quantity": quantity, "paper": paper_value, "ours": diff, "ci_low": low, "ci_high": high,
+                     "runs": runs, "tolerance": tolerance,
+                     "verdict": verdict(paper_value, low, high, tolerance, runs), "source": relative(path)})
+    return rows
 
 
 def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30"):
@@ -172,6 +186,45 @@ def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
     return [{"quantity": f"Section 5, {p.statement}: {p.comparison}", "paper": p.paper, "ours": p.mean,
              "ci_low": p.ci_low, "ci_high": p.ci_high, "runs": p.runs, "tolerance": p.tolerance, "verdict": p.verdict,
              "source": source} for p in parts.itertuples()]
+
+
+def fig10b_rows(path=ROOT / "cases/parametric/reference/summary.csv",
+                wedges=ROOT / "cases/parametric/reference"):
+    """Fig. 10b's statements on Group 1's final deposits, each step of friction a difference of
+    two cases' means with its Welch interval (parametric_plots.difference_part): the wedge's
+    height at the net (the sweep's summary), its length to where the surface falls below 0.1 m
+    (wedges_group1_seed<seed>.csv, postprocess/wedge_overlay.py) and the share that passed over
+    it; and the reverse segregation in each case (the small groups' share low in the wedge minus
+    high, > 0)."""
+    summary = pd.read_csv(path)
+    label_case = {f"{p.phi_deg:g} deg": p.case for p in paper.TABLE5 if p.case in parametric_plots.GROUP1}
+    frames = [pd.read_csv(f).assign(seed_grains=int(f.stem.rsplit("seed", 1)[1]))
+              for f in sorted(Path(wedges).glob("wedges_group1_seed*.csv"))]
+    lengths = pd.concat(frames) if frames else pd.DataFrame(columns=["run", "length_m", "seed_grains"])
+    lengths = lengths.assign(case=lengths["run"].map(label_case), finished=True)
+    s = paper.STATEMENTS
+    steps = list(zip(parametric_plots.GROUP1, parametric_plots.GROUP1[1:]))   # (higher, lower friction)
+    parts = []
+    for high, low in steps:
+        parts.append((parametric_plots.difference_part(summary, s["wedge_higher"], high, low,
+                                                       f"H({low}) - H({high}) > 0", column="wedge_net_m", unit="m"),
+                      path))
+    for high, low in steps:
+        parts.append((parametric_plots.difference_part(lengths, s["wedge_shorter"], low, high,
+                                                       f"L({high}) - L({low}) > 0", column="length_m", unit="m"),
+                      Path(wedges) / "wedges_group1_seed*.csv"))
+    for high, low in steps:
+        parts.append((parametric_plots.difference_part(summary, s["over_top"], high, low,
+                                                       f"P_over({low}) - P_over({high}) > 0",
+                                                       column="P_over_percent", unit="%"), path))
+    for case in parametric_plots.GROUP1:
+        parts.append((parametric_plots.band_part(summary, s["reverse_segregation"], case,
+                                                 "small_low_minus_high_points", 0.0, np.inf, "points",
+                                                 f"small share low - high ({case}) > 0"), path))
+    return [{"quantity": f"{p['statement']}: {p['comparison']}", "paper": 0.0, "ours": p["mean"],
+             "ci_low": p["ci_low"], "ci_high": p["ci_high"], "runs": p["runs"], "tolerance": 0.0,
+             "verdict": "not measured" if p["verdict"] == "not run" else p["verdict"],
+             "source": relative(source.parent) + "/" + source.name} for p, source in parts]
 
 
 # What flexibility does (issue 41): postprocess/flexibility.py's runs per net, committed here
@@ -240,10 +293,10 @@ def verdict_counts(counts):
 
 
 def comparison_table():
-    rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row(), amplification_row()]
+    rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row()] + amplification_rows()
             + calibrated_full_scale_rows()
             + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
-            + statement_rows() + flexibility_rows())
+            + statement_rows() + fig10b_rows() + flexibility_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

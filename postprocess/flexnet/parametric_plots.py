@@ -347,9 +347,9 @@ def _part(statement, comparison, cases, values, mean, low, high, verdict, seeds,
             "seeds_to_resolve": seeds[1], "paper": bound[0], "tolerance": bound[1]}
 
 
-def _missing(runs, cases):
+def _missing(runs, cases, column="P_final_percent"):
     return [f"{c} {'unfinished' if c in set(runs['case']) else 'not run'}" for c in cases
-            if len(case_values(runs, c, "P_final_percent")) == 0]
+            if len(case_values(runs, c, column)) == 0]
 
 
 def _fmt(values, unit):
@@ -389,7 +389,7 @@ def difference_part(runs, statement, case_a, case_b, label, cases=None, column="
     """The statement that case_b's mean exceeds case_a's, judged by the Welch interval of the
     difference b - a (cases: those the comparison stands for, if more than the two)."""
     cases = cases or [case_a, case_b]
-    missing = _missing(runs, cases)
+    missing = _missing(runs, cases, column)
     if missing:
         return _part(statement, label, cases, ", ".join(missing), np.nan, np.nan, np.nan, "not run", ([], np.nan),
                      (0.0, 0.0))
