@@ -5,6 +5,7 @@ summary."""
 import shutil
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -31,8 +32,15 @@ def seed_list(opts, own):
     return list(opts.chosen) if opts.chosen else list(own[:opts.seeds])
 
 
+# where the parts' runs and results go instead of calibration/<part>/output (run_calibration's
+# --out: OUTPUT/<part>/, the summary in OUTPUT/)
+OUTPUT = None
+
+
 def output(part=""):
-    """calibration/[<part>/]output: where a part's runs and results go (git-ignored)."""
+    """calibration/[<part>/]output, or OUTPUT[/<part>]: where a part's runs and results go."""
+    if OUTPUT is not None:
+        return Path(OUTPUT) / part if part else Path(OUTPUT)
     return ROOT / "calibration" / part / "output" if part else ROOT / "calibration" / "output"
 
 
@@ -103,10 +111,19 @@ def variables_label(variables):
     return " ".join(f"{key}={value}" for key, value in variables)
 
 
+def is_done(out, marker):
+    """A run's folder holds a finished run: its marker (the file the deck writes last) exists,
+    and the run ended (runs.run_deck's run.done; a folder without the screen file of a run made
+    here, results copied from elsewhere, counts by its marker alone). A run killed while it
+    wrote its marker is not done."""
+    out = Path(out)
+    return (out / marker).exists() and ((out / runs.DONE).exists() or not (out / "screen.txt").exists())
+
+
 def run_unless_done(opts, deck, out, marker, what, variables):
-    """Runs a deck into `out` with these variables unless out/marker exists (or opts.redo),
+    """Runs a deck into `out` with these variables unless it is done (is_done; or opts.redo),
     saying which."""
-    if opts.redo or not (out / marker).exists():
+    if opts.redo or not is_done(out, marker):
         print(f"{what} ...", flush=True)
         wall = runs.run_deck(opts.exe, deck, out, variables, opts.nprocs)
         print(f"  done in {wall:.0f} s", flush=True)

@@ -69,11 +69,12 @@ summary.
 """
 import argparse
 import sys
+from pathlib import Path
 from dataclasses import dataclass
 
 import pandas as pd
 
-from flexnet import paper, runs, sliding_angle
+from flexnet import calibration_runs, paper, runs, sliding_angle
 from flexnet.sand_pile_runs import SAND_PILE_DECK, SEEDS, grid, materials, pile_angles
 from flexnet.calibration_runs import (ROOT, RunOptions, invert_increasing, output, run_folder, run_unless_done,
                                       save_runs, seed_list, update_references, variables_label, variables_tag,
@@ -385,7 +386,11 @@ def main(argv=None):
                         help="the lmp_auto to use (default: this checkout's, .venv/bin/lmp_auto, else the one on PATH)")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="a deck variable for every run (repeatable)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the runs and results instead of calibration/<part>/output: "
+                             "<out>/<part>/, the summary in <out>/ (reference still copies from the defaults)")
     args = parser.parse_args(argv)
+    calibration_runs.OUTPUT = args.out
     if not 1 <= args.repeats <= len(SEEDS):
         parser.error(f"--repeats must be between 1 and {len(SEEDS)}")
     if args.seeds and min(args.seeds) <= 10000:

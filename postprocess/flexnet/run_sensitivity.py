@@ -160,6 +160,8 @@ def main(argv=None):
     parser.add_argument("--full-scale-runs", type=Path, default=FULL_SCALE_RUNS,
                         help="run_statistics rows of the full-scale case, the first baseline while "
                              "full_base has no runs (default: the committed phi30 runs)")
+    parser.add_argument("--out", type=Path, default=OUTPUT,
+                        help="folder for the runs and the tables (default cases/sensitivity/output)")
     args = parser.parse_args(argv)
     unknown = [name for name in args.settings if name not in settings]
     if unknown:
@@ -167,9 +169,9 @@ def main(argv=None):
     for name in args.settings:
         deck, variables, _ = settings[name]
         for seed in args.seeds:
-            run_one(name, deck, variables, seed, args.exe, args.np, [tuple(v) for v in args.var])
+            run_one(name, deck, variables, seed, args.exe, args.np, [tuple(v) for v in args.var], args.out)
     if args.collect:
-        collect(settings, OUTPUT, args.full_scale_runs)
+        collect(settings, args.out, args.full_scale_runs)
     return 0
 
 

@@ -12,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+from flexnet import files
 from flexnet.decks import ROOT
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
@@ -63,10 +64,13 @@ def deck_command(exe, deck, variables=(), nprocs=1):
     return mpirun_prefix(nprocs) + [str(exe), "-in", str(deck)] + var_args(variables)
 
 
+DONE = "run.done"   # written into a run's folder once lmp_auto has ended without an error
+
+
 def run_deck(exe, deck, out, variables=(), nprocs=1):
     """Runs a deck from the repository root into the folder out (its -var out, relative to the
-    root), the screen output in out/screen.txt; returns the wall time (s), or raises naming
-    the command and the screen file."""
+    root), the screen output in out/screen.txt, and once it has ended well out/run.done (its
+    wall time); returns the wall time (s), or raises naming the command and the screen file."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     items = list(variables.items() if hasattr(variables, "items") else variables)
@@ -76,7 +80,9 @@ def run_deck(exe, deck, out, variables=(), nprocs=1):
         proc = subprocess.run(cmd, cwd=ROOT, stdout=screen, stderr=subprocess.STDOUT)
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed; see {out / 'screen.txt'}")
-    return time.time() - start
+    wall = time.time() - start
+    files.write_text(out / DONE, f"{wall:.1f} s\n")
+    return wall
 
 
 def loop_times(log_text):

@@ -4,7 +4,7 @@ sets, in the amplified or the real-size pile."""
 import pandas as pd
 
 from flexnet import compare_settings, pile_map, repose_angle
-from flexnet.calibration_runs import (ROOT, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs, seed_list, variables_label, variables_tag)
+from flexnet.calibration_runs import (ROOT, is_done, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs, seed_list, variables_label, variables_tag)
 from flexnet.dumps import read_last
 from flexnet.decks import deck_variables
 from flexnet import files
@@ -36,7 +36,7 @@ def pile_angles(opts, mu_r, mu_s, seed, plot=False, variables=None, record="angl
     out = run_folder("sand_pile", f"mur{mu_r}_mus{mu_s}_seed{seed}", given)
     variables = dict(given, mu_r=mu_r, mu_s=mu_s, seed=seed)
     what = f"sand pile: mu_r {mu_r}, mu_s {mu_s}, seed {seed}"
-    if not opts.redo and not (out / "pile.dump").exists():
+    if not opts.redo and not is_done(out, "pile.dump"):
         row = recorded_run(record, "sand_pile",
                            {"mu_r": mu_r, "mu_s": mu_s, "seed": seed,
                             "settings": variables_label(given)})

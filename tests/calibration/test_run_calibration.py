@@ -358,3 +358,15 @@ def test_reference_merges_a_run_by_its_names_not_its_floats(tmp_path, monkeypatc
     rc.update_references()
     assert len(pd.read_csv(ref / "grid.csv")) == 1
     assert list(pd.read_csv(ref / "grid_map.csv")["mu_s"]) == [0.6]
+
+
+def test_a_run_killed_while_it_wrote_its_marker_is_not_done(tmp_path):
+    # the marker alone does not make a run done when the run was made here (screen.txt) and did
+    # not end well (no run.done): a pile killed in its write_dump is run again, not read half written
+    (tmp_path / "pile.dump").write_text("ITEM: TIMESTEP\n")
+    assert calibration_runs.is_done(tmp_path, "pile.dump")          # copied results: no screen file
+    (tmp_path / "screen.txt").write_text("LIGGGHTS ...\n")
+    assert not calibration_runs.is_done(tmp_path, "pile.dump")      # killed
+    (tmp_path / "run.done").write_text("12.0 s\n")
+    assert calibration_runs.is_done(tmp_path, "pile.dump")
+    assert not calibration_runs.is_done(tmp_path, "column.dump")
