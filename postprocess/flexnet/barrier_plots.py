@@ -15,14 +15,15 @@ series has the load columns) and summary.csv (per run: first-contact time, final
 deflection, final deposit height and, with the load columns, the peaks of the load normal to
 the net, of the anchors' reaction and of the largest wire tension).
 """
+import re
 import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from flexnet import files, run_description
 from flexnet.plotting import command_line, guarded, pyplot, save
-from flexnet import files
 
 
 def read_timeseries(path):
@@ -124,9 +125,9 @@ def summary_row(label, frame):
             "T_max_peak_N": float(frame["T_max_N"].max()) if loads else np.nan}
 
 
-def plot_passing_ratio(runs, path, marks=()):
+def plot_passing_ratio(runs, path, marks=(), title=""):
     """runs: list of (label, frame since contact), runs of one label (seeds of one setting) in
-    one colour with one legend entry; marks: (label, P in %) drawn as lines."""
+    one colour with one legend entry; marks: (label, P in %) drawn as lines; title: which runs."""
     plt = pyplot()
     # more than three settings: the legend goes beside the axes, where it hides no curve
     beside = len({label for label, _ in runs}) > 3
@@ -141,17 +142,32 @@ def plot_passing_ratio(runs, path, marks=()):
         ax.annotate(label, (0.0, value), textcoords="offset points", xytext=(4, 4), fontsize=8)
     ax.set_xlabel("time since first contact (s)")
     ax.set_ylabel("particle passing ratio P (%)")
+    ax.set_title(f"Particle passing ratio: {title}" if title else "Particle passing ratio")
     ax.grid(alpha=0.3)
     if beside:
         ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
     else:
-        ax.legend()
+        ax.legend(loc="lower right")   # P rises from the left: the lower right is free
     save(fig, path)
 
 
-def plot_deposition(runs, path):
+def deposit_ceiling(runs, net_heights):
+    """The top of the deposition axis (m): 1.25 times the tallest net where the runs say how tall
+    (net_heights, m, NaN where unknown), else 1.25 times the highest 95th percentile of the
+    runs' deposits. Above it are only grains thrown up off the deposit for a sample or two."""
+    known = [h for h in net_heights if np.isfinite(h)]
+    if known:
+        return 1.25 * max(known)
+    return 1.25 * max(float(np.nanpercentile(frame["deposit_m"], 95)) for _, frame in runs)
+
+
+def plot_deposition(runs, path, net_heights=(), title=""):
+    """Deposition height at the net and the net's deflection against time since contact (Fig.
+    9), the deposition axis cut at deposit_ceiling and the samples above it said in a note."""
     plt = pyplot()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    ceiling = deposit_ceiling(runs, list(net_heights) or [np.nan])
+    above = [float(frame["deposit_m"].max()) for _, frame in runs if (frame["deposit_m"] > ceiling).any()]
     for label, frame in runs:
         top.plot(frame["t_impact_s"], frame["deposit_m"], label=label)
         line, = bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_m"], label=label)
@@ -159,16 +175,21 @@ def plot_deposition(runs, path):
             # the every-step peak: impacts between two samples show only here
             bottom.plot(frame["t_impact_s"], 1e3 * frame["deflection_peak_m"], ls="--",
                         color=line.get_color(), lw=0.8)
+    top.set_ylim(0.0, ceiling)
+    if above:
+        top.set_title(f"axis cut at {ceiling:.2f} m; above it, up to {max(above):.1f} m: grains in flight over "
+                      f"the net, which the deposit measure counts", fontsize=7)
     top.set_ylabel("deposition height at the net (m)")
     bottom.set_ylabel("net deflection along the slope (mm)\n(dashed: largest so far)")
     bottom.set_xlabel("time since first contact (s)")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
-    top.legend()
+    top.legend(loc="lower right")
+    fig.suptitle(f"Deposition and deflection: {title}" if title else "Deposition and deflection")
     save(fig, path)
 
 
-def plot_net_loads(runs, path):
+def plot_net_loads(runs, path, title=""):
     """P, deflection, the net's load and its anchors' reaction normal to it, and the largest
     wire tension against time since contact, one colour per run (runs: (label, frame since
     contact), each with the load columns)."""
@@ -192,8 +213,26 @@ def plot_net_loads(runs, path):
     for ax in axes[1]:
         ax.set_xlabel("time since first contact (s)")
     p_ax.legend(fontsize="small")
-    fig.suptitle("The net's loads beside P and its deflection")
+    fig.suptitle(f"The net's loads beside P and its deflection: {title}" if title
+                 else "The net's loads beside P and its deflection")
     save(fig, path)
+
+
+def default_title(paths):
+    """Which runs: their folders' names without the seed, each with its count of seeds."""
+    names = [re.sub(r"_seed\d+$", "", Path(p).resolve().parent.name) for p in paths]
+    counts = dict.fromkeys(names, 0)
+    for name in names:
+        counts[name] += 1
+    return ", ".join(f"{name} ({n} runs)" if n > 1 else name for name, n in counts.items())
+
+
+def net_height(folder):
+    """The net's height (m) from the run.json beside a time series; NaN without one."""
+    try:
+        return float(run_description.load(folder)["net_h_m"])
+    except (OSError, ValueError, KeyError):
+        return float("nan")
 
 
 def main(argv=None):
@@ -202,6 +241,8 @@ def main(argv=None):
     parser.add_argument("--labels", nargs="+",
                         help="a label per run (default: folder names); runs of one label share a colour")
     parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True, help="where the plots go")
+    parser.add_argument("--title", default="",
+                        help="which runs these are, for the plots' titles (default: the run folders' names)")
     parser.add_argument("--mark", nargs=2, action="append", metavar=("LABEL", "P"), default=[],
                         help="a reference passing ratio (%%) to draw, e.g. --mark 'paper' 1.7")
     args = parser.parse_args(argv)
@@ -214,13 +255,16 @@ def main(argv=None):
                if not np.isnan(first_contact_time(frame))]
     args.out_dir.mkdir(parents=True, exist_ok=True)
     files.write_csv(summary, args.out_dir / "summary.csv", index=False)
+    title = args.title or default_title(args.timeseries)
+    heights = [net_height(path.parent) for (_, frame), path in zip(frames, args.timeseries)
+               if not np.isnan(first_contact_time(frame))]
     if reached:
         marks = [(label, float(value)) for label, value in args.mark]
-        plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks)
-        plot_deposition(reached, args.out_dir / "deposition.png")
+        plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks, title)
+        plot_deposition(reached, args.out_dir / "deposition.png", heights, title)
         loaded = [(label, frame) for label, frame in reached if has_loads(frame)]
         if loaded:
-            plot_net_loads(loaded, args.out_dir / "net_loads.png")
+            plot_net_loads(loaded, args.out_dir / "net_loads.png", title)
     print(summary.to_string(index=False))
     return 0
 

@@ -80,37 +80,44 @@ def pick_pair(table, target, mu_s=None):
     return float(s0), float(reached[s0]), "smallest mu_r"
 
 
-def plot_map(table, picks, path):
+def plot_map(table, picks, path, title="Sand-pile grid of the amplified grains"):
     """Left: the mean angle against mu_r, one line per mu_s, with its interval, the targets
-    dashed; right: the iso-angle curves in the (mu_s, mu_r) plane and the picked pairs."""
+    dashed, and a cross on a point where a pile ran beyond the base; right: the iso-angle
+    curves in the (mu_s, mu_r) plane and the picked pairs (stars). A marker is named in a
+    legend only where one is drawn."""
     fig, (left, right) = pyplot().subplots(1, 2, figsize=(11, 4.5))
+    ran_off = table[table["ran_off"] > 0]
     for mu_s, column in table.groupby("mu_s"):
         column = column.sort_values("mu_r")
         err = np.vstack([column["repose_deg"] - column["ci_low"], column["ci_high"] - column["repose_deg"]])
         left.errorbar(column["mu_r"], column["repose_deg"], yerr=np.nan_to_num(err), marker="o", capsize=3,
                       label=f"mu_s {mu_s:g}")
-        off = column[column["ran_off"] > 0]
-        left.scatter(off["mu_r"], off["repose_deg"], marker="x", color="k", zorder=5)
+    if len(ran_off):
+        left.scatter(ran_off["mu_r"], ran_off["repose_deg"], marker="x", color="k", zorder=5,
+                     label="a pile ran beyond the base")
     for target in TARGETS:
         left.axhline(target, color="grey", ls="--", lw=0.8)
         curve = [(s, iso_mu_r(table, s, target)) for s in sorted(table["mu_s"].unique())]
         curve = [(s, r) for s, r in curve if not np.isnan(r)]
         if curve:
             right.plot([r for _, r in curve], [s for s, _ in curve], marker=".", label=f"{target:g} deg")
-    for target, (mu_s, mu_r, _) in picks.items():
-        if not np.isnan(mu_r):
-            right.scatter([mu_r], [mu_s], marker="*", s=120, color="k", zorder=5)
-            right.annotate(f"phi{target:g}", (mu_r, mu_s), textcoords="offset points", xytext=(5, 5))
+    picked = [(target, mu_s, mu_r) for target, (mu_s, mu_r, _) in picks.items() if not np.isnan(mu_r)]
+    for k, (target, mu_s, mu_r) in enumerate(picked):
+        right.scatter([mu_r], [mu_s], marker="*", s=120, color="k", zorder=5, label="picked pair" if k == 0 else None)
+        right.annotate(f"phi{target:g}", (mu_r, mu_s), textcoords="offset points", xytext=(5, 5))
     # intervals of two seeds can be tens of degrees wide: the axis follows the means
     means = table["repose_deg"].dropna()
     if len(means):
         left.set_ylim(min(means.min(), min(TARGETS)) - 4.0, max(means.max(), max(TARGETS)) + 4.0)
     left.set_xlabel("rolling friction mu_r (-)")
     left.set_ylabel("angle of repose (deg), mean and 95 % interval")
-    left.set_title("amplified piles (x: ran beyond the base)")
-    left.legend()
+    left.set_title("the mean angle of each point (dashed: Table 1's angles)", fontsize=9)
+    left.legend(fontsize=8, loc="best")
     right.set_xlabel("rolling friction mu_r (-)")
     right.set_ylabel("sliding friction mu_s (-)")
-    right.set_title("iso-angle curves, picked pairs (*)")
-    right.legend()
+    right.set_title("where each of Table 1's angles is reached" if right.lines else
+                    "no point reaches Table 1's angles", fontsize=9)
+    if right.lines or picked:
+        right.legend(fontsize=8, loc="best")
+    fig.suptitle(f"{title} ({int(table['piles'].sum()) if 'piles' in table else len(table)} piles)")
     save(fig, path)

@@ -44,6 +44,26 @@ from flexnet.plotting import command_line, guarded, pyplot, save
 PAPER_P = 1.7   # %: the paper's full-scale final P (Section 4)
 
 
+# the run description's fields as a reader of the chart names them (the CSV keeps the fields)
+FIELD_NAMES = {"E_scale": "contact stiffness, x Table 4's moduli", "dt_s": "time step (s)",
+               "e_grain": "restitution", "lambda_wire": "bond radius / net particle radius",
+               "mass_kg": "grain mass (kg)", "mu_r_net": "rolling friction on the net",
+               "mu_r_wall": "rolling friction on the walls", "net_h_m": "net height (m)",
+               "out_every_steps": "output interval (steps)", "x_tank_m": "storage tank length (m)",
+               "mu_s": "sliding friction", "mu_r": "rolling friction", "mu_sc": "grain-bed friction",
+               "mesh_m": "mesh size (m)", "E_wire_Pa": "wire modulus (Pa)", "material": "material set",
+               "gap_m": "basal gap (m)", "e_net": "restitution with the net", "ampl": "amplification factor"}
+
+
+def readable(change):
+    """A change as the chart labels it: "x_tank_m 1.6 -> 2.0" -> "storage tank length (m) 1.6 -> 2.0"."""
+    parts = []
+    for part in change.split(", "):
+        field, _, rest = part.partition(" ")
+        parts.append(f"{FIELD_NAMES.get(field, field)} {rest}".strip())
+    return ", ".join(parts)
+
+
 def setting_key(row, columns):
     return tuple("" if pd.isna(row[c]) else str(row[c]) for c in columns)
 
@@ -105,7 +125,7 @@ def tornado_table(runs, baselines, paper_p=PAPER_P, relative=False):
     return table.reindex(table["delta"].abs().sort_values(ascending=False).index).reset_index(drop=True)
 
 
-def plot_tornado(table, path, relative=False):
+def plot_tornado(table, path, relative=False, title="What moves the final P: each guessed input changed alone"):
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(10, 0.6 * len(table) + 1.5))
     y = np.arange(len(table))[::-1]
@@ -119,11 +139,12 @@ def plot_tornado(table, path, relative=False):
     ax.axvline(0.0, color="k", linewidth=0.8)
     ax.set_yticks(y)
     several = table["baseline"].nunique() > 1
-    ax.set_yticklabels([textwrap.fill(f"{c} ({b.rsplit('_seed', 1)[0]})" if several else c, 40)
-                        for c, b in zip(table["change"], table["baseline"])], fontsize=8)
+    ax.set_yticklabels([textwrap.fill(f"{readable(c)} (against {b.rsplit('_seed', 1)[0]})" if several else readable(c),
+                                      48) for c, b in zip(table["change"], table["baseline"])], fontsize=8)
     ax.set_xlabel("change of the final P (" + ("% of the baseline's P" if relative else "percentage points") +
                   ", 95 % interval)")
     ax.grid(axis="x", alpha=0.3)
+    ax.set_title(title)
     save(fig, path)
 
 
