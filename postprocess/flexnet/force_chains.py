@@ -197,16 +197,22 @@ def net_at(folder, step):
     return None
 
 
-def plot_front_view(contacts, threshold, path, title="", marks=(), net=None):
-    """Contacts of the band seen along the slope (y across, z up): width and colour by force;
-    with net (its particles' y, z), the net drawn under them, so that the openings the chains
-    bridge show (the front view of postprocess/front_view.py, the paper's Fig. 12)."""
+def plot_front_view(contacts, threshold, path, title="", marks=(), net=None, fmax=None):
+    """Contacts of the band seen along the slope (y across, z up): width and colour by force,
+    on one scale from 0 to fmax (N; default this dump's largest force) so that the pictures of
+    one run compare; with net (its particles' y, z), the net drawn under them, so that the
+    openings the chains bridge show (the front view of postprocess/front_view.py, the paper's
+    Fig. 12); without, the picture says that it has no net."""
     from matplotlib.collections import LineCollection
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     if net is not None and len(net):
         ax.scatter(net["y"], net["z"], s=4, color="#9a9a9a", zorder=0, label="net particles")
-    fmax = float(contacts["f"].max()) if len(contacts) else 1.0
+    if fmax is None:
+        fmax = float(contacts["f"].max()) if len(contacts) else 1.0
+    if net is None or not len(net):
+        ax.annotate("net not drawn: no net dump (net_vtk.<step>.dump or net.final.dump) beside the contacts",
+                    (0.01, 0.01), xycoords="axes fraction", fontsize=7, color="0.4")
     for subset, alpha in ((contacts[contacts["f"] <= threshold], 0.35),
                           (contacts[contacts["f"] > threshold], 1.0)):
         segments = np.stack([subset[["y1", "z1"]].to_numpy(), subset[["y2", "z2"]].to_numpy()], axis=1)
@@ -260,19 +266,24 @@ def main(argv=None):
     net_ids = tuple(args.net_ids) if args.net_ids else net_ids_from_log(args.log)
     args.out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
+    bands = []
     for path in args.dumps:
         contacts = read_contacts(path)
-        step = contacts.attrs["step"]
-        band = near_net(contacts, args.x_net, args.band)
+        bands.append((path, contacts.attrs["step"], near_net(contacts, args.x_net, args.band)))
+    # one colour scale for every picture of the call: the largest force of all the bands
+    fmax = max([float(band["f"].max()) for _, _, band in bands if len(band)] or [1.0])
+    source = Path(args.run or args.dumps[0].parent).resolve()   # the run, named in every title
+    run_name = source.parent.name if source.suffix == ".json" else source.name
+    for path, step, band in bands:
         measures, _ = arches(band, net_ids, args.mesh)
         local, marks = local_arches(band, net_ids, args.mesh)
         rows.append({"step": step, "time_s": step * args.dt, "contacts": len(band), **measures,
                      **local})
         plot_front_view(band, measures["strong_threshold_N"],
                         args.out_dir / f"force_chains.{step}.png",
-                        f"t = {step * args.dt:.2f} s: {measures['n_arches']} arches, arching share "
+                        f"{run_name}, t = {step * args.dt:.2f} s: {measures['n_arches']} arches, arching share "
                         f"{measures['arching_share']:.2f}; {local['n_local_arches']} openings "
-                        f"bridged, share {local['local_arch_share']:.2f}", marks, net_at(path.parent, step))
+                        f"bridged, share {local['local_arch_share']:.2f}", marks, net_at(path.parent, step), fmax)
     table = pd.DataFrame(rows).sort_values("step")
     files.write_csv(table, args.out_dir / "force_chains.csv", index=False)
     print(table.to_string(index=False))
