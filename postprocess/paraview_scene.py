@@ -72,13 +72,22 @@ def build_scene(run):
     glass.ColorArrayName = ["POINTS", ""]
 
     # from the side and above, looking at the net (in the turned frame the net stands at about
-    # x_net cos(slope), x_net sin(slope) below the tank)
+    # x_net cos(slope), x_net sin(slope) below the tank), from three times the net's size, so that its wires and openings show rather than the whole channel
     c, s = math.cos(math.radians(slope)), math.sin(math.radians(slope))
-    focus = [description["x_net_m"] * c, 0.0, -description["x_net_m"] * s]
+    focus = [description["x_net_m"] * c, 0.0,
+             -description["x_net_m"] * s + 0.5 * float(description.get("net_h_m", 1.0)) * c]
+    size = max(float(description.get("width_m", 1.0)), float(description.get("net_h_m", 1.0)))
+    direction = [-0.45, -0.80, 0.40]
+    norm = math.sqrt(sum(d * d for d in direction))
     view.CameraFocalPoint = focus
-    view.CameraPosition = [focus[0] - 0.5 * description["x_net_m"], focus[1] - 1.5 * description["x_net_m"],
-                           focus[2] + 0.7 * description["x_net_m"]]
+    view.CameraPosition = [f + 3.0 * size * d / norm for f, d in zip(focus, direction)]
     view.CameraViewUp = [0.0, 0.0, 1.0]
+    label = pv.Text(registrationName="title")
+    label.Text = run.resolve().name
+    caption = pv.Show(label, view)
+    caption.WindowLocation = "Upper Left Corner"
+    caption.Color = [0.0, 0.0, 0.0]
+    caption.FontSize = 14
     return view, len(particles), (shown, wires)
 
 
@@ -99,8 +108,11 @@ def main(argv=None):
     scene.UpdateAnimationUsingDataTimeSteps()
     times = list(pv.GetTimeKeeper().TimestepValues) or [0.0]
     scene.AnimationTime = times[args.step if -len(times) <= args.step < len(times) else -1]
-    for display, (array, title, place) in zip(coloured, (("type", "size group (type)", [0.78, 0.55]),
-                                                          ("fn_N", "bond normal force (N)", [0.78, 0.1]))):
+    # the two colour bars one above the other at the right edge, their labels on their left
+    # and their titles right-aligned above them, so that nothing runs into the other bar or off
+    # the picture
+    for display, (array, title, place) in zip(coloured, (("type", "size group", [0.92, 0.50]),
+                                                          ("fn_N", "bond force (N)", [0.92, 0.05]))):
         display.RescaleTransferFunctionToDataRange(False, True)
         bar = pv.GetScalarBar(pv.GetColorTransferFunction(array), view)
         bar.Title, bar.ComponentTitle = title, ""
@@ -108,9 +120,12 @@ def main(argv=None):
         bar.WindowLocation = "Any Location"
         bar.Position = place
         bar.ScalarBarLength = 0.33
+        bar.TextPosition = "Ticks left/bottom, annotations right/top"
+        bar.HorizontalTitle = 1
+        bar.TitleJustification = "Right"
+        bar.AutomaticLabelFormat, bar.LabelFormat, bar.RangeLabelFormat = 0, "%.3g", "%.3g"
         bar.TitleFontSize, bar.LabelFontSize = 14, 12
     pv.SaveState(str(args.run / "scene" / "scene.pvsm"))
-    pv.ResetCamera(view)
     if args.screenshot:
         pv.SaveScreenshot(str(args.screenshot), view, ImageResolution=list(args.size))
         print(f"paraview_scene: {steps} steps, {args.screenshot}", flush=True)
