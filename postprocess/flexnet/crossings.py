@@ -23,6 +23,7 @@ Example (from the repository root, after a full-scale run with -var crossings_ev
       --csv crossings.csv --plot crossings.png
 """
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -102,9 +103,9 @@ def cumulative_by_time(crossings, total_kg, interval):
     return table
 
 
-def plot_crossings(crossings, width, net_bottom, net_top, path):
+def plot_crossings(crossings, width, net_bottom, net_top, path, title=""):
     """Front view (looking down the slope) of the crossing points over the net's outline; the
-    channel's centre line is y = 0."""
+    channel's centre line is y = 0; title: which run."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 6))
     ax.add_patch(plt.Rectangle((-0.5 * width, net_bottom), width, net_top - net_bottom, fill=False,
@@ -118,6 +119,8 @@ def plot_crossings(crossings, width, net_bottom, net_top, path):
     ax.set_ylabel("height above the bed z (m)")
     ax.set_aspect("equal")
     ax.legend(loc="best", fontsize=8)
+    ax.set_title(f"Where the passing grains passed the net: {title}" if title else
+                 "Where the passing grains passed the net", fontsize=10)
     save(fig, path)
 
 
@@ -156,7 +159,9 @@ def main(argv=None):
     if args.by_time:
         files.write_csv(cumulative_by_time(crossings, args.total_kg, args.interval), args.by_time)
     if args.plot:
-        plot_crossings(crossings, args.width, args.net_bottom, args.net_top, args.plot)
+        source = Path(args.run or args.dump).resolve()   # the run, named in the title
+        plot_crossings(crossings, args.width, args.net_bottom, args.net_top, args.plot,
+                       source.name if source.is_dir() else source.parent.name)
     return 0
 
 

@@ -69,7 +69,9 @@ def segregation(atoms, x_net, length, bin_height):
     return pd.DataFrame(rows)
 
 
-def plot(profile, seg, path):
+def plot(profile, seg, path, title=""):
+    """The wedge's surface upstream of the net and the small and large groups' shares by height;
+    title: which run."""
     plt = pyplot()
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4), gridspec_kw={"width_ratios": [2, 1]})
     left.fill_between(profile["distance_to_net_m"], profile["height_m"], color="tan")
@@ -81,8 +83,9 @@ def plot(profile, seg, path):
     right.plot(seg["large_percent"], seg["z_m"], "s-", label="large (groups 3, 4)")
     right.set_xlabel("share of the mass (%)")
     right.set_ylabel("height (m)")
-    right.legend()
+    right.legend(loc="best")
     right.grid(alpha=0.3)
+    fig.suptitle(f"Final deposit and its segregation: {title}" if title else "Final deposit and its segregation")
     save(fig, path)
 
 
@@ -107,7 +110,7 @@ def main(argv=None):
     args.out_dir.mkdir(parents=True, exist_ok=True)
     files.write_csv(profile, args.out_dir / "deposit_profile.csv", index=False)
     files.write_csv(seg, args.out_dir / "segregation.csv", index=False)
-    plot(profile, seg, args.out_dir / "deposit_profile.png")
+    plot(profile, seg, args.out_dir / "deposit_profile.png", Path(args.dump).resolve().parent.name)
     print(seg.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     return 0
 

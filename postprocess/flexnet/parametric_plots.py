@@ -216,6 +216,7 @@ def plot_design_charts(table, path, d_rm_label):
         axes[2].legend()
     for ax in axes:
         ax.grid(alpha=0.3)
+    fig.suptitle("Parametric study (Table 5): final P and time to a stable deposit, means with 95 % intervals over the seeds")
     save(fig, path)
 
 
@@ -282,6 +283,7 @@ def plot_drm_chart(table, path, d_rm_label, net_top=None):
     axes[0].legend(fontsize=8)
     for ax in axes:
         ax.grid(alpha=0.3)
+    fig.suptitle("P, stabilisation and deposit against the relative mesh size, both mesh families")
     save(fig, path)
 
 
@@ -542,8 +544,10 @@ def main(argv=None):
                 curves.setdefault(curve_label(row), []).append(since_contact(frame))
         if curves:
             # each case's seeds under one label, so in one colour (plot_passing_ratio)
+            group = "Group 1, the friction angle" if cases is GROUP1 else "Group 2, the mesh size"
             plot_passing_ratio([(f"{label} ({len(frames)} run{'s' if len(frames) > 1 else ''})", frame)
-                                for label, frames in curves.items() for frame in frames], args.out_dir / name)
+                                for label, frames in curves.items() for frame in frames], args.out_dir / name,
+                               title=f"Table 5's {group}")
     if missing:
         # the tables and statements need the summary only; the curves need each run's folder
         print(f"parametric_plots: {len(missing)} runs of the summary have no time series next to it "

@@ -55,7 +55,7 @@ def read_run(folder):
     return (pd.read_csv(folder / "deposit_profile.csv"), pd.read_csv(folder / "segregation.csv"))
 
 
-def plot(runs, path):
+def plot(runs, path, title="Final deposition wedges"):
     """runs: list of (label, profile, segregation)."""
     plt = pyplot()
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [2, 1]})
@@ -70,6 +70,7 @@ def plot(runs, path):
     right.set_xlabel("small groups (1, 2): share of the mass (%)")
     right.set_ylabel("height (m)")
     right.grid(alpha=0.3)
+    fig.suptitle(title)
     save(fig, path)
 
 
@@ -81,6 +82,7 @@ def main(argv=None):
     parser.add_argument("--threshold", type=float, default=0.1,
                         help="surface height where the wedge ends (m, default 0.1)")
     parser.add_argument("--name", default="wedges", help="file names: NAME.csv, NAME.png")
+    parser.add_argument("--title", default="", help="what the runs are, for the plot's title (default: their folders)")
     parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True)
     args = parser.parse_args(argv)
     labels = args.labels or [f.name for f in args.folders]
@@ -91,7 +93,8 @@ def main(argv=None):
                           for label, profile, seg in runs])
     args.out_dir.mkdir(parents=True, exist_ok=True)
     files.write_csv(table, args.out_dir / f"{args.name}.csv", index=False)
-    plot(runs, args.out_dir / f"{args.name}.png")
+    plot(runs, args.out_dir / f"{args.name}.png",
+         f"Final deposition wedges: {args.title or ', '.join(f.resolve().name for f in args.folders)}")
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     return 0
 
