@@ -7,6 +7,7 @@
 #include "fix_bond_parallel.h"
 
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 #include "atom.h"
@@ -152,7 +153,7 @@ void FixBondParallel::check_contact_coupling(int substep_bit)
 {
   if (!contacts.connected)
     error->all(FLERR, "fix bond/parallel: 'coupling contact' needs pair_style gran model hertz tangential history "
-                      "rolling_friction cdt/own with contact_loop own (the loop that records the net's contacts)");
+                      "rolling_friction cdt/own with contact_loop flexnet (the loop that records the net's contacts)");
   if (force->newton_pair)
     error->all(FLERR, "fix bond/parallel: 'coupling contact' needs newton off for the pair style");
   contacts.connected = false;  // the pair style connects again at the next init
@@ -503,4 +504,11 @@ void FixBondParallel::restart(char *buf)
 double FixBondParallel::memory_usage()
 {
   return static_cast<double>(store.bytes() + list.bytes());
+}
+
+void *FixBondParallel::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (std::strcmp(name, flexnet::kNetContactsName) != 0) return NULL;
+  return contact_records();
 }

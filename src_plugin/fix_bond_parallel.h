@@ -71,6 +71,8 @@ public:
   {
     return settings.coupling == flexnet::kCouplingContact ? &contacts : NULL;
   }
+  // flexnet::kNetContactsName: contact_records(), for the contact loop (fix_bond_parallel_contacts.h)
+  void *extract(const char *name, int &dim);
 
 private:
   flexnet::BondParallelSettings settings;

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: fix bond/parallel's 'coupling contact', the grains'
    contacts with the net recorded for the net's sub-steps. The package's
-   contact loop (pair_gran_contact_loop.cpp, contact_loop own) records every
+   contact loop (pair_gran_contact_loop.cpp, contact_loop flexnet) records every
    contact of an atom of the substep group with an atom the sub-steps do not
    move when it evaluates the contacts (bond_parallel_substep_kernel.h); the
    next step's sub-steps re-evaluate them. Records name the atom by its
@@ -18,6 +18,11 @@
 
 namespace flexnet {
 
+// The one tie between the contact loop and the net: a fix that wants its atoms' contacts
+// recorded answers Fix::extract(kNetContactsName, dim) with its NetContactRecords (NULL when it
+// does not), so the loop needs this header only, not the fix's.
+const char *const kNetContactsName = "flexnet/net_contacts";
+
 class NetContactRecords {
 public:
   NetContactRecords() : connected(false), groupbit(0), step_(-1) {}
@@ -31,7 +36,7 @@ public:
   int atom(int r) const { return atoms_[r]; }
   const double *record(int r) const;
 
-  bool connected;  // a contact loop that records the contacts is set up (pair_style gran, own loop)
+  bool connected;  // a contact loop that records the contacts is set up (pair_style gran, the package's loop)
   int groupbit;    // the atoms whose contacts are recorded (the substep group's bit)
 
 private:

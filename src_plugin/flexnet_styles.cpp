@@ -8,6 +8,7 @@
 #include "lammps.h"
 #include "fix_bond_parallel.h"
 #include "fix_wirenet.h"
+#include "pair_gran_contact_loop.h"
 #include "private_access.h"
 #include "rolling_model_cdt_own.h"
 
@@ -31,8 +32,10 @@ const FixStyle kFixStyles[] = {
 
 void flexnet::register_styles(LAMMPS_NS::LAMMPS *lmp)
 {
-  // Contact sub-models live in process-wide factories, so they survive LIGGGHTS's `clear`.
-  register_rolling_model_cdt_own();
+  // Contact sub-models and pair styles live in process-wide factories, so they survive
+  // LIGGGHTS's `clear`: the rolling model with its combinations, the package's contact loop as
+  // the pair style of hertz tangential history cdt/own.
+  register_rolling_model_cdt_own(&create_pair_gran_contact_loop);
   // Fix styles live in the Modify instance, which `clear` recreates: see README (restrictions).
   for (const FixStyle &style : kFixStyles) fix_map(lmp->modify)[style.name] = style.create;
   // Commands live in the Input instance, which `clear` keeps.

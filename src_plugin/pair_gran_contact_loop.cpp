@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 #include "bond_parallel_substep_kernel.h"
-#include "fix_bond_parallel.h"
+#include "fix.h"
+#include "modify.h"
 #include "fix_bond_parallel_contacts.h"
 #include "pair_gran_contact_loop.h"
 #include "pair_gran_contact_loop_kernel.h"
@@ -50,8 +51,9 @@ public:
     contact_.limit_force = false;
   }
 
-  // contact_loop own|stock is this class's; the rest goes to the library's models, whose own
-  // values of the settings the own loop follows are read here too
+  // contact_loop flexnet|stock is this class's (own: the old name of flexnet, kept as an
+  // alias); the rest goes to the library's models, whose values of the settings the
+  // package's loop follows are read here too
   void settings(int nargs, char **args, IContactHistorySetup *hsetup)
   {
     std::vector<char *> rest;
@@ -61,10 +63,11 @@ public:
         continue;
       }
       const char *value = i + 1 < nargs ? args[i + 1] : "";
-      if (std::strcmp(value, "own") != 0 && std::strcmp(value, "stock") != 0)
+      const bool package = std::strcmp(value, "flexnet") == 0 || std::strcmp(value, "own") == 0;
+      if (!package && std::strcmp(value, "stock") != 0)
         lmp_->error->all(FLERR,
-                         flexnet::format("%s: %s must be own or stock, got '%s'", kStyle, kKeyword, value).c_str());
-      own_ = std::strcmp(value, "own") == 0;
+                         flexnet::format("%s: %s must be flexnet or stock, got '%s'", kStyle, kKeyword, value).c_str());
+      own_ = package;
       ++i;
     }
     StockLoop::settings(static_cast<int>(rest.size()), rest.empty() ? NULL : &rest[0], hsetup);
@@ -92,13 +95,15 @@ public:
     betaeff_ = registry.getMatrixProperty("betaeff", kStyle)->data;
     coeffFrict_ = registry.getMatrixProperty("coeffFrict", kStyle)->data;
     coeffRollFrict_ = registry.getMatrixProperty("coeffRollFrict", kStyle)->data;
-    // the nets of fix bond/parallel ... coupling contact, whose contacts this loop records
+    // the nets whose contacts this loop records (fix bond/parallel ... coupling contact): the
+    // fixes that answer extract(kNetContactsName), fix_bond_parallel_contacts.h
     nets_.clear();
     if (!own_) return;
     Modify *modify = lmp_->modify;
     for (int f = 0; f < modify->nfix; ++f) {
-      if (std::strcmp(modify->fix[f]->style, "bond/parallel") != 0) continue;
-      flexnet::NetContactRecords *net = static_cast<FixBondParallel *>(modify->fix[f])->contact_records();
+      int dim = 0;
+      flexnet::NetContactRecords *net =
+          static_cast<flexnet::NetContactRecords *>(modify->fix[f]->extract(flexnet::kNetContactsName, dim));
       if (!net) continue;
       net->connected = true;
       nets_.push_back(net);
@@ -331,7 +336,7 @@ private:
   }
 
   LAMMPS *lmp_;             // the library's template keeps its own pointers private
-  bool own_;                // contact_loop own (default) or stock
+  bool own_;                // contact_loop flexnet (default; own, its old name) or stock
   std::string stock_only_;  // a setting switched on that only the stock loop computes
   flexnet::ContactSettings contact_;
   bool stop_limit_;  // rolling_friction cdt/own's stopLimit

@@ -2,7 +2,8 @@
    liggghts-flexnet: the package's own contact loop for pair_style gran
    with model hertz tangential history rolling_friction cdt/own (the
    combination every deck of the package uses), chosen by the pair style's
-   keyword contact_loop own (the default) or stock.
+   keyword contact_loop flexnet (the default; own, its old name, is an alias)
+   or stock.
 
    The same contacts, forces, torques and contact history as LIGGGHTS's
    loop (pair_gran_contact_loop_kernel.h, in the library's operations and
@@ -37,7 +38,7 @@ class IGranularPairStyle;
 
 namespace flexnet {
 // The pair style for model hertz tangential history rolling_friction cdt/own (cohesion off,
-// surface default), registered for that combination by rolling_model_cdt_own.cpp.
+// surface default), registered for that combination by flexnet_styles.cpp.
 LIGGGHTS::PairStyles::IGranularPairStyle *create_pair_gran_contact_loop(LAMMPS_NS::LAMMPS *lmp,
                                                                         LAMMPS_NS::PairGran *parent, int64_t hash);
 }  // namespace flexnet

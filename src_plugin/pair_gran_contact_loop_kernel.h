@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    liggghts-flexnet: the grain-grain contacts of the package's own contact
-   loop for pair_style gran (contact_loop own) as pure functions with no
+   loop for pair_style gran (contact_loop flexnet) as pure functions with no
    LIGGGHTS dependency: Hertz normal force with viscous damping, Mindlin
    tangential spring with history and Coulomb limit (the physics of
    LIGGGHTS's "model hertz tangential history" with its default surface

@@ -9,7 +9,7 @@
 ------------------------------------------------------------------------- */
 
 #include "liggghts_granular_templates.h"
-#include "pair_gran_contact_loop.h"
+#include "rolling_model_cdt_own.h"
 
 using namespace LAMMPS_NS;
 using namespace LIGGGHTS;
@@ -29,12 +29,9 @@ Walls::IGranularWall *create_wall(LAMMPS *lmp, FixWallGran *parent, int64_t hash
   return new Walls::Granular<ContactModel<Style>>(lmp, parent, hash);
 }
 
-// the library's factories keep their creator type private: the pair creator's own type here
-typedef PairStyles::IGranularPairStyle *(*PairCreator)(LAMMPS *, PairGran *, int64_t);
-
 template <int NORMAL, int TANGENTIAL, int COHESION>
-void add_combination(
-    PairCreator pair_creator = &create_pair<GranStyle<NORMAL, TANGENTIAL, COHESION, ROLLING_CDT_OWN, SURFACE_DEFAULT>>)
+void add_combination(flexnet::GranPairCreator pair_creator =
+                         &create_pair<GranStyle<NORMAL, TANGENTIAL, COHESION, ROLLING_CDT_OWN, SURFACE_DEFAULT>>)
 {
   typedef GranStyle<NORMAL, TANGENTIAL, COHESION, ROLLING_CDT_OWN, SURFACE_DEFAULT> Style;
   PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, pair_creator);
@@ -43,7 +40,7 @@ void add_combination(
 
 }  // namespace
 
-void flexnet::register_rolling_model_cdt_own()
+void flexnet::register_rolling_model_cdt_own(GranPairCreator hertz_history)
 {
   static bool done = false;  // the factories are process-wide singletons
   if (done) return;
@@ -51,8 +48,8 @@ void flexnet::register_rolling_model_cdt_own()
 
   ContactModels::Factory::instance().addRollingModel(flexnet::kCdtOwnName, ROLLING_CDT_OWN);
   // The combinations the cases and calibration decks use, plus their Hooke twins; the decks'
-  // own combination with the package's contact loop (pair_gran_contact_loop.h).
-  add_combination<HERTZ, TANGENTIAL_HISTORY, COHESION_OFF>(&flexnet::create_pair_gran_contact_loop);
+  // own combination with the pair style handed in (the package's contact loop).
+  add_combination<HERTZ, TANGENTIAL_HISTORY, COHESION_OFF>(hertz_history);
   add_combination<HOOKE, TANGENTIAL_HISTORY, COHESION_OFF>();
   add_combination<HERTZ, TANGENTIAL_NO_HISTORY, COHESION_OFF>();
 }

@@ -128,9 +128,14 @@ private:
 namespace flexnet {
 // The model's name in pair_style gran and fix wall/gran commands.
 const char *const kCdtOwnName = "cdt/own";
+// What makes the pair style of a model combination (the type of LIGGGHTS's pair-style factory).
+typedef LIGGGHTS::PairStyles::IGranularPairStyle *(*GranPairCreator)(LAMMPS_NS::LAMMPS *, LAMMPS_NS::PairGran *,
+                                                                     int64_t);
 // Registers "cdt/own" with LIGGGHTS's contact-model factory and the pair and wall
-// template instances of every model combination listed in rolling_model_cdt_own.cpp.
-void register_rolling_model_cdt_own();
+// template instances of every model combination listed in rolling_model_cdt_own.cpp; the
+// pair style of hertz tangential history cdt/own is hertz_history's (the package's contact
+// loop, which flexnet_styles.cpp hands in), the others LIGGGHTS's template.
+void register_rolling_model_cdt_own(GranPairCreator hertz_history);
 }  // namespace flexnet
 
 #endif

@@ -16,7 +16,7 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            same flow and binary: step times, and, when valgrind is installed (Debian package
            valgrind), the instructions executed per step (callgrind), a count that the
            machine's noise does not move.
-  contacts the package's contact loop (pair_style gran ... contact_loop own) against LIGGGHTS's
+  contacts the package's contact loop (pair_style gran ... contact_loop flexnet) against LIGGGHTS's
            (contact_loop stock), same binary, a deck switch: LIGGGHTS's "Pair time" of a piece
            of the demo (10,000 steps from t = 0.6 s, its 611 grains settling in the tank, from
            a restart file the benchmark makes first) and, from --restart, of the full-scale
@@ -381,17 +381,17 @@ def bench_contacts(exe, quick, repeat=5, restart=None):
 def contact_loop_figures(exe, pieces, repeat):
     rows = []
     for name, (deck, variables) in pieces.items():
-        times = {"stock": [], "own": []}
+        times = {"stock": [], "flexnet": []}
         ratios = []
         for _ in range(repeat):
-            for loop in ("stock", "own"):
+            for loop in ("stock", "flexnet"):
                 with tempfile.TemporaryDirectory() as out:
                     runs, _, text = run_lmp_log(exe, ["-in", deck, "-var", "out", out],
                                                 dict(variables, contact_loop=loop), 1, ROOT, Path(out, "log.liggghts"))
                 times[loop].append(pair_seconds(text) / runs[-1][2])
-            ratios.append(times["stock"][-1] / times["own"][-1])
+            ratios.append(times["stock"][-1] / times["flexnet"][-1])
         contacts = count_contacts(exe, deck, dict(variables, contact_loop="stock"), variables["run_steps"])
-        stock, own = median(times["stock"]), median(times["own"])
+        stock, own = median(times["stock"]), median(times["flexnet"])
         print(f"  {name}: {contacts:.0f} contacts, pair loop stock {stock * 1e3:.4f} / own {own * 1e3:.4f} ms/step, "
               f"speed-up {median(ratios):.3f}", flush=True)
         rows += [{"figure": f"{name}: contacts between particles (mean of 4 counts)", "value": contacts, "unit": "-"},

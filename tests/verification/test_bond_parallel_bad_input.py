@@ -91,8 +91,8 @@ def test_bonded_atom_outside_the_group(tmp_path):
                                   "group           one id 1\nfix             bonds one bond/parallel"))
 
 
-def test_contact_coupling_needs_the_own_contact_loop(tmp_path):
+def test_contact_coupling_needs_the_packages_contact_loop(tmp_path):
     # LIGGGHTS's loop (the deck's default pair style) does not linearise the net's contacts
     expect_error(tmp_path, {"nsub": -1, "coupling": "contact"},
                  ["fix bond/parallel: 'coupling contact' needs pair_style gran model hertz tangential "
-                  "history rolling_friction cdt/own with contact_loop own"])
+                  "history rolling_friction cdt/own with contact_loop flexnet"])

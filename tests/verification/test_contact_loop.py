@@ -1,4 +1,4 @@
-"""The package's own contact loop (pair_style gran ... contact_loop own, src_plugin/doc/
+"""The package's contact loop (pair_style gran ... contact_loop flexnet, src_plugin/doc/
 pair_gran_contact_loop.md) against LIGGGHTS's (contact_loop stock): the same run of the demo
 deck, shortened so that 30 kg of grains pour, settle, flow, strike the net, deflect it and pass
 (50,000 steps), gives the same time series, the same final grains and the same restart file
@@ -32,20 +32,22 @@ def run_demo(out, variables, nprocs=1):
     return proc
 
 
-@pytest.mark.parametrize("nprocs, extra", [(1, {}), (2, {}), (1, {"contacts_every": 5000})])
-def test_own_loop_gives_the_stock_loops_bits(tmp_path, nprocs, extra):
-    for loop in ("stock", "own"):
+# "own" is the old name of "flexnet" (an alias): run once, on 1 rank, it gives the same bits too
+@pytest.mark.parametrize("nprocs, extra, name", [(1, {}, "flexnet"), (2, {}, "flexnet"),
+                                                 (1, {"contacts_every": 5000}, "flexnet"), (1, {}, "own")])
+def test_packages_loop_gives_the_stock_loops_bits(tmp_path, nprocs, extra, name):
+    for loop in ("stock", name):
         proc = run_demo(tmp_path / loop, dict(FLOW, contact_loop=loop, **extra), nprocs)
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
-    series = (tmp_path / "own" / "timeseries.csv").read_text().splitlines()
+    series = (tmp_path / name / "timeseries.csv").read_text().splitlines()
     last = dict(zip(series[0].split(","), map(float, series[-1].split(","))))
     assert last["P_percent"] > 0.5 and last["deflection_peak_m"] > 1e-4  # grains struck the net and passed
-    for name in COMPARED:
-        assert (tmp_path / "own" / name).read_bytes() == (tmp_path / "stock" / name).read_bytes(), name
+    for file in COMPARED:
+        assert (tmp_path / name / file).read_bytes() == (tmp_path / "stock" / file).read_bytes(), file
 
 
 def test_unknown_loop_is_an_error_naming_the_keyword(tmp_path):
     proc = run_demo(tmp_path, dict(FLOW, contact_loop="fast", t_flow=2e-5, t_settle=2e-5))
     errors = " ".join(line for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("ERROR"))
     assert proc.returncode == 1
-    assert "pair_style gran: contact_loop must be own or stock, got 'fast'" in errors
+    assert "pair_style gran: contact_loop must be flexnet or stock, got 'fast'" in errors
