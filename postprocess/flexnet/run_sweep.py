@@ -207,9 +207,10 @@ def run_all(tasks, args):
         raise errors[0]
 
 
-def submit_slurm(case, nprocs, exe, redo, variables):
-    """Submits one case as an sbatch job (unless it is done or its job still runs); returns
-    the job id or None."""
+def submit_slurm(case, nprocs, exe, redo, variables, limits=None):
+    """Submits one case as an sbatch job through the project's job script (unless it is done or
+    its job still runs; limits: sbatch's time, partition and account, when given); returns the
+    job id or None."""
     variables = case_variables(case, variables)
     values = deck_variables(case_deck(case), variables)
     out = output_dir(case, values)
@@ -222,11 +223,14 @@ def submit_slurm(case, nprocs, exe, redo, variables):
     if state == "done":
         print(f"{case}: done before", flush=True)
         return None
-    # inside the allocation, Open MPI's mpirun places its ranks on the job's nodes
-    cmd = case_command(case, nprocs, exe, state, out, variables)
-    script = out / "job.sh"
-    script.write_text(slurm.job_script(f"flexnet-{case}", nprocs, cmd, out / "slurm.out", ROOT))
-    job_id = slurm.submit(script)
+    # the job script starts the ranks with srun inside the allocation: the deck's own command
+    # line without mpirun, from the repository root
+    deck_args = case_command(case, 1, exe, state, out, variables)[2:]
+    cmd = slurm.sbatch_command(f"flexnet-{case}", nprocs, deck_args, out / "slurm.out", ROOT,
+                               Path(exe).resolve() if Path(exe).exists() else exe, **(limits or {}))
+    (out / "job.sh").write_text("#!/bin/sh\n# how this case was submitted (flexnet sweep --slurm)\ncd "
+                                + shlex.quote(str(ROOT)) + "\n" + shlex.join(str(c) for c in cmd) + "\n")
+    job_id = slurm.submit(cmd)
     id_file.write_text(job_id + "\n")
     print(f"{case}: submitted as Slurm job {job_id} ({nprocs} ranks)", flush=True)
     return job_id
@@ -381,6 +385,10 @@ def main(argv=None):
     parser.add_argument("--redo", action="store_true", help="start finished cases again")
     parser.add_argument("--slurm", action="store_true",
                         help="submit one sbatch job per case instead of running here")
+    parser.add_argument("--time", help="with --slurm: each job's time limit (Slurm's format, e.g. 02:00:00; "
+                                       "default the job script's, 4 hours)")
+    parser.add_argument("--partition", help="with --slurm: the partition (default: the cluster's)")
+    parser.add_argument("--account", help="with --slurm: the account to charge (default: the cluster's)")
     parser.add_argument("--no-wait", action="store_true",
                         help="with --slurm: submit and return (collect later with --collect)")
     parser.add_argument("--collect", "--summary-only", dest="summary_only", action="store_true",
@@ -416,7 +424,8 @@ def main(argv=None):
             for case in cases:
                 for seed in args.seeds or [None]:
                     variables = seed_variables(args.var, seed)
-                    job = submit_slurm(case, args.np, args.exe, args.redo, variables)
+                    job = submit_slurm(case, args.np, args.exe, args.redo, variables,
+                                       {"time": args.time, "partition": args.partition, "account": args.account})
                     if job:
                         label = runs.seed_folder(case, seed)
                         jobs[label] = (job, deck_variables(case_deck(case), case_variables(case, variables)))

@@ -181,13 +181,17 @@ def test_time_left_follows_the_recent_rate():
     assert line.endswith("30.0 min so far, about 112 min left")
 
 
-def test_job_script(tmp_path):
-    text = slurm.job_script("flexnet-2-3", 8, ["mpirun", "-np", "8", "lmp_auto", "-in", "x y"],
-                            tmp_path / "slurm.out", tmp_path)
-    lines = text.splitlines()
-    assert lines[0] == "#!/bin/sh" and "#SBATCH --ntasks=8" in lines
-    assert "#SBATCH --job-name=flexnet-2-3" in lines
-    assert lines[-1] == "mpirun -np 8 lmp_auto -in 'x y'"
+def test_sbatch_command_runs_the_projects_job_script(tmp_path):
+    # flexnet sweep --slurm submits the job script a plain sbatch uses, with the deck's own
+    # command line (no mpirun: the script's srun starts the ranks) and the limits given
+    cmd = slurm.sbatch_command("flexnet-2-3", 8, ["cases/parametric/in.2-3", "-var", "out", "x y"],
+                               tmp_path / "slurm.out", tmp_path, "/opt/lmp_auto", time="02:00:00", account="geo")
+    assert cmd[:2] == ["sbatch", "--parsable"] and "--ntasks=8" in cmd and "--job-name=flexnet-2-3" in cmd
+    assert "--time=02:00:00" in cmd and "--account=geo" in cmd and not any(c.startswith("--partition") for c in cmd)
+    assert f"--chdir={tmp_path}" in cmd and "--export=ALL,FLEXNET_LMP_AUTO=/opt/lmp_auto" in cmd
+    assert cmd[-5:] == [slurm.JOB_SCRIPT, "cases/parametric/in.2-3", "-var", "out", "x y"]
+    script = (ROOT / slurm.JOB_SCRIPT).read_text()
+    assert "#SBATCH --time=" in script and 'exec srun --mpi="${FLEXNET_SRUN_MPI:-pmix}"' in script
 
 
 def test_wall_time_of_an_appended_log(tmp_path):

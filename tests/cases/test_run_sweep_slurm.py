@@ -89,7 +89,8 @@ def test_sweep_through_slurm(slurm, tmp_path):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "submitted as Slurm job" in proc.stdout and "[ended] 1-3" in proc.stdout
     job_id = (out / "slurm_job_id").read_text().strip()
-    assert job_id.isdigit() and "#SBATCH --ntasks=1" in (out / "job.sh").read_text()
+    assert job_id.isdigit() and "--ntasks=1" in (out / "job.sh").read_text()
+    assert "cases/common/run_deck.sbatch" in (out / "job.sh").read_text()
     row = pd.read_csv(summary).iloc[0]
     assert bool(row["finished"]) and 0.1 < row["t_contact_s"] < 0.7
     # the same run on this machine (1 rank) gives the same numbers
@@ -103,3 +104,17 @@ def test_sweep_through_slurm(slurm, tmp_path):
     # submitted again: done, nothing new
     again = subprocess.run(cmd, cwd=ROOT, env=slurm, capture_output=True, text=True, timeout=300)
     assert "1-3: done before" in again.stdout
+
+
+def test_plain_sbatch_runs_a_deck_on_two_ranks(slurm, tmp_path):
+    # the job script as a user submits it by hand: two tasks, srun through PMIx, one MPI run
+    out = tmp_path / "plain"
+    cmd = ["sbatch", "--wait", "--ntasks=2", "--time=00:10:00", f"--output={tmp_path / 'slurm.out'}",
+           f"--export=ALL,FLEXNET_LMP_AUTO={os.environ.get('LMP_AUTO', 'lmp_auto')}",
+           "cases/common/run_deck.sbatch", "cases/parametric/in.1-3", "-var", "out", str(out)]
+    for key, value in TINY:
+        cmd += ["-var", key, value]
+    proc = subprocess.run(cmd, cwd=ROOT, env=slurm, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr + (tmp_path / "slurm.out").read_text()[-3000:]
+    log = (out / "log.liggghts").read_text()
+    assert "on 2 procs for" in log and (out / "restart.end").exists()
