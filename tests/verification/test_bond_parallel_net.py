@@ -4,7 +4,8 @@ restart.
 - A net hanging from its top edge comes to rest: the anchored particles then carry the whole
   net's weight (statics, tolerance 1e-5) and nothing moves any more.
 - A trampoline (held on all four edges, gravity across its plane) gives the same positions,
-  velocities and bond forces on 1, 2, 3 and 4 ranks, loses no atom and no bond, and breaks the
+  velocities and bond forces on 1, 2, 3, 4 and 8 ranks (8 oversubscribed on a 2-core machine), loses no
+  atom and no bond, and breaks the
   same bonds at the same steps. On 2 ranks the box is split at the net's plane, so every
   sagging atom migrates to the other rank with its bonds; on 3 ranks bonds span subdomains.
   Positions agree to 1e-12 m: only the order of force summation differs between runs.
@@ -82,7 +83,7 @@ def trampoline_reference(tmp_path_factory):
     return run, read_atoms(path / "atoms.dump"), read_bonds(path / "bonds.dump")
 
 
-@pytest.mark.parametrize("grid", [(1, 1, 2), (3, 1, 1), (2, 1, 2)], ids=["2z", "3x", "4xz"])
+@pytest.mark.parametrize("grid", [(1, 1, 2), (3, 1, 1), (2, 1, 2), (4, 1, 2)], ids=["2z", "3x", "4xz", "8xz"])
 def test_trampoline_same_on_any_number_of_ranks(tmp_path, grid, trampoline_reference):
     ref_run, ref_atoms, ref_bonds = trampoline_reference
     nprocs = grid[0] * grid[1] * grid[2]
