@@ -4,9 +4,8 @@ restart.
 - A net hanging from its top edge comes to rest: the anchored particles then carry the whole
   net's weight (statics, tolerance 1e-5) and nothing moves any more.
 - A trampoline (held on all four edges, gravity across its plane) gives the same positions,
-  velocities and bond forces on 1, 2, 3, 4 and 8 ranks (8 oversubscribed on a 2-core machine), loses no
-  atom and no bond, and breaks the
-  same bonds at the same steps. On 2 ranks the box is split at the net's plane, so every
+  velocities and bond forces on 1, 2, 3, 4 and 8 ranks (8 oversubscribed on a 2-core machine),
+  loses no atom and no bond, and breaks the same bonds at the same steps. On 2 ranks the box is split at the net's plane, so every
   sagging atom migrates to the other rank with its bonds; on 3 ranks bonds span subdomains.
   Positions agree to 1e-12 m: only the order of force summation differs between runs.
 - Restart: 2000 steps, write_restart, then 2000 more on another number of ranks (the atoms and
