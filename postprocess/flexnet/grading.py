@@ -17,10 +17,11 @@ import pandas as pd
 
 from flexnet.dumps import read_last
 from flexnet.plotting import command_line, guarded
-from flexnet import files
+from flexnet import files, run_description
 
 # sieve fractions before amplification (m)
 GROUP_BOUNDS = np.array([0.019, 0.022, 0.028, 0.0348, 0.04573])
+DECK_AMPL, DECK_DENSITY = 1.8, 2650.0   # the barrier decks' defaults (cases/common/in.barrier_case)
 TABLE3 = {"D10": 22.0, "D30": 28.0, "D50": 32.8, "D60": 34.8, "D90": 43.0, "Cu": 1.58,
           "Cc": 1.02}
 
@@ -71,10 +72,21 @@ def comparison_table(result, ampl):
 def main(argv=None):
     parser = command_line(__doc__)
     parser.add_argument("dump", help="dump of the grains with a radius column")
-    parser.add_argument("--ampl", type=float, default=1.8, help="amplification factor (1.8)")
-    parser.add_argument("--density", type=float, default=2650.0, help="kg/m^3 (2650)")
+    parser.add_argument("--ampl", type=float, default=None,
+                        help="amplification factor (default: the run's, from run.json next to the dump; "
+                             "without one the decks' 1.8)")
+    parser.add_argument("--density", type=float, default=None,
+                        help="grain density (kg/m^3; default: the run's; without one the decks' 2650)")
     parser.add_argument("--csv", help="also write the table here")
     args = parser.parse_args(argv)
+    try:
+        description = run_description.load(args.dump)
+    except FileNotFoundError:
+        description = {}   # a dump of another deck: the barrier decks' defaults
+    if args.ampl is None:
+        args.ampl = float(description.get("ampl", DECK_AMPL))
+    if args.density is None:
+        args.density = float(description.get("rho_grain_kg_per_m3", DECK_DENSITY))
     atoms = read_last(args.dump)
     table = comparison_table(grading(2.0 * atoms["radius"].to_numpy(), args.density, args.ampl),
                              args.ampl)

@@ -1,13 +1,15 @@
 """postprocess/grading.py on synthetic spheres: the design mixture of
 cases/common/in.barrier_grading (mass fractions 10/20/30/40 % in the four sieve fractions)
 gives Table 3's D10, D30, D60, D90 exactly and D50 = 32.53 mm; amplification is undone."""
+import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from flexnet import dumps
-from flexnet import grading
+from flexnet import grading, run_description
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -48,3 +50,18 @@ def test_reads_a_dump(tmp_path):
                     "1 1 0.01 1 0 0 0\n2 4 0.02 1 0 0 0\n")
     atoms = dumps.read_last(path)
     assert list(atoms["radius"]) == [0.01, 0.02]
+
+
+def test_the_command_takes_the_amplification_from_run_json(tmp_path):
+    # grains of 20-40 mm: sieve fractions only at amplification 1 (at the decks' 1.8 they would
+    # fall below the smallest fraction), so the run.json beside the dump must be read
+    d = np.array([0.0200, 0.0250, 0.0300, 0.0400])
+    lines = [f"{k + 1} 1 {r / 2:.6f} 1 0 0 0" for k, r in enumerate(d)]
+    (tmp_path / "grains.initial.dump").write_text(
+        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+        "ITEM: ATOMS id type radius mass x y z\n" + "\n".join(lines) + "\n")
+    (tmp_path / "run.json").write_text(json.dumps({"format": run_description.FORMAT, "ampl": 1.0,
+                                                   "rho_grain_kg_per_m3": 2650}))
+    assert grading.main([str(tmp_path / "grains.initial.dump"), "--csv", str(tmp_path / "g.csv")]) == 0
+    table = pd.read_csv(tmp_path / "g.csv").set_index("quantity")
+    assert table.loc["D90 (mm)", "simulated size"] == pytest.approx(table.loc["D90 (mm)", "generated"])
