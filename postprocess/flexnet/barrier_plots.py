@@ -237,7 +237,8 @@ def net_height(folder):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("timeseries", nargs="+", type=Path, help="timeseries.csv of each run")
+    parser.add_argument("timeseries", nargs="+", type=Path,
+                        help="each run: its output folder or its timeseries.csv")
     parser.add_argument("--labels", nargs="+",
                         help="a label per run (default: folder names); runs of one label share a colour")
     parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True, help="where the plots go")
@@ -246,6 +247,7 @@ def main(argv=None):
     parser.add_argument("--mark", nargs=2, action="append", metavar=("LABEL", "P"), default=[],
                         help="a reference passing ratio (%%) to draw, e.g. --mark 'paper' 1.7")
     args = parser.parse_args(argv)
+    args.timeseries = [run_description.run_file(p, "timeseries.csv") for p in args.timeseries]
     labels = args.labels or [p.parent.name for p in args.timeseries]
     if len(labels) != len(args.timeseries):
         parser.error("give one label per time series")

@@ -30,7 +30,7 @@ import pandas as pd
 
 from flexnet.dumps import read_frames
 from flexnet.plotting import command_line, guarded, pyplot, save
-from flexnet.run_description import fill_from_run
+from flexnet.run_description import fill_from_run, run_file
 from flexnet import files
 
 ROUTES = ("under", "through", "over")
@@ -126,7 +126,7 @@ def plot_crossings(crossings, width, net_bottom, net_top, path, title=""):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("dump", help="crossings.dump of a run with -var crossings_every N")
+    parser.add_argument("dump", help="the run's output folder, or its crossings.dump (a run with -var crossings_every N)")
     parser.add_argument("--run", help="the run's run.json or output folder (default: the dump's folder)")
     parser.add_argument("--x-pass", type=float,
                         help="x where P counts a grain, x_net + pass_margin (m; default: the run's)")
@@ -145,6 +145,7 @@ def main(argv=None):
     parser.add_argument("--interval", type=float, default=0.1,
                         help="time interval of --by-time (s; default 0.1)")
     args = parser.parse_args(argv)
+    args.dump = run_file(args.dump, "crossings.dump")
     fill_from_run(args, parser, [("x_pass", "x_pass_m"), ("net_bottom", "net_bottom_m"),
                                  ("net_top", "net_top_m"), ("width", "width_m"),
                                  ("density", "rho_grain_kg_per_m3"), ("total_kg", "mass_kg"),

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from flexnet.dumps import read_last
-from flexnet.run_description import fill_from_run
+from flexnet.run_description import fill_from_run, run_file
 from flexnet.plotting import command_line, guarded, pyplot, save
 from flexnet import files
 
@@ -91,7 +91,7 @@ def plot(profile, seg, path, title=""):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("dump", help="final grains dump (grains.final.dump)")
+    parser.add_argument("dump", help="the run's output folder, or a grains dump (default grains.final.dump)")
     parser.add_argument("--x-net", type=float, help="net position (m; default: the run's, from run.json next to the dump)")
     parser.add_argument("--length", type=float, default=1.0,
                         help="wedge length upstream of the net (m, default 1)")
@@ -102,6 +102,7 @@ def main(argv=None):
                         help="speed below which a grain is at rest (m/s, default 0.05)")
     parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True)
     args = parser.parse_args(argv)
+    args.dump = run_file(args.dump, "grains.final.dump")
     fill_from_run(args, parser, [("x_net", "x_net_m")], args.dump)
     atoms = at_rest(read_last(args.dump), args.v_rest)
     profile = wedge_profile(atoms, args.x_net, args.length, args.bin)

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from flexnet.dumps import last_snapshot, read_last
-from flexnet.run_description import load
+from flexnet.run_description import load, run_file
 from flexnet.plotting import command_line, guarded, pyplot, save
 from flexnet.side_view import GROUP_COLOURS, NET_TYPE, first_contact
 
@@ -93,12 +93,14 @@ def render(dump, out, net_dump=None, depth=None, run_path=None):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("dump", type=Path, help="a grains dump (its last snapshot is drawn)")
+    parser.add_argument("dump", type=Path,
+                        help="the run's output folder (its grains.final.dump) or a grains dump (its last snapshot is drawn)")
     parser.add_argument("--net", type=Path, help="the net's dump (default net.final.dump next to the grains')")
     parser.add_argument("--depth", type=float, help="grains this far upstream of the net are shown (m; default half its height)")
     parser.add_argument("--run", type=Path, help="the run's run.json or folder (default: the dump's folder)")
     parser.add_argument("--out", type=Path, required=True, help="the PNG to write")
     args = parser.parse_args(argv)
+    args.dump = run_file(args.dump, "grains.final.dump")
     print(render(args.dump, args.out, args.net, args.depth, args.run))
     return 0
 

@@ -71,7 +71,7 @@ def comparison_table(result, ampl):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("dump", help="dump of the grains with a radius column")
+    parser.add_argument("dump", help="the run's output folder (its grains.initial.dump) or a dump of the grains with a radius column")
     parser.add_argument("--ampl", type=float, default=None,
                         help="amplification factor (default: the run's, from run.json next to the dump; "
                              "without one the decks' 1.8)")
@@ -79,6 +79,7 @@ def main(argv=None):
                         help="grain density (kg/m^3; default: the run's; without one the decks' 2650)")
     parser.add_argument("--csv", help="also write the table here")
     args = parser.parse_args(argv)
+    args.dump = run_description.run_file(args.dump, "grains.initial.dump")
     try:
         description = run_description.load(args.dump)
     except FileNotFoundError:

@@ -70,3 +70,10 @@ def fill_from_run(args, parser, options, run_path):
         except KeyError:
             parser.error(f"--{attribute.replace('_', '-')} is needed: {FILE_NAME} has no {key}")
     return description
+
+
+def run_file(path, name):
+    """A command's input given as a run's output folder or as the file itself: the folder's
+    file `name` (grains.final.dump, crossings.dump, timeseries.csv, ...), else the path as given."""
+    path = Path(path)
+    return path / name if path.is_dir() else path

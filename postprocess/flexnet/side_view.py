@@ -22,7 +22,7 @@ import numpy as np
 from flexnet.barrier_plots import first_contact_time, read_timeseries
 from flexnet.dumps import last_snapshot
 from flexnet.plotting import command_line, guarded, pyplot, save
-from flexnet.run_description import load
+from flexnet.run_description import load, run_file
 
 GROUP_COLOURS = {1: "#1f77b4", 2: "#2ca02c", 3: "#ff7f0e", 4: "#d62728"}
 NET_TYPE = 5
@@ -119,12 +119,14 @@ def first_contact(timeseries):
 
 def main(argv=None):
     parser = command_line(__doc__)
-    parser.add_argument("dump", type=Path, help="a grains dump (its last snapshot is drawn)")
+    parser.add_argument("dump", type=Path,
+                        help="the run's output folder (its grains.final.dump) or a grains dump (its last snapshot is drawn)")
     parser.add_argument("--run", type=Path, help="the run's run.json or folder (default: the dump's folder)")
     parser.add_argument("--time", type=float, help="simulated time of the snapshot (s; default from the dump's step)")
     parser.add_argument("--deposit", action="store_true", help="frame the view on the deposit behind the net")
     parser.add_argument("--out", type=Path, required=True, help="the PNG to write")
     args = parser.parse_args(argv)
+    args.dump = run_file(args.dump, "grains.final.dump")
     run = load(args.run or args.dump)
     step, atoms = last_snapshot(args.dump)
     t = args.time if args.time is not None else step * run["dt_s"]
