@@ -93,6 +93,33 @@ def deposit_numbers(dump, x_net, length=1.0, bin_width=0.05, v_rest=0.05):
     return numbers
 
 
+ROUTES_FILE = "routes.csv"   # P by route, kept beside a committed run's time series
+
+
+def route_row(folder):
+    """P by route (P_under_percent, P_through_percent, P_over_percent) of the run in folder,
+    from its crossings dump; {} without one."""
+    row = run_row(folder)
+    return {key: row[key] for key in ("P_under_percent", "P_through_percent", "P_over_percent") if key in row}
+
+
+def write_routes(folder, target):
+    """routes.csv in target: the run's P by route (route_row), so that the committed copy of a
+    run (its run.json and time series, without the dump) keeps them; nothing without a dump."""
+    routes = route_row(folder)
+    if routes:
+        files.write_csv(pd.DataFrame([routes]), Path(target) / ROUTES_FILE, index=False)
+    return routes
+
+
+def read_routes(path):
+    """The P by route of a routes.csv (write_routes)."""
+    frame = pd.read_csv(path)
+    if len(frame) != 1:
+        raise ValueError(f"{path}: one row of P by route expected, got {len(frame)}")
+    return {key: float(value) for key, value in frame.iloc[0].items()}
+
+
 def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
     """The numbers of the run in `folder` (see the module's text), with its setting's fields."""
     folder = Path(folder)
@@ -111,6 +138,9 @@ def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
                                                run_description.value(description, "net_bottom_m"),
                                                run_description.value(description, "net_top_m"),
                                                description["rho_grain_kg_per_m3"], total_kg))
+    elif (folder / ROUTES_FILE).exists():
+        # a committed run keeps its routes without its dump (write_routes)
+        row.update(read_routes(folder / ROUTES_FILE))
     if (folder / "grains.final.dump").exists():
         row.update(deposit_numbers(folder / "grains.final.dump", description["x_net_m"], length, bin_width, v_rest))
     setting = {key: value for key, value in description.items() if key not in PER_RUN}

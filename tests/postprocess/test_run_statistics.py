@@ -101,3 +101,23 @@ def test_command_line(tmp_path):
     help_text = subprocess.run([sys.executable, str(ROOT / "postprocess/run_statistics.py"), "--help"],
                                capture_output=True, text=True, check=True).stdout
     assert "95 % interval" in help_text
+
+
+def test_committed_copy_keeps_the_routes(tmp_path, monkeypatch):
+    # a committed run has its run.json and time series but not its dumps: write_routes keeps
+    # the P by route beside them, and run_row reads them back as the dump gave them
+    write_run(tmp_path / "live", 1000003, 4.0)
+    (tmp_path / "live" / "crossings.dump").write_text("stands in for the dump\n")
+    routes = {"P_under_percent": 0.5, "P_through_percent": 3.0, "P_over_percent": 0.5}
+    monkeypatch.setattr(rs.crossings, "route_percentages", lambda *args: dict(routes))
+    committed = tmp_path / "committed"
+    committed.mkdir()
+    for name in ("run.json", "timeseries.csv"):
+        (committed / name).write_bytes((tmp_path / "live" / name).read_bytes())
+    assert rs.write_routes(tmp_path / "live", committed) == routes
+    row = rs.run_row(committed)
+    assert {key: row[key] for key in routes} == routes
+    assert rs.write_routes(committed, tmp_path) == routes   # read back, not from a dump
+    (committed / "routes.csv").write_text("P_under_percent\n1\n2\n")
+    with pytest.raises(ValueError, match="one row"):
+        rs.run_row(committed)
