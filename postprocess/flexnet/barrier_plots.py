@@ -253,13 +253,14 @@ def main(argv=None):
         parser.error("give one label per time series")
     frames = [(label, read_timeseries(path)) for label, path in zip(labels, args.timeseries)]
     summary = pd.DataFrame([summary_row(label, frame) for label, frame in frames])
-    reached = [(label, since_contact(frame)) for label, frame in frames
-               if not np.isnan(first_contact_time(frame))]
+    # the runs whose flow reached the net, with the net's height from their run.json
+    contacted = [(label, frame, path) for (label, frame), path in zip(frames, args.timeseries)
+                 if not np.isnan(first_contact_time(frame))]
+    reached = [(label, since_contact(frame)) for label, frame, _ in contacted]
+    heights = [net_height(path.parent) for _, _, path in contacted]
     args.out_dir.mkdir(parents=True, exist_ok=True)
     files.write_csv(summary, args.out_dir / "summary.csv", index=False)
     title = args.title or default_title(args.timeseries)
-    heights = [net_height(path.parent) for (_, frame), path in zip(frames, args.timeseries)
-               if not np.isnan(first_contact_time(frame))]
     if reached:
         marks = [(label, float(value)) for label, value in args.mark]
         plot_passing_ratio(reached, args.out_dir / "passing_ratio.png", marks, title)

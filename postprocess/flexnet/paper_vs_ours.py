@@ -133,8 +133,10 @@ def amplification_rows(path=ROOT / "calibration/reference/summary.csv"):
 
     original = "C1-2"
     rows = []
-    for test in [t.test for t in paper.TABLE2 if t.test != original]:
-        spec = {t.test: t for t in paper.TABLE2}[test]
+    for spec in paper.TABLE2:
+        test = spec.test
+        if test == original:
+            continue
         chosen = test == paper.AMPLIFICATION_CHOICE
         what = "the paper's choice, " if chosen else ""
         quantity = (f"final P of {test} ({what}mesh {spec.mesh_m * 1e3:g} mm, {spec.mass_kg:g} kg, particles "

@@ -91,11 +91,12 @@ def sand_pile(opts):
     """Rows of the sand-pile part: one per Table 1 pair, with mean and spread over seeds."""
     deck = SAND_PILE_DECK
     label = variables_label(opts.variables)
+    seeds = seed_list(opts, SEEDS)
     rows, piles = [], []
     for mu_r, mu_s, paper_deg in TABLE1:
         angles = []
-        for seed in seed_list(opts, SEEDS):
-            result = pile_angles(opts, mu_r, mu_s, seed, plot=seed == seed_list(opts, SEEDS)[0])
+        for seed in seeds:
+            result = pile_angles(opts, mu_r, mu_s, seed, plot=seed == seeds[0])
             piles.append(result)
             angles.append(result["repose_deg"])
         series = pd.Series(angles)
@@ -103,7 +104,7 @@ def sand_pile(opts):
                      "paper": paper_deg, "ours": series.mean(),
                      "spread": series.std() if len(series) > 1 else float("nan"),
                      "runs": len(series), "deck": f"{deck} {label}".strip(),
-                     "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
+                     "seeds": " ".join(str(s) for s in seeds)})
     save_runs(output("sand_pile") / "angles.csv", piles, label)
     return rows
 
@@ -123,9 +124,10 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
     passes when within `tolerance` degrees."""
     paper_deg = {(r, s): a for r, s, a in TABLE1}.get((mu_r, mu_s), float("nan"))
     stiff = stiffer_variables(opts.variables, factor)
+    seeds = seed_list(opts, SEEDS)
     means, rows = {}, []
     for which in (opts.variables, stiff):
-        piles = [pile_angles(opts, mu_r, mu_s, seed, variables=which) for seed in seed_list(opts, SEEDS)]
+        piles = [pile_angles(opts, mu_r, mu_s, seed, variables=which) for seed in seeds]
         # kept with the other piles, so that a new machine does not build them again
         save_runs(output("sand_pile") / "angles.csv", piles, keys=["mu_r", "mu_s", "seed", "settings"])
         angles = pd.Series([pile["repose_deg"] for pile in piles])
@@ -135,7 +137,7 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
                      "paper": paper_deg, "ours": angles.mean(),
                      "spread": angles.std() if len(angles) > 1 else float("nan"),
                      "runs": len(angles), "deck": f"{SAND_PILE_DECK} {variables_label(which)}".strip(),
-                     "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
+                     "seeds": " ".join(str(s) for s in seeds)})
         print(f"stiffness: E_scale {e_scale}: angles {', '.join(f'{a:.2f}' for a in angles)} deg, "
               f"mean {angles.mean():.2f}", flush=True)
     (soft, soft_mean), (hard, hard_mean) = means.items()
@@ -146,8 +148,8 @@ def stiffness(opts, mu_r, mu_s, factor, tolerance):
     rows.append({"quantity": f"angle of repose at E_scale {hard} minus at {soft}, mu_s {mu_s} "
                              f"(deg; tolerance {tolerance:g})",
                  "paper": float("nan"), "ours": difference, "spread": float("nan"),
-                 "runs": 2 * len(seed_list(opts, SEEDS)), "deck": f"{SAND_PILE_DECK} {variables_label(opts.variables)}".strip(),
-                 "seeds": " ".join(str(s) for s in seed_list(opts, SEEDS))})
+                 "runs": 2 * len(seeds), "deck": f"{SAND_PILE_DECK} {variables_label(opts.variables)}".strip(),
+                 "seeds": " ".join(str(s) for s in seeds)})
     return rows
 
 
@@ -179,7 +181,8 @@ def sliding(opts):
     and spread over seeds (a column that never slid counts as missing and is named)."""
     mu_sc, paper_deg = PAPER_SLIDING
     mu_r = float(dict(opts.variables).get("mu_r", 0.068))
-    columns = [sliding_run(opts, mu_r, mu_sc, seed, plot=seed == seed_list(opts, SEEDS)[0]) for seed in seed_list(opts, SEEDS)]
+    seeds = seed_list(opts, SEEDS)
+    columns = [sliding_run(opts, mu_r, mu_sc, seed, plot=seed == seeds[0]) for seed in seeds]
     angles = pd.Series([r["sliding_deg"] for r in columns]).dropna()
     for r in columns:
         print(f"column sliding: seed {r['seed']}: first slip {r['first_slip_deg']:.1f} deg, "
@@ -302,9 +305,10 @@ def amplification(opts):
     from flexnet import barrier_plots
     mean_p, series, labels, rows = {}, [], [], []
     label = variables_label(opts.variables)
+    seeds = seed_list(opts, GRAIN_SEEDS)
     for test, mesh, mass, ampl in TABLE2:
         finals = []
-        for seed in seed_list(opts, GRAIN_SEEDS):
+        for seed in seeds:
             out = run_folder("amplification", f"{test}_seed{seed}", opts.variables)
             variables = dict(opts.variables)
             variables.update(amplification_variables(mesh, mass, ampl), seed_grains=seed)
@@ -313,7 +317,7 @@ def amplification(opts):
                             f"grain seed {seed}", variables)
             frame = barrier_plots.read_timeseries(out / "timeseries.csv")
             finals.append(float(frame["P_percent"].iloc[-1]))
-            if seed == seed_list(opts, GRAIN_SEEDS)[0]:
+            if seed == seeds[0]:
                 series.append(barrier_plots.since_contact(frame))
                 labels.append(f"{test}: {mesh * 1000:.0f} mm, {mass} kg, x{ampl}")
         finals = pd.Series(finals)
@@ -322,7 +326,7 @@ def amplification(opts):
                      "paper": float("nan"), "ours": finals.mean(),
                      "spread": finals.std() if len(finals) > 1 else float("nan"),
                      "runs": len(finals), "deck": f"{AMPLIFICATION_DECK} {label}".strip(),
-                     "seeds": " ".join(str(s) for s in seed_list(opts, GRAIN_SEEDS))})
+                     "seeds": " ".join(str(s) for s in seeds)})
     barrier_plots.plot_passing_ratio(list(zip(labels, series)),
                                      output("amplification") / "passing_ratio.png")
     differences, best = closest_to_original(mean_p)
@@ -403,7 +407,7 @@ def main(argv=None):
     if "reference" in args.parts:
         parser.error("reference copies what earlier calls left in the output folders: give it alone")
     opts = RunOptions(exe=args.exe, nprocs=args.np, redo=args.redo, variables=args.var,
-                      seeds=len(args.seeds) if args.seeds else args.repeats, chosen=args.seeds)
+                      seeds=args.repeats, chosen=args.seeds)
     if "invert" in args.parts:
         if args.target is None:
             parser.error("invert needs --target (deg)")

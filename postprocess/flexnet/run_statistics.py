@@ -96,17 +96,31 @@ def deposit_numbers(dump, x_net, length=1.0, bin_width=0.05, v_rest=0.05):
 ROUTES_FILE = "routes.csv"   # P by route, kept beside a committed run's time series
 
 
-def route_row(folder):
-    """P by route (P_under_percent, P_through_percent, P_over_percent) of the run in folder,
-    from its crossings dump; {} without one."""
-    row = run_row(folder)
-    return {key: row[key] for key in ("P_under_percent", "P_through_percent", "P_over_percent") if key in row}
+def run_routes(folder, description, total_kg):
+    """P by route (P_under_percent, P_through_percent, P_over_percent) of the run in folder:
+    from its crossings dump, else from the routes.csv its committed copy keeps (write_routes);
+    {} with neither. description: its run.json; total_kg: the grains' mass."""
+    folder = Path(folder)
+    if (folder / "crossings.dump").exists():
+        return crossings.route_percentages(folder / "crossings.dump", description["x_pass_m"],
+                                           run_description.value(description, "net_bottom_m"),
+                                           run_description.value(description, "net_top_m"),
+                                           description["rho_grain_kg_per_m3"], total_kg)
+    if (folder / ROUTES_FILE).exists():
+        return read_routes(folder / ROUTES_FILE)
+    return {}
+
+
+def total_mass(frame):
+    """The grains' mass (kg) of a time series: what has passed plus what is retained."""
+    return float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
 
 
 def write_routes(folder, target):
-    """routes.csv in target: the run's P by route (route_row), so that the committed copy of a
-    run (its run.json and time series, without the dump) keeps them; nothing without a dump."""
-    routes = route_row(folder)
+    """routes.csv in target: the run's P by route (run_routes), so that the committed copy of a
+    run (its run.json and time series, without the dump) keeps them; nothing without them."""
+    frame = barrier_plots.read_timeseries(Path(folder) / "timeseries.csv")
+    routes = run_routes(folder, run_description.load(folder), total_mass(frame))
     if routes:
         files.write_csv(pd.DataFrame([routes]), Path(target) / ROUTES_FILE, index=False)
     return routes
@@ -132,15 +146,7 @@ def run_row(folder, length=1.0, bin_width=0.05, v_rest=0.05):
            "t_stable_s": barrier_plots.stabilisation_time(frame),
            "t_P95_s": time_to_share(frame, 95.0), "t_P99_s": time_to_share(frame, 99.0),
            "deflection_max_m": basic["deflection_max_m"], "deposit_final_m": basic["deposit_final_m"]}
-    total_kg = float(frame["passed_kg"].iloc[0] + frame["retained_kg"].iloc[0])
-    if (folder / "crossings.dump").exists():
-        row.update(crossings.route_percentages(folder / "crossings.dump", description["x_pass_m"],
-                                               run_description.value(description, "net_bottom_m"),
-                                               run_description.value(description, "net_top_m"),
-                                               description["rho_grain_kg_per_m3"], total_kg))
-    elif (folder / ROUTES_FILE).exists():
-        # a committed run keeps its routes without its dump (write_routes)
-        row.update(read_routes(folder / ROUTES_FILE))
+    row.update(run_routes(folder, description, total_mass(frame)))
     if (folder / "grains.final.dump").exists():
         row.update(deposit_numbers(folder / "grains.final.dump", description["x_net_m"], length, bin_width, v_rest))
     setting = {key: value for key, value in description.items() if key not in PER_RUN}

@@ -134,13 +134,20 @@ def case_deck(case):
     return deck if deck.exists() else HERE / "in.barrier"
 
 
-def case_command(case, nprocs, exe, state, out, variables):
-    """The command line that runs (or continues) one case from the repository root."""
+def case_run(case, state, out, variables):
+    """(deck, variables) that run (or continue, recording the resume) one case from the
+    repository root."""
     variables = list(variables)
     if state == "interrupted":
         runs.record_resume(out, runs.resume_file(out))
         variables += runs.resume_variables(out, ROOT)
-    return runs.deck_command(exe, os.path.relpath(case_deck(case), HERE.parents[1]), variables, nprocs)
+    return os.path.relpath(case_deck(case), HERE.parents[1]), variables
+
+
+def case_command(case, nprocs, exe, state, out, variables):
+    """The command line that runs (or continues) one case from the repository root."""
+    deck, variables = case_run(case, state, out, variables)
+    return runs.deck_command(exe, deck, variables, nprocs)
 
 
 def run_local(case, nprocs, exe, redo, variables, every):
@@ -223,9 +230,10 @@ def submit_slurm(case, nprocs, exe, redo, variables, limits=None):
     if state == "done":
         print(f"{case}: done before", flush=True)
         return None
-    # the job script starts the ranks with srun inside the allocation: the deck's own command
-    # line without mpirun, from the repository root
-    deck_args = case_command(case, 1, exe, state, out, variables)[2:]
+    # the job script starts the ranks with srun inside the allocation: the deck and its -var
+    # arguments, from the repository root
+    deck, variables = case_run(case, state, out, variables)
+    deck_args = [deck] + runs.var_args(variables)
     cmd = slurm.sbatch_command(f"flexnet-{case}", nprocs, deck_args, out / "slurm.out", ROOT,
                                Path(exe).resolve() if Path(exe).exists() else exe, **(limits or {}))
     (out / "job.sh").write_text("#!/bin/sh\n# how this case was submitted (flexnet sweep --slurm)\ncd "

@@ -4,7 +4,8 @@ sets, in the amplified or the real-size pile."""
 import pandas as pd
 
 from flexnet import compare_settings, pile_map, repose_angle
-from flexnet.calibration_runs import (ROOT, is_done, output, recorded_run, run_folder, run_unless_done, runs_table, save_runs, seed_list, variables_label, variables_tag)
+from flexnet.calibration_runs import (ROOT, is_done, output, recorded_run, run_folder, run_unless_done, runs_table,
+                                      save_runs, seed_list, variables_label, variables_tag)
 from flexnet.dumps import read_last
 from flexnet.decks import deck_variables
 from flexnet import files
@@ -99,11 +100,12 @@ def materials(opts, names, real_size=False):
     protocol = REAL_SIZE_PILE if real_size else pile_map.AMPLIFIED_PILE
     record = "material_piles_real.csv" if real_size else "material_piles.csv"
     variables = list(dict(protocol, **dict(opts.variables)).items())
+    seeds = seed_list(opts, SEEDS)
     for name in names:
         values = deck_variables(ROOT / SAND_PILE_DECK, [("material", name)])
         mu_s, mu_r, target = float(values["mu_s"]), float(values["mu_r"]), float(values["phi_deg"])
         angles = []
-        for seed in seed_list(opts, SEEDS):
+        for seed in seeds:
             pile = pile_angles(opts, mu_r, mu_s, seed, variables=variables, record=record)
             pile["material"] = name
             piles.append(pile)
@@ -114,7 +116,7 @@ def materials(opts, names, real_size=False):
                      "paper": target, "ours": series.mean(),
                      "spread": series.std() if len(series) > 1 else float("nan"), "runs": len(series),
                      "deck": f"{SAND_PILE_DECK} {variables_label(variables)}", "seeds": " ".join(
-                         str(seed) for seed in seed_list(opts, SEEDS))})
+                         str(seed) for seed in seeds)})
     out = output("sand_pile")
     out.mkdir(parents=True, exist_ok=True)
     save_runs(out / record, piles, keys=["material", "seed", "settings"])

@@ -81,17 +81,19 @@ def test_killed_calibration_grid_resumes_to_the_same_piles(tmp_path):
         assert angles["repose_deg"] == pytest.approx(row.repose_deg, rel=1e-12)   # a CSV round trip
 
 
+def sensitivity_to_end(out):
+    for _ in range(20):   # pieces of 5000 steps until both runs have ended
+        run(sensitivity_command(out))
+        if all((out / f"{s}_seed1000003" / "restart.end").exists() for s in SETTINGS):
+            return
+    raise AssertionError("the sensitivity study did not finish")
+
+
 def test_killed_sensitivity_study_resumes_to_the_same_runs(tmp_path):
     whole, killed = tmp_path / "whole", tmp_path / "killed"
-    for _ in range(20):   # pieces of 5000 steps until both runs have ended
-        run(sensitivity_command(whole))
-        if all((whole / f"{s}_seed1000003" / "restart.end").exists() for s in SETTINGS):
-            break
+    sensitivity_to_end(whole)
     kill_three_times(sensitivity_command(killed), 20261226)
-    for _ in range(20):
-        run(sensitivity_command(killed))
-        if all((killed / f"{s}_seed1000003" / "restart.end").exists() for s in SETTINGS):
-            break
+    sensitivity_to_end(killed)
     reference = pd.read_csv(whole / "runs.csv").set_index("run")
     rows = pd.read_csv(killed / "runs.csv").set_index("run")
     mine = [f"{s}_seed1000003" for s in SETTINGS]
