@@ -2,6 +2,7 @@
 way to start a command line and one way to end it on a bad input file."""
 import argparse
 import sys
+import textwrap
 from pathlib import Path
 
 
@@ -13,8 +14,30 @@ def pyplot():
     return plt
 
 
+def wrapped(text, width_inch, fontsize_pt):
+    """text broken into lines that fit width_inch at fontsize_pt (a character of the default
+    sans-serif font is about 0.55 of the font size wide); its own line breaks kept."""
+    per_line = max(10, int(width_inch * 72.0 / (0.55 * fontsize_pt)))
+    return "\n".join(textwrap.fill(line, per_line) for line in text.split("\n"))
+
+
+def fit_titles(fig):
+    """The figure's title and each axes' title wrapped to the width they have, so that no
+    title runs off the picture or into its neighbour's."""
+    width = fig.get_figwidth()
+    titles = [(getattr(fig, "_suptitle", None), width)]
+    for ax in fig.axes:
+        box = ax.get_position()
+        titles += [(ax.title, width * box.width), (ax._left_title, width * box.width),
+                   (ax._right_title, width * box.width)]
+    for title, inches in titles:
+        if title is not None and title.get_text():
+            title.set_text(wrapped(title.get_text(), inches, title.get_fontsize()))
+
+
 def save(fig, path):
-    """Tight layout, 200 dpi PNG, figure closed."""
+    """Titles fitted to their width, tight layout, 200 dpi PNG, figure closed."""
+    fit_titles(fig)
     fig.tight_layout()
     fig.savefig(path, dpi=200)
     pyplot().close(fig)
