@@ -35,8 +35,13 @@ from flexnet.dumps import read_last
 from flexnet import files, run_description, stats
 from flexnet.plotting import command_line, guarded
 
-# run.json fields that tell runs of one setting apart without making another setting
-PER_RUN = ("seed_grains", "out", "command_line_vars", "resume", "input")
+# run.json fields that tell runs of one setting apart without making another setting: the
+# seed, where and how the run was started, and the intervals of the dumps that change nothing
+# of the flow (a run with the crossings dump is the same run to the bit: cases/full_scale/
+# results.md, the reference run; the restart and time-series intervals stay, the one rebuilds
+# the neighbour lists and the other sets what the statistics can resolve)
+PER_RUN = ("seed_grains", "out", "command_line_vars", "resume", "input", "dump_every_steps", "vtk_every_steps",
+           "contacts_every_steps", "crossings_every_steps")
 QUANTITIES = ("t_contact_s", "P_final_percent", "P_under_percent", "P_through_percent", "P_over_percent",
               "t_stable_s", "t_P95_s", "t_P99_s", "deflection_max_m", "deposit_final_m", "wedge_net_m",
               "wedge_upstream_m", "wedge_angle_deg", "small_low_minus_high_points")
