@@ -3,7 +3,7 @@
 # moduli), all at dt = 5e-6 s (half the deck's default, so that the stiffest contacts, 1.55
 # times shorter than the default's, still last 30 steps), and their P(t), deposition height and deflection
 # side by side in cases/demo/output/stiffness/ (summary.csv, passing_ratio.png, deposition.png).
-# Shows how much the softened contacts change the results (cases/demo/README.md).
+# Shows how much the softened contacts change the results (cases/demo/results.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 python="$(bash "$root/src_plugin/setup.sh")"
