@@ -157,26 +157,36 @@ def amplification_rows(path=ROOT / "calibration/reference/summary.csv"):
     return rows
 
 
-def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30"):
+FULL_SCALE_QUANTITIES = ("P_final_percent", "t_stable_s", "t_P95_s", "t_P99_s", "deflection_max_m", "deposit_final_m")
+
+
+def calibrated_full_scale_rows(path=ROOT / "cases/full_scale/reference/phi30/runs.csv", material="phi30", net="bars",
+                               quantities=FULL_SCALE_QUANTITIES):
     """The full-scale case with a material set (phi30, the calibrated one; paper30, Table 1's
-    printed pair): one row per quantity over its runs to rest (postprocess/run_statistics.py's
-    rows, one per grain seed); "not measured" rows while the file does not exist."""
-    runs = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=[
-        "P_final_percent", "t_stable_s", "t_P95_s", "t_P99_s", "deflection_max_m", "deposit_final_m"])
+    printed pair) and a net (bars, the deck's default until the calibrated wire_mesh replaced
+    it): one row per quantity of `quantities` over its runs to rest (postprocess/
+    run_statistics.py's rows, one per grain seed); "not measured" rows while the file does not
+    exist."""
+    runs = pd.read_csv(path) if Path(path).exists() else pd.DataFrame(columns=list(FULL_SCALE_QUANTITIES))
     source = relative(path)
-    quantity = "full-scale {} with " + material + " ({})"
+    quantity = "full-scale {} with " + material + " and net " + net + " ({})"
     within = f"the paper: within {FULL_WITHIN:g} s"
-    return [row(quantity.format("final P", "%"), FULL_P, runs["P_final_percent"], P_TOLERANCE, source),
-            row(quantity.format("time from first contact to a stable deposit", f"s; the project's criterion; {within}"),
-                FULL_WITHIN, runs["t_stable_s"], BOUND_TOLERANCE, source, upper_bound=True),
-            row(quantity.format("time from first contact until P reaches 95 % of its final value", f"s; {within}"),
-                FULL_WITHIN, runs["t_P95_s"], BOUND_TOLERANCE, source, upper_bound=True),
-            row(quantity.format("time from first contact until P reaches 99 % of its final value", f"s; {within}"),
-                FULL_WITHIN, runs["t_P99_s"], BOUND_TOLERANCE, source, upper_bound=True),
-            row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"), float("nan"),
-                runs["deflection_max_m"], float("nan"), source),
-            row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"), float("nan"),
-                runs["deposit_final_m"], float("nan"), source)]
+    rows = {"P_final_percent": row(quantity.format("final P", "%"), FULL_P, runs["P_final_percent"], P_TOLERANCE,
+                                   source),
+            "t_stable_s": row(quantity.format("time from first contact to a stable deposit",
+                                              f"s; the project's criterion; {within}"),
+                              FULL_WITHIN, runs["t_stable_s"], BOUND_TOLERANCE, source, upper_bound=True),
+            "t_P95_s": row(quantity.format("time from first contact until P reaches 95 % of its final value",
+                                           f"s; {within}"),
+                           FULL_WITHIN, runs["t_P95_s"], BOUND_TOLERANCE, source, upper_bound=True),
+            "t_P99_s": row(quantity.format("time from first contact until P reaches 99 % of its final value",
+                                           f"s; {within}"),
+                           FULL_WITHIN, runs["t_P99_s"], BOUND_TOLERANCE, source, upper_bound=True),
+            "deflection_max_m": row(quantity.format("peak net deflection", "m; the paper: Fig. 9a only"),
+                                    float("nan"), runs["deflection_max_m"], float("nan"), source),
+            "deposit_final_m": row(quantity.format("final deposit height at the net", "m; the paper: Fig. 9b only"),
+                                   float("nan"), runs["deposit_final_m"], float("nan"), source)}
+    return [rows[q] for q in quantities]
 
 
 def statement_rows(path=ROOT / "cases/parametric/reference/summary.csv"):
@@ -234,6 +244,8 @@ FLEXIBILITY = {"150": ROOT / "cases/parametric/reference/flexibility_150/runs.cs
                "135": ROOT / "cases/parametric/reference/flexibility_135/runs.csv",
                "full": ROOT / "cases/full_scale/reference/flexibility/runs.csv"}
 NAMED_NETS = ("bars", "thin_welded", "wire_mesh")   # cases/common/in.nets
+# the full-scale deck's default (phi30, wire_mesh): run_statistics' rows of its three seeds
+FULL_SCALE_DEFAULT_RUNS = ROOT / "cases/full_scale/reference/flexibility/wire_mesh/runs.csv"
 
 
 def flexibility_runs(path, net, case):
@@ -298,6 +310,9 @@ def comparison_table():
     rows = (calibrated_angle_rows() + [calibrated_sliding_row()] + table1_rows() + [sliding_row()] + amplification_rows()
             + calibrated_full_scale_rows()
             + calibrated_full_scale_rows(ROOT / "cases/full_scale/reference/paper30/runs.csv", "paper30")
+            # the deck's default net: its P, stabilisation and first second are flexibility_rows'
+            + calibrated_full_scale_rows(FULL_SCALE_DEFAULT_RUNS, "phi30", "wire_mesh",
+                                         ("t_P95_s", "t_P99_s", "deflection_max_m", "deposit_final_m"))
             + statement_rows() + fig10b_rows() + flexibility_rows())
     return pd.DataFrame(rows, columns=COLUMNS)
 
