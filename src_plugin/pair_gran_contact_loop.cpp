@@ -41,7 +41,7 @@ public:
   GranularContactLoop(LAMMPS *lmp, PairGran *parent, int64_t hash)
       : StockLoop(lmp, parent, hash), lmp_(lmp), own_(true), stop_limit_(true), shear_offset_(-1), Yeff_(NULL),
         Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), f_(NULL), torque_(NULL), v_(NULL),
-        mask_(NULL), pg_(NULL), newton_(false), nlocal_(0)
+        mask_(NULL), pg_(NULL), newton_(false), nlocal_(0), frozen_(0), stride_(0)
   {
     batch_.n = 0;
     contact_.dt = 0.0;
@@ -153,23 +153,16 @@ private:
     const int nlocal = atom->nlocal;
     const int nall = nlocal + atom->nghost;
     // per-atom arrays are contiguous rows (memory->create): index them from their first row
-    const double *const x = nall ? atom->x[0] : NULL;
-    const double *const v = nall ? atom->v[0] : NULL;
-    const double *const omega = nall ? atom->omega[0] : NULL;
     f_ = nall ? atom->f[0] : NULL;
     torque_ = nall ? atom->torque[0] : NULL;
-    v_ = v;
+    v_ = nall ? atom->v[0] : NULL;
     mask_ = atom->mask;
     for (size_t n = 0; n < nets_.size(); ++n) nets_[n]->begin(lmp_->update->ntimestep);
     pg_ = pg;
     newton_ = lmp_->force->newton_pair;
     nlocal_ = nlocal;
-    const double *const radius = atom->radius;
-    const double *const rmass = atom->rmass;
-    const int *const type = atom->type;
-    const int *const mask = atom->mask;
-    const int frozen = pg->freeze_group_bit();
-    const int stride = atom->ntypes + 1;
+    frozen_ = pg->freeze_group_bit();
+    stride_ = atom->ntypes + 1;
     const int dnum = pg->dnum();
     const double factor = lmp_->neighbor->contactDistanceFactor;
     const double close_sq = factor * factor;
@@ -181,89 +174,102 @@ private:
     contact_.nktv2p = lmp_->force->nktv2p;
     contact_.update_history = pg->shearupdate();
     read_coefficients(atom->ntypes);
-    // each particle's spin state once for all its contacts (Eq. (3) of the paper)
-    spins_.resize(nall);
-    if (nall) flexnet::spin_states(nall, omega, rmass, radius, lmp_->update->dt, stop_limit_, &spins_[0]);
+    // each atom's values side by side, with its spin state once for all its contacts (Eq. (3))
+    atoms_.resize(nall);
+    if (nall)
+      flexnet::pack_atoms(nall, atom->x[0], atom->v[0], atom->omega[0], atom->radius, atom->rmass, atom->type,
+                          atom->mask, lmp_->update->dt, stop_limit_, &atoms_[0]);
 
     NeighList *const list = pg->list;
     const int inum = list->inum;
     int **const first_flags = pg->listgranhistory->firstneigh;
     double **const first_history = pg->listgranhistory->firstdouble;
-    flexnet::ContactBatch &b = batch_;
-    b.n = 0;
+    batch_.n = 0;
     for (int ii = 0; ii < inum; ++ii) {
       const int i = list->ilist[ii];
-      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-      const double radi = radius[i];
-      const flexnet::SpinState &spin_i = spins_[i];
-      const flexnet::HertzCoefficients *const row = &coefficients_[type[i] * stride];
+      const flexnet::AtomRecord &ai = atoms_[i];
       const int *const jlist = list->firstneigh[i];
       int *const flags = first_flags[i];
-      double *const history = first_history[i];
+      double *const history = first_history[i] + shear_offset_;
       const int jnum = list->numneigh[i];
-      for (int jj = 0; jj < jnum; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = radi + radius[j];
-        double *const shear = &history[dnum * jj + shear_offset_];
-        if (rsq >= radsum * radsum) {
-          // the models' surfacesClose, within the contact distance factor (1: never)
-          if (rsq < close_sq * radsum * radsum) {
+      if (close_sq > 1.0) {
+        // the models' surfacesClose: pairs within the contact distance factor but apart have
+        // their tangential spring reset, so every neighbour is looked at in turn
+        for (int jj = 0; jj < jnum; ++jj) {
+          const int j = jlist[jj] & NEIGHMASK;
+          const flexnet::AtomRecord &aj = atoms_[j];
+          const double dx = ai.x[0] - aj.x[0], dy = ai.x[1] - aj.x[1], dz = ai.x[2] - aj.x[2];
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          const double radsum = ai.radius + aj.radius;
+          if (rsq < radsum * radsum) {
+            add_contact(i, j, flags[jj], &history[dnum * jj]);
+          } else if (rsq < close_sq * radsum * radsum) {
             flags[jj] |= CONTACT_NORMAL_MODEL;
             flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
+            double *const shear = &history[dnum * jj];
             shear[0] = shear[1] = shear[2] = 0.0;
           }
-          continue;
         }
-        flags[jj] |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
-        // the contact into the batch, side by side with the others
-        const int k = b.n++;
-        b.dx[k] = dx;
-        b.dy[k] = dy;
-        b.dz[k] = dz;
-        b.rsq[k] = rsq;
-        b.radi[k] = radi;
-        b.radj[k] = radius[j];
-        b.vrx[k] = v[3 * i] - v[3 * j];
-        b.vry[k] = v[3 * i + 1] - v[3 * j + 1];
-        b.vrz[k] = v[3 * i + 2] - v[3 * j + 2];
-        b.wix[k] = omega[3 * i];
-        b.wiy[k] = omega[3 * i + 1];
-        b.wiz[k] = omega[3 * i + 2];
-        b.wjx[k] = omega[3 * j];
-        b.wjy[k] = omega[3 * j + 1];
-        b.wjz[k] = omega[3 * j + 2];
-        const double mi = rmass[i], mj = rmass[j];
-        double meff = mi * mj / (mi + mj);
-        if (mask[i] & frozen) meff = mj;
-        if (mask[j] & frozen) meff = mi;
-        b.meff[k] = meff;
-        const flexnet::HertzCoefficients &c = row[type[j]];
-        b.Yeff[k] = c.Yeff;
-        b.Geff[k] = c.Geff;
-        b.betaeff[k] = c.betaeff;
-        b.mu_s[k] = c.mu_s;
-        b.mu_r[k] = c.mu_r;
-        const flexnet::SpinState &spin_j = spins_[j];
-        b.aix[k] = spin_i.against[0];
-        b.aiy[k] = spin_i.against[1];
-        b.aiz[k] = spin_i.against[2];
-        b.capi[k] = spin_i.cap;
-        b.ajx[k] = spin_j.against[0];
-        b.ajy[k] = spin_j.against[1];
-        b.ajz[k] = spin_j.against[2];
-        b.capj[k] = spin_j.cap;
-        b.shx[k] = shear[0];
-        b.shy[k] = shear[1];
-        b.shz[k] = shear[2];
-        atoms_i_[k] = i;
-        atoms_j_[k] = j;
-        springs_[k] = shear;
-        if (b.n == flexnet::kContactBatch) flush();
+        continue;
+      }
+      touching_.resize(jnum > static_cast<int>(touching_.size()) ? jnum : touching_.size());
+      const int ntouch = flexnet::touching_neighbours(ai, &atoms_[0], jlist, jnum, NEIGHMASK, &touching_[0]);
+      for (int t = 0; t < ntouch; ++t) {
+        const int jj = touching_[t];
+        add_contact(i, jlist[jj] & NEIGHMASK, flags[jj], &history[dnum * jj]);
       }
     }
     flush();
+  }
+
+  // a contact of atoms i and j (their spheres overlap) into the batch, side by side with the
+  // others, with its flags and its tangential spring
+  void add_contact(int i, int j, int &flags, double *shear)
+  {
+    flags |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
+    const flexnet::AtomRecord &ai = atoms_[i], &aj = atoms_[j];
+    flexnet::ContactBatch &b = batch_;
+    const int k = b.n++;
+    b.dx[k] = ai.x[0] - aj.x[0];
+    b.dy[k] = ai.x[1] - aj.x[1];
+    b.dz[k] = ai.x[2] - aj.x[2];
+    b.rsq[k] = b.dx[k] * b.dx[k] + b.dy[k] * b.dy[k] + b.dz[k] * b.dz[k];
+    b.radi[k] = ai.radius;
+    b.radj[k] = aj.radius;
+    b.vrx[k] = ai.v[0] - aj.v[0];
+    b.vry[k] = ai.v[1] - aj.v[1];
+    b.vrz[k] = ai.v[2] - aj.v[2];
+    b.wix[k] = ai.omega[0];
+    b.wiy[k] = ai.omega[1];
+    b.wiz[k] = ai.omega[2];
+    b.wjx[k] = aj.omega[0];
+    b.wjy[k] = aj.omega[1];
+    b.wjz[k] = aj.omega[2];
+    double meff = ai.rmass * aj.rmass / (ai.rmass + aj.rmass);
+    if (ai.mask & frozen_) meff = aj.rmass;
+    if (aj.mask & frozen_) meff = ai.rmass;
+    b.meff[k] = meff;
+    const flexnet::HertzCoefficients &c = coefficients_[ai.type * stride_ + aj.type];
+    b.Yeff[k] = c.Yeff;
+    b.Geff[k] = c.Geff;
+    b.betaeff[k] = c.betaeff;
+    b.mu_s[k] = c.mu_s;
+    b.mu_r[k] = c.mu_r;
+    b.aix[k] = ai.spin.against[0];
+    b.aiy[k] = ai.spin.against[1];
+    b.aiz[k] = ai.spin.against[2];
+    b.capi[k] = ai.spin.cap;
+    b.ajx[k] = aj.spin.against[0];
+    b.ajy[k] = aj.spin.against[1];
+    b.ajz[k] = aj.spin.against[2];
+    b.capj[k] = aj.spin.cap;
+    b.shx[k] = shear[0];
+    b.shy[k] = shear[1];
+    b.shz[k] = shear[2];
+    atoms_i_[k] = i;
+    atoms_j_[k] = j;
+    springs_[k] = shear;
+    if (b.n == flexnet::kContactBatch) flush();
   }
 
   // the batch's contact law, then its results added to the atoms in the contacts' order (the
@@ -344,7 +350,8 @@ private:
   double **Yeff_, **Geff_, **betaeff_, **coeffFrict_, **coeffRollFrict_;
   // the matrices' values per pair of types, indexed itype * (ntypes + 1) + jtype
   std::vector<flexnet::HertzCoefficients> coefficients_;
-  std::vector<flexnet::SpinState> spins_;  // of every local and ghost atom, per step
+  std::vector<flexnet::AtomRecord> atoms_;  // every local and ghost atom's values, per step
+  std::vector<int> touching_;              // an atom's neighbours that touch it
   // the batch of contacts on its way through the contact law, with each contact's atoms and
   // spring; and, for the pass, what flush() adds the results to
   flexnet::ContactBatch batch_;
@@ -357,6 +364,8 @@ private:
   PairGran *pg_;
   bool newton_;
   int nlocal_;
+  int frozen_;  // the freeze group's bit: a frozen particle's contacts use the other's mass
+  int stride_;  // ntypes + 1, the coefficients' row length
 };
 
 }  // namespace

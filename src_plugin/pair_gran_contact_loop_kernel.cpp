@@ -7,6 +7,7 @@
 #include "pair_gran_contact_loop_kernel.h"
 
 #include <cmath>
+#include "sphere.h"
 #include "vector_variants.h"
 
 namespace flexnet {
@@ -162,6 +163,40 @@ void hertz_history_batch(ContactBatch &b, const ContactSettings &s)
     batch_loop<true, true, true>(b, s.dt, s.nktv2p);
     break;
   }
+}
+
+void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius,
+                const double *rmass, const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out)
+{
+  for (int i = 0; i < n; ++i) {
+    AtomRecord &r = out[i];
+    for (int d = 0; d < 3; ++d) {
+      r.x[d] = x[3 * i + d];
+      r.v[d] = v[3 * i + d];
+      r.omega[d] = omega[3 * i + d];
+    }
+    r.radius = radius[i];
+    r.rmass = rmass[i];
+    r.type = type[i];
+    r.mask = mask[i];
+    r.spin = spin_state(omega + 3 * i, sphere_inertia(rmass[i], radius[i]), dt, stop_limit);
+  }
+}
+
+int touching_neighbours(const AtomRecord &atom_i, const AtomRecord *atoms, const int *jlist, int jnum, int neighmask,
+                        int *touching)
+{
+  const double xi = atom_i.x[0], yi = atom_i.x[1], zi = atom_i.x[2], radi = atom_i.radius;
+  int n = 0;
+  for (int jj = 0; jj < jnum; ++jj) {
+    const AtomRecord &aj = atoms[jlist[jj] & neighmask];
+    const double dx = xi - aj.x[0], dy = yi - aj.x[1], dz = zi - aj.x[2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double radsum = radi + aj.radius;
+    touching[n] = jj;  // kept only if it touches: the count moves on past it
+    n += rsq < radsum * radsum ? 1 : 0;
+  }
+  return n;
 }
 
 ContactState hertz_contact_state(double rsq, double radi, double radj, const HertzCoefficients &c, double meff,

@@ -68,6 +68,35 @@ struct ContactBatch {
   double slip[kContactBatch];
 };
 
+/* One atom's values that the loop reads, side by side. LIGGGHTS keeps them in eight arrays
+   (position, radius, velocity, mass, angular velocity, type, group mask, and the spin state of
+   Eq. (3) computed per step), so a neighbour cost up to eight cache misses; here the overlap
+   test reads the record's first 32 bytes and a contact the rest of its 128, two cache lines.
+   The values are copies, so the loop's arithmetic and its results are unchanged. */
+struct alignas(64) AtomRecord {
+  double x[3];
+  double radius;
+  double v[3];
+  double rmass;
+  double omega[3];
+  int type;
+  int mask;
+  SpinState spin;
+};
+
+// The records of atoms 0..n-1 from LIGGGHTS's arrays (x, v, omega: 3 per atom), each with its
+// spin state (spin_state of rolling_model_cdt_own_kernel.h, for a solid sphere).
+void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius,
+                const double *rmass, const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out);
+
+/* The overlap test over atom i's neighbours jlist[0..jnum-1] (atom indices in the bits
+   neighmask keeps): writes to touching the positions jj, in their order, of the neighbours
+   whose sphere overlaps i's (rsq < (radi + radj)^2, rsq = |x_i - x_j|^2 summed as the contact
+   law's caller does) and returns their count. Without a branch per neighbour, since whether
+   a neighbour touches is data the processor cannot predict. */
+int touching_neighbours(const AtomRecord &atom_i, const AtomRecord *atoms, const int *jlist, int jnum, int neighmask,
+                        int *touching);
+
 /* The contact law over the batch:
    Hertz (Di Renzo & Di Maio 2004, as LIGGGHTS implements it): with R* = radi radj/(radi + radj)
    and the overlap delta_n, k_n = 4/3 Y* sqrt(R* delta_n), k_t = 8 G* sqrt(R* delta_n), damping

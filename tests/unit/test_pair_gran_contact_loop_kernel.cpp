@@ -6,6 +6,7 @@
 #include "pair_gran_contact_loop_kernel.h"
 #include <cmath>
 #include <cstring>
+#include <vector>
 #include <gtest/gtest.h>
 
 namespace {
@@ -229,3 +230,71 @@ TEST(HertzHistoryBatch, ContactStateIsTheLaws)
 }
 
 }  // namespace
+
+// The atoms' records: copies of LIGGGHTS's arrays, each with its spin state.
+TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState)
+{
+  const double x[6] = {0.1, 0.2, 0.3, -1.0, 2.0, 3.5};
+  const double v[6] = {1.0, -2.0, 0.5, 0.0, 0.0, 0.0};
+  const double w[6] = {3.0, 0.0, -4.0, 0.0, 0.0, 0.0};
+  const double radius[2] = {0.02, 0.03}, rmass[2] = {0.1, 0.3};
+  const int type[2] = {1, 3}, mask[2] = {5, 9};
+  flexnet::AtomRecord r[2];
+  flexnet::pack_atoms(2, x, v, w, radius, rmass, type, mask, kDt, true, r);
+  EXPECT_EQ(sizeof(flexnet::AtomRecord), 128u);  // two cache lines
+  for (int i = 0; i < 2; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(r[i].x[d], x[3 * i + d]);
+      EXPECT_EQ(r[i].v[d], v[3 * i + d]);
+      EXPECT_EQ(r[i].omega[d], w[3 * i + d]);
+    }
+    EXPECT_EQ(r[i].radius, radius[i]);
+    EXPECT_EQ(r[i].rmass, rmass[i]);
+    EXPECT_EQ(r[i].type, type[i]);
+    EXPECT_EQ(r[i].mask, mask[i]);
+  }
+  // |omega| = 5 rad/s: the torque against it, capped at I |omega| / dt (a solid sphere's I),
+  // the bits of spin_state itself
+  const flexnet::SpinState spin = flexnet::spin_state(w, 0.4 * 0.1 * 0.02 * 0.02, kDt, true);
+  EXPECT_NEAR(r[0].spin.against[0], -3.0 / 5.0, 1e-15);
+  EXPECT_NEAR(r[0].spin.against[2], 4.0 / 5.0, 1e-15);
+  EXPECT_NEAR(r[0].spin.cap, 0.4 * 0.1 * 0.02 * 0.02 * 5.0 / kDt, 1e-12);
+  EXPECT_EQ(std::memcmp(&r[0].spin, &spin, sizeof spin), 0);
+  EXPECT_EQ(r[1].spin.cap, 0.0);  // no spin, no torque
+}
+
+// The overlap test without branches against the plain one: the same neighbours in the same
+// order, a neighbour exactly at contact distance not touching, the neighbour list's high bits
+// (LAMMPS's special-bond flags) ignored.
+TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder)
+{
+  const int n = 200, mask_bits = 0x3FFFFFFF;
+  std::vector<flexnet::AtomRecord> atoms(n);
+  unsigned seed = 12345u;
+  auto uniform = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / 16777216.0;
+  };
+  for (int a = 0; a < n; ++a) {
+    for (int d = 0; d < 3; ++d) atoms[a].x[d] = 0.1 * uniform();
+    atoms[a].radius = 0.01 + 0.02 * uniform();
+  }
+  // atom 1 exactly at contact distance from atom 0 along x
+  atoms[1].x[0] = atoms[0].x[0] + (atoms[0].radius + atoms[1].radius);
+  atoms[1].x[1] = atoms[0].x[1];
+  atoms[1].x[2] = atoms[0].x[2];
+  std::vector<int> jlist, out(n);
+  for (int j = 1; j < n; ++j) jlist.push_back(j | (j % 3 == 0 ? 1 << 30 : 0));
+  const int count = flexnet::touching_neighbours(atoms[0], &atoms[0], &jlist[0], n - 1, mask_bits, &out[0]);
+  std::vector<int> expected;
+  for (int jj = 0; jj < n - 1; ++jj) {
+    const flexnet::AtomRecord &aj = atoms[jlist[jj] & mask_bits];
+    const double dx = atoms[0].x[0] - aj.x[0], dy = atoms[0].x[1] - aj.x[1], dz = atoms[0].x[2] - aj.x[2];
+    const double radsum = atoms[0].radius + aj.radius;
+    if (dx * dx + dy * dy + dz * dz < radsum * radsum) expected.push_back(jj);
+  }
+  ASSERT_GT(expected.size(), 3u);
+  ASSERT_EQ(count, static_cast<int>(expected.size()));
+  for (int t = 0; t < count; ++t) EXPECT_EQ(out[t], expected[t]);
+  EXPECT_NE(out[0], 0);  // atom 1, at contact distance exactly, does not touch
+}
