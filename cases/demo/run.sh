@@ -23,22 +23,22 @@ film=("-var" "dump_every" "10000")
 [ "${DEMO_FILM:-1}" = 0 ] && film=()
 "${mpi[@]}" "$lmp" -in cases/demo/in.barrier -var out "$out" "${film[@]}" "$@" > "$out/screen.txt" 2>&1 &
 run=$!
-"$python" postprocess/progress.py "$out" --pid "$run" || true
+"$python" -m flexnet progress "$out" --pid "$run" || true
 if ! wait "$run"; then
   echo "demo: the run failed; its last lines ($out/screen.txt):" >&2
   tail -n 15 "$out/screen.txt" >&2
   exit 1
 fi
 echo "demo: run finished; plotting"
-"$python" postprocess/barrier_plots.py "$out/timeseries.csv" --labels demo --out "$out"
-"$python" postprocess/deposit_profile.py "$out/grains.final.dump" --out "$out"
-"$python" postprocess/grading.py "$out/grains.initial.dump" --csv "$out/grading.csv"
-"$python" postprocess/side_view.py "$out/grains.final.dump" --out "$out/side_view.png" > /dev/null
-"$python" postprocess/side_view.py "$out/grains.final.dump" --deposit --out "$out/deposit_view.png" > /dev/null
-"$python" postprocess/front_view.py "$out/grains.final.dump" --out "$out/front_view.png" > /dev/null
+"$python" -m flexnet plot "$out/timeseries.csv" --labels demo --out "$out"
+"$python" -m flexnet deposit "$out/grains.final.dump" --out "$out"
+"$python" -m flexnet grading "$out/grains.initial.dump" --csv "$out/grading.csv"
+"$python" -m flexnet side "$out/grains.final.dump" --out "$out/side_view.png" > /dev/null
+"$python" -m flexnet side "$out/grains.final.dump" --deposit --out "$out/deposit_view.png" > /dev/null
+"$python" -m flexnet front "$out/grains.final.dump" --out "$out/front_view.png" > /dev/null
 pictures="side_view.png, front_view.png, deposit_view.png, passing_ratio.png, deposition.png, deposit_profile.png"
 if [ "${DEMO_FILM:-1}" != 0 ]; then
-  "$python" postprocess/film.py "$out" --out "$out/film.mp4" > /dev/null
+  "$python" -m flexnet film "$out" --out "$out/film.mp4" > /dev/null
   pictures="$pictures, film.mp4"
 fi
 echo "demo: plots in $out/ ($pictures)"

@@ -23,5 +23,5 @@ for scale in 0.003 0.01 0.03; do
   fi
   series+=("$out/timeseries.csv")
 done
-"$python" postprocess/barrier_plots.py "${series[@]}" --labels "E_scale 0.003" "E_scale 0.01" \
+"$python" -m flexnet plot "${series[@]}" --labels "E_scale 0.003" "E_scale 0.01" \
   "E_scale 0.03" --out "$base"

@@ -8,5 +8,5 @@ lmp="${FLEXNET_PREFIX:-${FLEXNET_VENV:-$root/.venv}}/bin/lmp_auto"   # where src
 cd "$root"
 mkdir -p cases/rolling/output
 "$lmp" -in cases/rolling/in.rolling -log cases/rolling/output/log.lammps "$@" >/dev/null
-"$python" postprocess/plot_rolling.py cases/rolling/output/rolling.csv \
+"$python" -m flexnet rolling cases/rolling/output/rolling.csv \
   --mu-r 0.02 0.05 0.1 --out cases/rolling/output/rolling.png
