@@ -351,7 +351,7 @@ private:
   // the matrices' values per pair of types, indexed itype * (ntypes + 1) + jtype
   std::vector<flexnet::HertzCoefficients> coefficients_;
   std::vector<flexnet::AtomRecord> atoms_;  // every local and ghost atom's values, per step
-  std::vector<int> touching_;              // an atom's neighbours that touch it
+  std::vector<int> touching_;               // an atom's neighbours that touch it
   // the batch of contacts on its way through the contact law, with each contact's atoms and
   // spring; and, for the pass, what flush() adds the results to
   flexnet::ContactBatch batch_;

@@ -165,8 +165,8 @@ void hertz_history_batch(ContactBatch &b, const ContactSettings &s)
   }
 }
 
-void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius,
-                const double *rmass, const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out)
+void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius, const double *rmass,
+                const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out)
 {
   for (int i = 0; i < n; ++i) {
     AtomRecord &r = out[i];

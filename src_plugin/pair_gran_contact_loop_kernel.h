@@ -86,8 +86,8 @@ struct alignas(64) AtomRecord {
 
 // The records of atoms 0..n-1 from LIGGGHTS's arrays (x, v, omega: 3 per atom), each with its
 // spin state (spin_state of rolling_model_cdt_own_kernel.h, for a solid sphere).
-void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius,
-                const double *rmass, const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out);
+void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius, const double *rmass,
+                const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out);
 
 /* The overlap test over atom i's neighbours jlist[0..jnum-1] (atom indices in the bits
    neighmask keeps): writes to touching the positions jj, in their order, of the neighbours
