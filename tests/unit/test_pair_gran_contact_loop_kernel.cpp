@@ -6,16 +6,16 @@
 #include "pair_gran_contact_loop_kernel.h"
 #include <cmath>
 #include <cstring>
-#include <gtest/gtest.h>
 #include <vector>
+#include <gtest/gtest.h>
 
 namespace {
 
-const double kY = 2.0e7, kG = 8.0e6, kBeta = -0.07, kMuS = 0.5, kMuR = 0.1,
-             kDt = 2e-5;
+const double kY = 2.0e7, kG = 8.0e6, kBeta = -0.07, kMuS = 0.5, kMuR = 0.1, kDt = 2e-5;
 const double kRi = 0.02, kRj = 0.03, kDelta = 1e-4, kMeff = 0.05;
 
-flexnet::ContactSettings settings() {
+flexnet::ContactSettings settings()
+{
   flexnet::ContactSettings s;
   s.dt = kDt;
   s.nktv2p = 1.0;
@@ -27,8 +27,8 @@ flexnet::ContactSettings settings() {
 
 // One contact along z (i above j, overlap kDelta), i moving with v, no spin,
 // spring sh.
-void set_contact(flexnet::ContactBatch &b, int k, const double v[3],
-                 const double sh[3], const double wi[3]) {
+void set_contact(flexnet::ContactBatch &b, int k, const double v[3], const double sh[3], const double wi[3])
+{
   const double d = kRi + kRj - kDelta;
   b.dx[k] = 0.0;
   b.dy[k] = 0.0;
@@ -65,71 +65,69 @@ const double kReff = kRi * kRj / (kRi + kRj);
 const double kKn = 4.0 / 3.0 * kY * std::sqrt(kReff * kDelta);
 const double kKt = 8.0 * kG * std::sqrt(kReff * kDelta);
 
-TEST(HertzHistoryBatch, StaticOverlapGivesTheHertzForce) {
+TEST(HertzHistoryBatch, StaticOverlapGivesTheHertzForce)
+{
   flexnet::ContactBatch b;
   b.n = 1;
   set_contact(b, 0, kZero, kZero, kZero);
   flexnet::hertz_history_batch(b, settings());
   // F = 4/3 Y* sqrt(R*) delta^1.5, along the line of centres, pushing i away
   // from j
-  EXPECT_NEAR(b.fz[0],
-              4.0 / 3.0 * kY * std::sqrt(kReff) * std::pow(kDelta, 1.5),
-              1e-12 * b.fz[0]);
+  EXPECT_NEAR(b.fz[0], 4.0 / 3.0 * kY * std::sqrt(kReff) * std::pow(kDelta, 1.5), 1e-12 * b.fz[0]);
   EXPECT_EQ(b.fx[0], 0.0);
   EXPECT_EQ(b.fy[0], 0.0);
   EXPECT_EQ(b.tix[0], 0.0);
 }
 
-TEST(HertzHistoryBatch, ApproachAddsTheViscousForce) {
+TEST(HertzHistoryBatch, ApproachAddsTheViscousForce)
+{
   flexnet::ContactBatch b;
   b.n = 1;
-  const double v[3] = {0.0, 0.0, -0.3}; // i approaching j
+  const double v[3] = {0.0, 0.0, -0.3};  // i approaching j
   set_contact(b, 0, v, kZero, kZero);
   flexnet::hertz_history_batch(b, settings());
   const double sn = 2.0 * kY * std::sqrt(kReff * kDelta);
-  const double damping =
-      -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(sn * kMeff) * 0.3;
+  const double damping = -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(sn * kMeff) * 0.3;
   EXPECT_GT(damping, 0.0);
   EXPECT_NEAR(b.fz[0], kKn * kDelta + damping, 1e-12 * b.fz[0]);
 }
 
-TEST(HertzHistoryBatch, StretchedSpringSlipsToTheCoulombLimit) {
+TEST(HertzHistoryBatch, StretchedSpringSlipsToTheCoulombLimit)
+{
   flexnet::ContactBatch b;
   b.n = 1;
-  const double sh[3] = {1e-3, 0.0, 0.0}; // kt * 1 mm is far above mu_s * F_n
+  const double sh[3] = {1e-3, 0.0, 0.0};  // kt * 1 mm is far above mu_s * F_n
   set_contact(b, 0, kZero, sh, kZero);
   flexnet::hertz_history_batch(b, settings());
   const double fn = kKn * kDelta;
   EXPECT_NEAR(b.fx[0], -kMuS * fn, 1e-12 * kMuS * fn);
   EXPECT_NEAR(b.shx[0], kMuS * fn / kKt,
-              1e-12 * kMuS * fn / kKt); // the spring at the limit
+              1e-12 * kMuS * fn / kKt);  // the spring at the limit
   // the tangential force's torque on i: r_c e_n x F_t with r_c = r_i - delta/2
   // toward j
-  EXPECT_NEAR(b.tiy[0], (kRi - 0.5 * kDelta) * kMuS * fn,
-              1e-12 * kRi * kMuS * fn);
+  EXPECT_NEAR(b.tiy[0], (kRi - 0.5 * kDelta) * kMuS * fn, 1e-12 * kRi * kMuS * fn);
 }
 
-TEST(HertzHistoryBatch, SmallSpringSticksWithItsDamping) {
+TEST(HertzHistoryBatch, SmallSpringSticksWithItsDamping)
+{
   flexnet::ContactBatch b;
   b.n = 1;
   const double sh[3] = {0.0, 1e-8, 0.0}, v[3] = {0.0, 0.01, 0.0};
   set_contact(b, 0, v, sh, kZero);
   flexnet::ContactSettings s = settings();
   flexnet::hertz_history_batch(b, s);
-  const double spring = 1e-8 + 0.01 * kDt; // advanced by the sliding velocity
-  const double gammat =
-      -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(kKt * kMeff);
+  const double spring = 1e-8 + 0.01 * kDt;  // advanced by the sliding velocity
+  const double gammat = -2.0 * std::sqrt(5.0 / 6.0) * kBeta * std::sqrt(kKt * kMeff);
   EXPECT_NEAR(b.shy[0], spring, 1e-12 * spring);
-  EXPECT_NEAR(b.fy[0], -kKt * spring + gammat * 0.01 * -1.0,
-              1e-10 * kKt * spring);
-  s.update_history =
-      false; // the spring held: the force from the spring as it was
+  EXPECT_NEAR(b.fy[0], -kKt * spring + gammat * 0.01 * -1.0, 1e-10 * kKt * spring);
+  s.update_history = false;  // the spring held: the force from the spring as it was
   set_contact(b, 0, v, sh, kZero);
   flexnet::hertz_history_batch(b, s);
   EXPECT_EQ(b.shy[0], 1e-8);
 }
 
-TEST(HertzHistoryBatch, SpinGivesTheRollingTorqueOfEq3) {
+TEST(HertzHistoryBatch, SpinGivesTheRollingTorqueOfEq3)
+{
   flexnet::ContactBatch b;
   b.n = 1;
   const double w[3] = {0.0, 0.0, 5.0};
@@ -137,12 +135,12 @@ TEST(HertzHistoryBatch, SpinGivesTheRollingTorqueOfEq3) {
   flexnet::hertz_history_batch(b, settings());
   // -mu_r F_n r_c omega/|omega| about z, r_c = r_i - delta/2 (no tangential
   // torque about z)
-  EXPECT_NEAR(b.tiz[0], -kMuR * kKn * kDelta * (kRi - 0.5 * kDelta),
-              1e-12 * kMuR * kKn * kDelta * kRi);
-  EXPECT_EQ(b.tjz[0], 0.0); // j does not spin
+  EXPECT_NEAR(b.tiz[0], -kMuR * kKn * kDelta * (kRi - 0.5 * kDelta), 1e-12 * kMuR * kKn * kDelta * kRi);
+  EXPECT_EQ(b.tjz[0], 0.0);  // j does not spin
 }
 
-TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits) {
+TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits)
+{
   // 37 contacts of every kind (stick, slip, spin, approach, separation): a
   // vector body and a remainder; each must equal the same contact computed
   // alone
@@ -150,8 +148,7 @@ TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits) {
   all.n = 37;
   for (int k = 0; k < all.n; ++k) {
     const double v[3] = {0.01 * (k % 5), -0.02 * (k % 3), 0.3 * ((k % 7) - 3)};
-    const double sh[3] = {1e-6 * (k % 4) * (k % 2 ? 100.0 : 1.0), 2e-7 * k,
-                          0.0};
+    const double sh[3] = {1e-6 * (k % 4) * (k % 2 ? 100.0 : 1.0), 2e-7 * k, 0.0};
     const double w[3] = {0.5 * (k % 3), 0.0, 2.0 * (k % 2)};
     set_contact(all, k, v, sh, w);
   }
@@ -161,17 +158,12 @@ TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits) {
     flexnet::ContactBatch single;
     std::memcpy(&single, &one, sizeof(single));
     single.n = 1;
-    const double *src[] = {one.dx,   one.dy,  one.dz,  one.rsq, one.radi,
-                           one.radj, one.vrx, one.vry, one.vrz, one.wix,
-                           one.wiy,  one.wiz, one.shx, one.shy, one.shz,
-                           one.aix,  one.aiy, one.aiz, one.capi};
-    double *dst[] = {single.dx,   single.dy,   single.dz,  single.rsq,
-                     single.radi, single.radj, single.vrx, single.vry,
-                     single.vrz,  single.wix,  single.wiy, single.wiz,
-                     single.shx,  single.shy,  single.shz, single.aix,
-                     single.aiy,  single.aiz,  single.capi};
-    for (size_t q = 0; q < sizeof(src) / sizeof(src[0]); ++q)
-      dst[q][0] = src[q][k];
+    const double *src[] = {one.dx,  one.dy,  one.dz,  one.rsq, one.radi, one.radj, one.vrx, one.vry, one.vrz, one.wix,
+                           one.wiy, one.wiz, one.shx, one.shy, one.shz,  one.aix,  one.aiy, one.aiz, one.capi};
+    double *dst[] = {single.dx,  single.dy,  single.dz,  single.rsq, single.radi, single.radj, single.vrx,
+                     single.vry, single.vrz, single.wix, single.wiy, single.wiz,  single.shx,  single.shy,
+                     single.shz, single.aix, single.aiy, single.aiz, single.capi};
+    for (size_t q = 0; q < sizeof(src) / sizeof(src[0]); ++q) dst[q][0] = src[q][k];
     flexnet::hertz_history_batch(single, settings());
     EXPECT_EQ(single.fx[0], all.fx[k]);
     EXPECT_EQ(single.fz[0], all.fz[k]);
@@ -181,13 +173,13 @@ TEST(HertzHistoryBatch, ABatchGivesEachContactsOwnBits) {
   }
 }
 
-// What 'coupling contact' takes of a contact (hertz_contact_state) is the
-// law's: the elastic normal force c delta^(3/2) is the batch's static force,
-// and the damping and the tangential stiffness are the derivatives of the
-// batch's force (central differences in the relative velocity and the spring,
-// the history held, so the spring is the one given); a spring beyond the
-// Coulomb limit is reported slipping, with no tangential stiffness.
-double force_of(const double v[3], const double sh[3], int axis) {
+// What 'coupling contact' takes of a contact (hertz_contact_state) is the law's: the elastic
+// normal force c delta^(3/2) is the batch's static force, and the damping and the tangential
+// stiffness are the derivatives of the batch's force (central differences in the relative
+// velocity and the spring, the history held, so the spring is the one given); a spring beyond
+// the Coulomb limit is reported slipping, with no tangential stiffness.
+double force_of(const double v[3], const double sh[3], int axis)
+{
   flexnet::ContactBatch b;
   b.n = 1;
   set_contact(b, 0, v, sh, kZero);
@@ -197,7 +189,8 @@ double force_of(const double v[3], const double sh[3], int axis) {
   return axis == 0 ? b.fx[0] : b.fz[0];
 }
 
-TEST(HertzHistoryBatch, ContactStateIsTheLaws) {
+TEST(HertzHistoryBatch, ContactStateIsTheLaws)
+{
   flexnet::HertzCoefficients c;
   c.Yeff = kY;
   c.Geff = kG;
@@ -205,51 +198,42 @@ TEST(HertzHistoryBatch, ContactStateIsTheLaws) {
   c.mu_s = kMuS;
   c.mu_r = kMuR;
   const double d = kRi + kRj - kDelta;
-  const flexnet::ContactState st =
-      flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, true);
+  const flexnet::ContactState st = flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, true);
   EXPECT_NEAR(st.deltan, kDelta, 1e-12);
-  EXPECT_NEAR(st.hertz * std::pow(st.deltan, 1.5), force_of(kZero, kZero, 2),
-              1e-12 * force_of(kZero, kZero, 2));
+  EXPECT_NEAR(st.hertz * std::pow(st.deltan, 1.5), force_of(kZero, kZero, 2), 1e-12 * force_of(kZero, kZero, 2));
   const double u = 1e-3, s = 1e-7;
   const double up[3] = {0.0, 0.0, u}, down[3] = {0.0, 0.0, -u};
-  const double cn =
-      -(force_of(up, kZero, 2) - force_of(down, kZero, 2)) / (2 * u);
+  const double cn = -(force_of(up, kZero, 2) - force_of(down, kZero, 2)) / (2 * u);
   EXPECT_NEAR(st.cn, cn, 1e-9 * cn);
   const double plus[3] = {s, 0.0, 0.0}, minus[3] = {-s, 0.0, 0.0};
-  const double kt =
-      -(force_of(kZero, plus, 0) - force_of(kZero, minus, 0)) / (2 * s);
+  const double kt = -(force_of(kZero, plus, 0) - force_of(kZero, minus, 0)) / (2 * s);
   EXPECT_NEAR(st.kt, kt, 1e-9 * kt);
   const double right[3] = {u, 0.0, 0.0}, left[3] = {-u, 0.0, 0.0};
-  const double ct =
-      -(force_of(right, kZero, 0) - force_of(left, kZero, 0)) / (2 * u);
+  const double ct = -(force_of(right, kZero, 0) - force_of(left, kZero, 0)) / (2 * u);
   EXPECT_NEAR(st.ct, ct, 1e-9 * ct);
   EXPECT_GT(st.cn, 0.0);
 
   // stuck below mu_s F_n, slipping above it
   flexnet::ContactBatch b;
   b.n = 2;
-  const double small[3] = {s, 0.0, 0.0},
-               large[3] = {kMuS * kKn * kDelta / kKt * 2.0, 0.0, 0.0};
+  const double small[3] = {s, 0.0, 0.0}, large[3] = {kMuS * kKn * kDelta / kKt * 2.0, 0.0, 0.0};
   set_contact(b, 0, kZero, small, kZero);
   set_contact(b, 1, kZero, large, kZero);
   flexnet::hertz_history_batch(b, settings());
   EXPECT_EQ(b.slip[0], 0.0);
   EXPECT_EQ(b.slip[1], 1.0);
-  const flexnet::ContactState slipping =
-      flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, true, true);
+  const flexnet::ContactState slipping = flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, true, true);
   EXPECT_EQ(slipping.kt, 0.0);
   EXPECT_EQ(slipping.ct, 0.0);
   EXPECT_EQ(slipping.cn, st.cn);
-  EXPECT_EQ(
-      flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, false)
-          .ct,
-      0.0);
+  EXPECT_EQ(flexnet::hertz_contact_state(d * d, kRi, kRj, c, kMeff, 1.0, false, false).ct, 0.0);
 }
 
-} // namespace
+}  // namespace
 
 // The atoms' records: copies of LIGGGHTS's arrays, each with its spin state.
-TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState) {
+TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState)
+{
   const double x[6] = {0.1, 0.2, 0.3, -1.0, 2.0, 3.5};
   const double v[6] = {1.0, -2.0, 0.5, 0.0, 0.0, 0.0};
   const double w[6] = {3.0, 0.0, -4.0, 0.0, 0.0, 0.0};
@@ -257,7 +241,7 @@ TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState) {
   const int type[2] = {1, 3}, mask[2] = {5, 9};
   flexnet::AtomRecord r[2];
   flexnet::pack_atoms(2, x, v, w, radius, rmass, type, mask, kDt, true, r);
-  EXPECT_EQ(sizeof(flexnet::AtomRecord), 128u); // two cache lines
+  EXPECT_EQ(sizeof(flexnet::AtomRecord), 128u);  // two cache lines
   for (int i = 0; i < 2; ++i) {
     for (int d = 0; d < 3; ++d) {
       EXPECT_EQ(r[i].x[d], x[3 * i + d]);
@@ -269,21 +253,21 @@ TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState) {
     EXPECT_EQ(r[i].type, type[i]);
     EXPECT_EQ(r[i].mask, mask[i]);
   }
-  // |omega| = 5 rad/s: the torque against it, capped at I |omega| / dt (a solid
-  // sphere's I), the bits of spin_state itself
-  const flexnet::SpinState spin =
-      flexnet::spin_state(w, 0.4 * 0.1 * 0.02 * 0.02, kDt, true);
+  // |omega| = 5 rad/s: the torque against it, capped at I |omega| / dt (a solid sphere's I),
+  // the bits of spin_state itself
+  const flexnet::SpinState spin = flexnet::spin_state(w, 0.4 * 0.1 * 0.02 * 0.02, kDt, true);
   EXPECT_NEAR(r[0].spin.against[0], -3.0 / 5.0, 1e-15);
   EXPECT_NEAR(r[0].spin.against[2], 4.0 / 5.0, 1e-15);
   EXPECT_NEAR(r[0].spin.cap, 0.4 * 0.1 * 0.02 * 0.02 * 5.0 / kDt, 1e-12);
   EXPECT_EQ(std::memcmp(&r[0].spin, &spin, sizeof spin), 0);
-  EXPECT_EQ(r[1].spin.cap, 0.0); // no spin, no torque
+  EXPECT_EQ(r[1].spin.cap, 0.0);  // no spin, no torque
 }
 
-// The overlap test without branches against the plain one: the same neighbours
-// in the same order, a neighbour exactly at contact distance not touching, the
-// neighbour list's high bits (LAMMPS's special-bond flags) ignored.
-TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder) {
+// The overlap test without branches against the plain one: the same neighbours in the same
+// order, a neighbour exactly at contact distance not touching, the neighbour list's high bits
+// (LAMMPS's special-bond flags) ignored.
+TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder)
+{
   const int n = 200, mask_bits = 0x3FFFFFFF;
   std::vector<flexnet::AtomRecord> atoms(n);
   unsigned seed = 12345u;
@@ -292,8 +276,7 @@ TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder) {
     return (seed >> 8) / 16777216.0;
   };
   for (int a = 0; a < n; ++a) {
-    for (int d = 0; d < 3; ++d)
-      atoms[a].x[d] = 0.1 * uniform();
+    for (int d = 0; d < 3; ++d) atoms[a].x[d] = 0.1 * uniform();
     atoms[a].radius = 0.01 + 0.02 * uniform();
   }
   // atom 1 exactly at contact distance from atom 0 along x
@@ -301,22 +284,17 @@ TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder) {
   atoms[1].x[1] = atoms[0].x[1];
   atoms[1].x[2] = atoms[0].x[2];
   std::vector<int> jlist, out(n);
-  for (int j = 1; j < n; ++j)
-    jlist.push_back(j | (j % 3 == 0 ? 1 << 30 : 0));
-  const int count = flexnet::touching_neighbours(atoms[0], &atoms[0], &jlist[0],
-                                                 n - 1, mask_bits, &out[0]);
+  for (int j = 1; j < n; ++j) jlist.push_back(j | (j % 3 == 0 ? 1 << 30 : 0));
+  const int count = flexnet::touching_neighbours(atoms[0], &atoms[0], &jlist[0], n - 1, mask_bits, &out[0]);
   std::vector<int> expected;
   for (int jj = 0; jj < n - 1; ++jj) {
     const flexnet::AtomRecord &aj = atoms[jlist[jj] & mask_bits];
-    const double dx = atoms[0].x[0] - aj.x[0], dy = atoms[0].x[1] - aj.x[1],
-                 dz = atoms[0].x[2] - aj.x[2];
+    const double dx = atoms[0].x[0] - aj.x[0], dy = atoms[0].x[1] - aj.x[1], dz = atoms[0].x[2] - aj.x[2];
     const double radsum = atoms[0].radius + aj.radius;
-    if (dx * dx + dy * dy + dz * dz < radsum * radsum)
-      expected.push_back(jj);
+    if (dx * dx + dy * dy + dz * dz < radsum * radsum) expected.push_back(jj);
   }
   ASSERT_GT(expected.size(), 3u);
   ASSERT_EQ(count, static_cast<int>(expected.size()));
-  for (int t = 0; t < count; ++t)
-    EXPECT_EQ(out[t], expected[t]);
-  EXPECT_NE(out[0], 0); // atom 1, at contact distance exactly, does not touch
+  for (int t = 0; t < count; ++t) EXPECT_EQ(out[t], expected[t]);
+  EXPECT_NE(out[0], 0);  // atom 1, at contact distance exactly, does not touch
 }
