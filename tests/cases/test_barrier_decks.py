@@ -125,10 +125,13 @@ def test_flow_ends_at_rest_and_its_pieces_are_one_run(tmp_path):
     # -var rest_v: the flow runs in pieces of rest_check (0.1 s) and stops at the first check
     # at which the grains' rms speed sqrt(2 ke / m) is below rest_v, as at the check before,
     # with no grain passed between the two; those pieces are one trajectory: time series,
-    # crossings and final dump equal those of one run command to the same step, byte for byte
-    rest = dict(PASSING, t_flow=2.5, rest_v=0.5, rest_check=0.1)
+    # crossings and final dump equal those of one run command to the same step, byte for byte,
+    # also with each piece's timer breakdown printed (-var timings yes)
+    rest = dict(PASSING, t_flow=2.5, rest_v=0.5, rest_check=0.1, timings="yes")
     screen = run_case("cases/demo/in.barrier", tmp_path / "pieces", rest)
     assert "flow ended at rest at t = " in screen
+    log = (tmp_path / "pieces" / "log.liggghts").read_text()
+    assert log.count("Loop time of") == log.count("Pair  time (%)") >= 3   # the settling and each piece
     series = pd.read_csv(tmp_path / "pieces" / "timeseries.csv")
     after_door = series["time_s"] - PASSING["t_settle"]
     checks = series[np.isclose(after_door / 0.1, np.round(after_door / 0.1)) & (after_door > 0.05)]
