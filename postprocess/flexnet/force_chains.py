@@ -230,7 +230,8 @@ def plot_front_view(contacts, threshold, path, title="", marks=(), net=None, fma
         ax.plot(marks[:, 0], marks[:, 1], "o", markersize=7, markerfacecolor="none",
                 markeredgecolor="tab:blue", label="local arch (opening bridged)")
     if len(marks) or (net is not None and len(net)):
-        ax.legend(loc="upper right", fontsize=8)
+        # below the picture, off the contacts and the net
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=8, frameon=False)
     ax.set_aspect("equal")
     ax.set_xlabel("across the channel y (m)")
     ax.set_ylabel("above the bed z (m)")
@@ -256,6 +257,9 @@ def main(argv=None):
     parser.add_argument("--out", "--out-dir", dest="out_dir", metavar="FOLDER", type=Path, required=True,
                         help="where force_chains.csv and the front views go")
     parser.add_argument("--dt", type=float, help="time step (s), for the time column (default: the run's)")
+    parser.add_argument("--force-max", type=float,
+                        help="top of the colour scale (N; default the largest force of the dumps given): the "
+                             "same value for the calls of several runs puts their pictures on one scale")
     args = parser.parse_args(argv)
     fill_from_run(args, parser, [("x_net", "x_net_m"), ("mesh", "mesh_m"), ("dt", "dt_s")],
                   args.run or args.dumps[0])
@@ -271,7 +275,7 @@ def main(argv=None):
         contacts = read_contacts(path)
         bands.append((path, contacts.attrs["step"], near_net(contacts, args.x_net, args.band)))
     # one colour scale for every picture of the call: the largest force of all the bands
-    fmax = max([float(band["f"].max()) for _, _, band in bands if len(band)] or [1.0])
+    fmax = args.force_max or max([float(band["f"].max()) for _, _, band in bands if len(band)] or [1.0])
     source = Path(args.run or args.dumps[0].parent).resolve()   # the run, named in every title
     run_name = source.parent.name if source.suffix == ".json" else source.name
     for path, step, band in bands:

@@ -148,3 +148,20 @@ def test_front_view_draws_the_net_under_the_chains(tmp_path):
     fc.plot_front_view(band, 1.0, tmp_path / "with_net.png", net=fc.net_at(tmp_path, 400000))
     rgb = (fc.pyplot().imread(tmp_path / "with_net.png")[:, :, :3] * 255).round()
     assert ((abs(rgb - [0x9a, 0x9a, 0x9a]) < 4).all(axis=2)).sum() > 200
+
+
+def test_one_colour_scale_for_every_picture_and_across_runs(tmp_path, monkeypatch):
+    # the pictures of one call share the largest force of all its dumps; --force-max sets the
+    # scale instead, so that the calls of several runs draw on one
+    a = synthetic_dump(tmp_path / "contacts.400000.local")
+    b = synthetic_dump(tmp_path / "contacts.412500.local")
+    b.write_text(a.read_text().replace("ITEM: TIMESTEP\n400000", "ITEM: TIMESTEP\n412500"))
+    drawn = []
+    monkeypatch.setattr(fc, "plot_front_view", lambda *args, **kw: drawn.append(args[6]))
+    common = [str(a), str(b), "--x-net", str(X_NET), "--mesh", "0.075", "--net-ids", "1000", "1099", "--dt", "2e-5"]
+    assert fc.main(common + ["--out", str(tmp_path / "own")]) == 0
+    largest = float(fc.near_net(fc.read_contacts(a), X_NET, 0.15)["f"].max())
+    assert drawn == [largest, largest]
+    drawn.clear()
+    assert fc.main(common + ["--out", str(tmp_path / "fixed"), "--force-max", "5000"]) == 0
+    assert drawn == [5000.0, 5000.0]
