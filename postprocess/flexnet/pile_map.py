@@ -100,7 +100,12 @@ def plot_map(table, picks, path, title="Sand-pile grid of the amplified grains")
         curve = [(s, iso_mu_r(table, s, target)) for s in sorted(table["mu_s"].unique())]
         curve = [(s, r) for s, r in curve if not np.isnan(r)]
         if curve:
-            right.plot([r for _, r in curve], [s for s, _ in curve], marker=".", label=f"{target:g} deg")
+            # a curve of one point (the angle reached at one mu_s only) as a ring that shows
+            # around the star of its picked pair
+            one = len(curve) == 1
+            right.plot([r for _, r in curve], [s for s, _ in curve], marker="o" if one else ".",
+                       markersize=14 if one else 6, markerfacecolor="none" if one else None, markeredgewidth=2 if one else 1,
+                       label=f"{target:g} deg" + (" (one point)" if one else ""))
     picked = [(target, mu_s, mu_r) for target, (mu_s, mu_r, _) in picks.items() if not np.isnan(mu_r)]
     for k, (target, mu_s, mu_r) in enumerate(picked):
         right.scatter([mu_r], [mu_s], marker="*", s=120, color="k", zorder=5, label="picked pair" if k == 0 else None)
