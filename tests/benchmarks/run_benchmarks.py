@@ -369,8 +369,10 @@ def bench_contacts(exe, quick, repeat=5, restart=None):
                                       "snap_every": 0, "restart_every": 100 * steps})}
         if restart is not None:
             pieces["full scale, from the restart file"] = (
+                # rest_v 0: one run command, whose timer breakdown the log then has (the flow
+                # in pieces that end at rest prints none)
                 "cases/full_scale/in.barrier", {"resume": 1, "restart_file": str(Path(restart).resolve()),
-                                                "run_steps": steps, "out_every": 10 * steps,
+                                                "rest_v": 0, "run_steps": steps, "out_every": 10 * steps,
                                                 "thermo_every": 10 * steps, "snap_every": 0,
                                                 "restart_every": 100 * steps})
         else:
