@@ -103,8 +103,9 @@ def plot_map(table, picks, path, title="Sand-pile grid of the amplified grains")
             # a curve of one point (the angle reached at one mu_s only) as a ring that shows
             # around the star of its picked pair
             one = len(curve) == 1
-            right.plot([r for _, r in curve], [s for s, _ in curve], marker="o" if one else ".",
-                       markersize=14 if one else 6, markerfacecolor="none" if one else None, markeredgewidth=2 if one else 1,
+            style = dict(marker="o", markersize=14, markerfacecolor="none", markeredgewidth=2) if one else \
+                dict(marker=".")
+            right.plot([r for _, r in curve], [s for s, _ in curve], **style,
                        label=f"{target:g} deg" + (" (one point)" if one else ""))
     picked = [(target, mu_s, mu_r) for target, (mu_s, mu_r, _) in picks.items() if not np.isnan(mu_r)]
     for k, (target, mu_s, mu_r) in enumerate(picked):
