@@ -41,7 +41,8 @@ public:
   GranularContactLoop(LAMMPS *lmp, PairGran *parent, int64_t hash)
       : StockLoop(lmp, parent, hash), lmp_(lmp), own_(true), stop_limit_(true), shear_offset_(-1), Yeff_(NULL),
         Geff_(NULL), betaeff_(NULL), coeffFrict_(NULL), coeffRollFrict_(NULL), f_(NULL), torque_(NULL), v_(NULL),
-        mask_(NULL), pg_(NULL), newton_(false), nlocal_(0), frozen_(0), stride_(0)
+        omega_(NULL), rmass_(NULL), type_(NULL), mask_(NULL), pg_(NULL), newton_(false), nlocal_(0), frozen_(0),
+        stride_(0)
   {
     batch_.n = 0;
     contact_.dt = 0.0;
@@ -156,6 +157,9 @@ private:
     f_ = nall ? atom->f[0] : NULL;
     torque_ = nall ? atom->torque[0] : NULL;
     v_ = nall ? atom->v[0] : NULL;
+    omega_ = nall ? atom->omega[0] : NULL;
+    rmass_ = atom->rmass;
+    type_ = atom->type;
     mask_ = atom->mask;
     for (size_t n = 0; n < nets_.size(); ++n) nets_[n]->begin(lmp_->update->ntimestep);
     pg_ = pg;
@@ -174,95 +178,98 @@ private:
     contact_.nktv2p = lmp_->force->nktv2p;
     contact_.update_history = pg->shearupdate();
     read_coefficients(atom->ntypes);
-    // each atom's values side by side, with its spin state once for all its contacts (Eq. (3))
-    atoms_.resize(nall);
-    if (nall)
-      flexnet::pack_atoms(nall, atom->x[0], atom->v[0], atom->omega[0], atom->radius, atom->rmass, atom->type,
-                          atom->mask, lmp_->update->dt, stop_limit_, &atoms_[0]);
+    // each atom's sphere for the overlap test, and its spin state once for all its contacts
+    // (Eq. (3) of the paper)
+    spheres_.resize(nall);
+    spins_.resize(nall);
+    if (nall) {
+      flexnet::pack_spheres(nall, atom->x[0], atom->radius, &spheres_[0]);
+      flexnet::spin_states(nall, omega_, rmass_, atom->radius, lmp_->update->dt, stop_limit_, &spins_[0]);
+    }
 
     NeighList *const list = pg->list;
     const int inum = list->inum;
     int **const first_flags = pg->listgranhistory->firstneigh;
     double **const first_history = pg->listgranhistory->firstdouble;
+    // within the contact distance factor but apart, the models' surfacesClose resets a pair's
+    // tangential spring: those pairs are found with the touching ones (a factor of 1: none)
+    const bool close_pairs = close_sq > 1.0;
+    const double reach_sq = close_pairs ? close_sq : 1.0;
     batch_.n = 0;
     for (int ii = 0; ii < inum; ++ii) {
       const int i = list->ilist[ii];
-      const flexnet::AtomRecord &ai = atoms_[i];
+      const flexnet::Sphere &si = spheres_[i];
       const int *const jlist = list->firstneigh[i];
       int *const flags = first_flags[i];
       double *const history = first_history[i] + shear_offset_;
       const int jnum = list->numneigh[i];
-      if (close_sq > 1.0) {
-        // the models' surfacesClose: pairs within the contact distance factor but apart have
-        // their tangential spring reset, so every neighbour is looked at in turn
-        for (int jj = 0; jj < jnum; ++jj) {
-          const int j = jlist[jj] & NEIGHMASK;
-          const flexnet::AtomRecord &aj = atoms_[j];
-          const double dx = ai.x[0] - aj.x[0], dy = ai.x[1] - aj.x[1], dz = ai.x[2] - aj.x[2];
-          const double rsq = dx * dx + dy * dy + dz * dz;
-          const double radsum = ai.radius + aj.radius;
-          if (rsq < radsum * radsum) {
-            add_contact(i, j, flags[jj], &history[dnum * jj]);
-          } else if (rsq < close_sq * radsum * radsum) {
-            flags[jj] |= CONTACT_NORMAL_MODEL;
-            flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
-            double *const shear = &history[dnum * jj];
-            shear[0] = shear[1] = shear[2] = 0.0;
-          }
-        }
-        continue;
+      if (jnum > static_cast<int>(found_.size())) {
+        found_.resize(jnum);
+        found_rsq_.resize(jnum);
       }
-      touching_.resize(jnum > static_cast<int>(touching_.size()) ? jnum : touching_.size());
-      const int ntouch = flexnet::touching_neighbours(ai, &atoms_[0], jlist, jnum, NEIGHMASK, &touching_[0]);
-      for (int t = 0; t < ntouch; ++t) {
-        const int jj = touching_[t];
-        add_contact(i, jlist[jj] & NEIGHMASK, flags[jj], &history[dnum * jj]);
+      const int nfound =
+          flexnet::neighbours_within(si, &spheres_[0], jlist, jnum, NEIGHMASK, reach_sq, &found_[0], &found_rsq_[0]);
+      for (int t = 0; t < nfound; ++t) {
+        const int jj = found_[t];
+        const int j = jlist[jj] & NEIGHMASK;
+        const double rsq = found_rsq_[t];
+        const double radsum = si.radius + spheres_[j].radius;
+        if (!close_pairs || rsq < radsum * radsum) {
+          add_contact(i, j, rsq, flags[jj], &history[dnum * jj]);
+          continue;
+        }
+        flags[jj] |= CONTACT_NORMAL_MODEL;
+        flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
+        double *const shear = &history[dnum * jj];
+        shear[0] = shear[1] = shear[2] = 0.0;
       }
     }
     flush();
   }
 
-  // a contact of atoms i and j (their spheres overlap) into the batch, side by side with the
-  // others, with its flags and its tangential spring
-  void add_contact(int i, int j, int &flags, double *shear)
+  // a contact of atoms i and j (their spheres overlap, at squared distance rsq) into the batch,
+  // side by side with the others, with its flags and its tangential spring
+  void add_contact(int i, int j, double rsq, int &flags, double *shear)
   {
     flags |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
-    const flexnet::AtomRecord &ai = atoms_[i], &aj = atoms_[j];
+    const flexnet::Sphere &si = spheres_[i], &sj = spheres_[j];
     flexnet::ContactBatch &b = batch_;
     const int k = b.n++;
-    b.dx[k] = ai.x[0] - aj.x[0];
-    b.dy[k] = ai.x[1] - aj.x[1];
-    b.dz[k] = ai.x[2] - aj.x[2];
-    b.rsq[k] = b.dx[k] * b.dx[k] + b.dy[k] * b.dy[k] + b.dz[k] * b.dz[k];
-    b.radi[k] = ai.radius;
-    b.radj[k] = aj.radius;
-    b.vrx[k] = ai.v[0] - aj.v[0];
-    b.vry[k] = ai.v[1] - aj.v[1];
-    b.vrz[k] = ai.v[2] - aj.v[2];
-    b.wix[k] = ai.omega[0];
-    b.wiy[k] = ai.omega[1];
-    b.wiz[k] = ai.omega[2];
-    b.wjx[k] = aj.omega[0];
-    b.wjy[k] = aj.omega[1];
-    b.wjz[k] = aj.omega[2];
-    double meff = ai.rmass * aj.rmass / (ai.rmass + aj.rmass);
-    if (ai.mask & frozen_) meff = aj.rmass;
-    if (aj.mask & frozen_) meff = ai.rmass;
+    b.dx[k] = si.x[0] - sj.x[0];
+    b.dy[k] = si.x[1] - sj.x[1];
+    b.dz[k] = si.x[2] - sj.x[2];
+    b.rsq[k] = rsq;
+    b.radi[k] = si.radius;
+    b.radj[k] = sj.radius;
+    b.vrx[k] = v_[3 * i] - v_[3 * j];
+    b.vry[k] = v_[3 * i + 1] - v_[3 * j + 1];
+    b.vrz[k] = v_[3 * i + 2] - v_[3 * j + 2];
+    b.wix[k] = omega_[3 * i];
+    b.wiy[k] = omega_[3 * i + 1];
+    b.wiz[k] = omega_[3 * i + 2];
+    b.wjx[k] = omega_[3 * j];
+    b.wjy[k] = omega_[3 * j + 1];
+    b.wjz[k] = omega_[3 * j + 2];
+    const double mi = rmass_[i], mj = rmass_[j];
+    double meff = mi * mj / (mi + mj);
+    if (mask_[i] & frozen_) meff = mj;
+    if (mask_[j] & frozen_) meff = mi;
     b.meff[k] = meff;
-    const flexnet::HertzCoefficients &c = coefficients_[ai.type * stride_ + aj.type];
+    const flexnet::HertzCoefficients &c = coefficients_[type_[i] * stride_ + type_[j]];
     b.Yeff[k] = c.Yeff;
     b.Geff[k] = c.Geff;
     b.betaeff[k] = c.betaeff;
     b.mu_s[k] = c.mu_s;
     b.mu_r[k] = c.mu_r;
-    b.aix[k] = ai.spin.against[0];
-    b.aiy[k] = ai.spin.against[1];
-    b.aiz[k] = ai.spin.against[2];
-    b.capi[k] = ai.spin.cap;
-    b.ajx[k] = aj.spin.against[0];
-    b.ajy[k] = aj.spin.against[1];
-    b.ajz[k] = aj.spin.against[2];
-    b.capj[k] = aj.spin.cap;
+    const flexnet::SpinState &spin_i = spins_[i], &spin_j = spins_[j];
+    b.aix[k] = spin_i.against[0];
+    b.aiy[k] = spin_i.against[1];
+    b.aiz[k] = spin_i.against[2];
+    b.capi[k] = spin_i.cap;
+    b.ajx[k] = spin_j.against[0];
+    b.ajy[k] = spin_j.against[1];
+    b.ajz[k] = spin_j.against[2];
+    b.capj[k] = spin_j.cap;
     b.shx[k] = shear[0];
     b.shy[k] = shear[1];
     b.shz[k] = shear[2];
@@ -350,16 +357,20 @@ private:
   double **Yeff_, **Geff_, **betaeff_, **coeffFrict_, **coeffRollFrict_;
   // the matrices' values per pair of types, indexed itype * (ntypes + 1) + jtype
   std::vector<flexnet::HertzCoefficients> coefficients_;
-  std::vector<flexnet::AtomRecord> atoms_;  // every local and ghost atom's values, per step
-  std::vector<int> touching_;               // an atom's neighbours that touch it
+  // every local and ghost atom's sphere and spin state, per step
+  std::vector<flexnet::Sphere> spheres_;
+  std::vector<flexnet::SpinState> spins_;
+  // an atom's neighbours within reach (their places in its list) and their squared distances
+  std::vector<int> found_;
+  std::vector<double> found_rsq_;
   // the batch of contacts on its way through the contact law, with each contact's atoms and
   // spring; and, for the pass, what flush() adds the results to
   flexnet::ContactBatch batch_;
   int atoms_i_[flexnet::kContactBatch], atoms_j_[flexnet::kContactBatch];
   double *springs_[flexnet::kContactBatch];
   double *f_, *torque_;
-  const double *v_;
-  const int *mask_;
+  const double *v_, *omega_, *rmass_;
+  const int *type_, *mask_;
   std::vector<flexnet::NetContactRecords *> nets_;
   PairGran *pg_;
   bool newton_;

@@ -7,7 +7,6 @@
 #include "pair_gran_contact_loop_kernel.h"
 
 #include <cmath>
-#include "sphere.h"
 #include "vector_variants.h"
 
 namespace flexnet {
@@ -165,36 +164,31 @@ void hertz_history_batch(ContactBatch &b, const ContactSettings &s)
   }
 }
 
-void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius, const double *rmass,
-                const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out)
+void pack_spheres(int n, const double *x, const double *radius, Sphere *out)
 {
   for (int i = 0; i < n; ++i) {
-    AtomRecord &r = out[i];
-    for (int d = 0; d < 3; ++d) {
-      r.x[d] = x[3 * i + d];
-      r.v[d] = v[3 * i + d];
-      r.omega[d] = omega[3 * i + d];
-    }
-    r.radius = radius[i];
-    r.rmass = rmass[i];
-    r.type = type[i];
-    r.mask = mask[i];
-    r.spin = spin_state(omega + 3 * i, sphere_inertia(rmass[i], radius[i]), dt, stop_limit);
+    Sphere &s = out[i];
+    s.x[0] = x[3 * i];
+    s.x[1] = x[3 * i + 1];
+    s.x[2] = x[3 * i + 2];
+    s.radius = radius[i];
   }
 }
 
-int touching_neighbours(const AtomRecord &atom_i, const AtomRecord *atoms, const int *jlist, int jnum, int neighmask,
-                        int *touching)
+int neighbours_within(const Sphere &sphere_i, const Sphere *spheres, const int *jlist, int jnum, int neighmask,
+                      double reach_sq, int *found, double *found_rsq)
 {
-  const double xi = atom_i.x[0], yi = atom_i.x[1], zi = atom_i.x[2], radi = atom_i.radius;
+  const double xi = sphere_i.x[0], yi = sphere_i.x[1], zi = sphere_i.x[2], radi = sphere_i.radius;
   int n = 0;
   for (int jj = 0; jj < jnum; ++jj) {
-    const AtomRecord &aj = atoms[jlist[jj] & neighmask];
-    const double dx = xi - aj.x[0], dy = yi - aj.x[1], dz = zi - aj.x[2];
+    const Sphere &sj = spheres[jlist[jj] & neighmask];
+    const double dx = xi - sj.x[0], dy = yi - sj.x[1], dz = zi - sj.x[2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const double radsum = radi + aj.radius;
-    touching[n] = jj;  // kept only if it touches: the count moves on past it
-    n += rsq < radsum * radsum ? 1 : 0;
+    const double radsum = radi + sj.radius;
+    // kept only if within reach: the count moves on past it
+    found[n] = jj;
+    found_rsq[n] = rsq;
+    n += rsq < reach_sq * radsum * radsum ? 1 : 0;
   }
   return n;
 }

@@ -68,34 +68,30 @@ struct ContactBatch {
   double slip[kContactBatch];
 };
 
-/* One atom's values that the loop reads, side by side. LIGGGHTS keeps them in eight arrays
-   (position, radius, velocity, mass, angular velocity, type, group mask, and the spin state of
-   Eq. (3) computed per step), so a neighbour cost up to eight cache misses; here the overlap
-   test reads the record's first 32 bytes and a contact the rest of its 128, two cache lines.
-   The values are copies, so the loop's arithmetic and its results are unchanged. */
-struct alignas(64) AtomRecord {
+/* An atom's sphere, position and radius side by side: what the overlap test reads of each
+   neighbour. LIGGGHTS keeps them in two arrays (x, radius), so a neighbour cost up to two cache
+   misses; the neighbours of one atom are the overlap test's reads, most of which find no
+   contact, so a sphere is 32 bytes (two per cache line) and a contact reads the rest of its
+   atoms' values (velocity, mass, spin, type, mask) from LIGGGHTS's arrays. The values are
+   copies, so the loop's arithmetic and its results are unchanged. */
+struct alignas(32) Sphere {
   double x[3];
   double radius;
-  double v[3];
-  double rmass;
-  double omega[3];
-  int type;
-  int mask;
-  SpinState spin;
 };
 
-// The records of atoms 0..n-1 from LIGGGHTS's arrays (x, v, omega: 3 per atom), each with its
-// spin state (spin_state of rolling_model_cdt_own_kernel.h, for a solid sphere).
-void pack_atoms(int n, const double *x, const double *v, const double *omega, const double *radius, const double *rmass,
-                const int *type, const int *mask, double dt, bool stop_limit, AtomRecord *out);
+// The spheres of atoms 0..n-1 from LIGGGHTS's arrays (x: 3 per atom, radius: 1).
+void pack_spheres(int n, const double *x, const double *radius, Sphere *out);
 
 /* The overlap test over atom i's neighbours jlist[0..jnum-1] (atom indices in the bits
-   neighmask keeps): writes to touching the positions jj, in their order, of the neighbours
-   whose sphere overlaps i's (rsq < (radi + radj)^2, rsq = |x_i - x_j|^2 summed as the contact
-   law's caller does) and returns their count. Without a branch per neighbour, since whether
-   a neighbour touches is data the processor cannot predict. */
-int touching_neighbours(const AtomRecord &atom_i, const AtomRecord *atoms, const int *jlist, int jnum, int neighmask,
-                        int *touching);
+   neighmask keeps): writes to found the positions jj, in their order, of the neighbours within
+   reach of i's sphere, rsq < reach_sq (radi + radj)^2 with rsq = |x_i - x_j|^2 summed as the
+   contact law's caller does, and to found_rsq their rsq; returns their count. reach_sq is 1 for
+   the spheres that overlap, the contact distance factor squared for those near enough for the
+   models' surfacesClose (LIGGGHTS's test, pair_gran_base.h: rsq < reach_sq radsum radsum, the
+   same bits). Without a branch per neighbour, since whether a neighbour touches is data the
+   processor cannot predict. */
+int neighbours_within(const Sphere &sphere_i, const Sphere *spheres, const int *jlist, int jnum, int neighmask,
+                      double reach_sq, int *found, double *found_rsq);
 
 /* The contact law over the batch:
    Hertz (Di Renzo & Di Maio 2004, as LIGGGHTS implements it): with R* = radi radj/(radi + radj)

@@ -231,70 +231,86 @@ TEST(HertzHistoryBatch, ContactStateIsTheLaws)
 
 }  // namespace
 
-// The atoms' records: copies of LIGGGHTS's arrays, each with its spin state.
-TEST(PackAtoms, RecordsCopyTheArraysAndCarryEachSpinState)
+// The spheres: copies of LIGGGHTS's positions and radii, two to a cache line.
+TEST(PackSpheres, SpheresCopyThePositionsAndRadii)
 {
   const double x[6] = {0.1, 0.2, 0.3, -1.0, 2.0, 3.5};
-  const double v[6] = {1.0, -2.0, 0.5, 0.0, 0.0, 0.0};
-  const double w[6] = {3.0, 0.0, -4.0, 0.0, 0.0, 0.0};
-  const double radius[2] = {0.02, 0.03}, rmass[2] = {0.1, 0.3};
-  const int type[2] = {1, 3}, mask[2] = {5, 9};
-  flexnet::AtomRecord r[2];
-  flexnet::pack_atoms(2, x, v, w, radius, rmass, type, mask, kDt, true, r);
-  EXPECT_EQ(sizeof(flexnet::AtomRecord), 128u);  // two cache lines
+  const double radius[2] = {0.02, 0.03};
+  flexnet::Sphere s[2];
+  flexnet::pack_spheres(2, x, radius, s);
+  EXPECT_EQ(sizeof(flexnet::Sphere), 32u);
   for (int i = 0; i < 2; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      EXPECT_EQ(r[i].x[d], x[3 * i + d]);
-      EXPECT_EQ(r[i].v[d], v[3 * i + d]);
-      EXPECT_EQ(r[i].omega[d], w[3 * i + d]);
-    }
-    EXPECT_EQ(r[i].radius, radius[i]);
-    EXPECT_EQ(r[i].rmass, rmass[i]);
-    EXPECT_EQ(r[i].type, type[i]);
-    EXPECT_EQ(r[i].mask, mask[i]);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(s[i].x[d], x[3 * i + d]);
+    EXPECT_EQ(s[i].radius, radius[i]);
   }
-  // |omega| = 5 rad/s: the torque against it, capped at I |omega| / dt (a solid sphere's I),
-  // the bits of spin_state itself
-  const flexnet::SpinState spin = flexnet::spin_state(w, 0.4 * 0.1 * 0.02 * 0.02, kDt, true);
-  EXPECT_NEAR(r[0].spin.against[0], -3.0 / 5.0, 1e-15);
-  EXPECT_NEAR(r[0].spin.against[2], 4.0 / 5.0, 1e-15);
-  EXPECT_NEAR(r[0].spin.cap, 0.4 * 0.1 * 0.02 * 0.02 * 5.0 / kDt, 1e-12);
-  EXPECT_EQ(std::memcmp(&r[0].spin, &spin, sizeof spin), 0);
-  EXPECT_EQ(r[1].spin.cap, 0.0);  // no spin, no torque
 }
 
+namespace {
+
+// 200 spheres in a 0.1 m cube, radii 10-30 mm, atom 1 exactly at contact distance from atom 0
+// along x, and a neighbour list of atom 0 with LAMMPS's special-bond flags on every third entry
+struct NeighbourScene {
+  static const int kN = 200, kMaskBits = 0x3FFFFFFF;
+  std::vector<flexnet::Sphere> spheres;
+  std::vector<int> jlist;
+  NeighbourScene() : spheres(kN)
+  {
+    unsigned seed = 12345u;
+    auto uniform = [&seed]() {
+      seed = seed * 1664525u + 1013904223u;
+      return (seed >> 8) / 16777216.0;
+    };
+    for (int a = 0; a < kN; ++a) {
+      for (int d = 0; d < 3; ++d) spheres[a].x[d] = 0.1 * uniform();
+      spheres[a].radius = 0.01 + 0.02 * uniform();
+    }
+    spheres[1].x[0] = spheres[0].x[0] + (spheres[0].radius + spheres[1].radius);
+    spheres[1].x[1] = spheres[0].x[1];
+    spheres[1].x[2] = spheres[0].x[2];
+    for (int j = 1; j < kN; ++j) jlist.push_back(j | (j % 3 == 0 ? 1 << 30 : 0));
+  }
+  // the plain test with a branch, LIGGGHTS's (pair_gran_base.h): rsq < reach_sq radsum radsum
+  std::vector<int> expected(double reach_sq) const
+  {
+    std::vector<int> out;
+    for (int jj = 0; jj < kN - 1; ++jj) {
+      const flexnet::Sphere &sj = spheres[jlist[jj] & kMaskBits];
+      const double dx = spheres[0].x[0] - sj.x[0], dy = spheres[0].x[1] - sj.x[1], dz = spheres[0].x[2] - sj.x[2];
+      const double radsum = spheres[0].radius + sj.radius;
+      if (dx * dx + dy * dy + dz * dz < reach_sq * radsum * radsum) out.push_back(jj);
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
 // The overlap test without branches against the plain one: the same neighbours in the same
-// order, a neighbour exactly at contact distance not touching, the neighbour list's high bits
-// (LAMMPS's special-bond flags) ignored.
-TEST(TouchingNeighbours, TheSameNeighboursAsThePlainTestInTheirOrder)
+// order with their squared distances, a neighbour exactly at contact distance not touching,
+// the neighbour list's high bits ignored; with a contact distance factor (reach 1.2^2), the
+// pairs near enough for surfacesClose too, the touching ones among them.
+TEST(NeighboursWithin, TheSameNeighboursAsThePlainTestInTheirOrder)
 {
-  const int n = 200, mask_bits = 0x3FFFFFFF;
-  std::vector<flexnet::AtomRecord> atoms(n);
-  unsigned seed = 12345u;
-  auto uniform = [&seed]() {
-    seed = seed * 1664525u + 1013904223u;
-    return (seed >> 8) / 16777216.0;
-  };
-  for (int a = 0; a < n; ++a) {
-    for (int d = 0; d < 3; ++d) atoms[a].x[d] = 0.1 * uniform();
-    atoms[a].radius = 0.01 + 0.02 * uniform();
+  const NeighbourScene scene;
+  const int n = NeighbourScene::kN;
+  std::vector<int> found(n);
+  std::vector<double> found_rsq(n);
+  const std::vector<int> touching = scene.expected(1.0), near = scene.expected(1.44);
+  ASSERT_GT(touching.size(), 3u);
+  ASSERT_GT(near.size(), touching.size());
+  for (double reach_sq : {1.0, 1.44}) {
+    const std::vector<int> &expected = reach_sq == 1.0 ? touching : near;
+    const int count = flexnet::neighbours_within(scene.spheres[0], &scene.spheres[0], &scene.jlist[0], n - 1,
+                                                 NeighbourScene::kMaskBits, reach_sq, &found[0], &found_rsq[0]);
+    ASSERT_EQ(count, static_cast<int>(expected.size()));
+    for (int t = 0; t < count; ++t) {
+      EXPECT_EQ(found[t], expected[t]);
+      const flexnet::Sphere &sj = scene.spheres[scene.jlist[found[t]] & NeighbourScene::kMaskBits];
+      const double dx = scene.spheres[0].x[0] - sj.x[0], dy = scene.spheres[0].x[1] - sj.x[1],
+                   dz = scene.spheres[0].x[2] - sj.x[2];
+      EXPECT_EQ(found_rsq[t], dx * dx + dy * dy + dz * dz);
+    }
   }
-  // atom 1 exactly at contact distance from atom 0 along x
-  atoms[1].x[0] = atoms[0].x[0] + (atoms[0].radius + atoms[1].radius);
-  atoms[1].x[1] = atoms[0].x[1];
-  atoms[1].x[2] = atoms[0].x[2];
-  std::vector<int> jlist, out(n);
-  for (int j = 1; j < n; ++j) jlist.push_back(j | (j % 3 == 0 ? 1 << 30 : 0));
-  const int count = flexnet::touching_neighbours(atoms[0], &atoms[0], &jlist[0], n - 1, mask_bits, &out[0]);
-  std::vector<int> expected;
-  for (int jj = 0; jj < n - 1; ++jj) {
-    const flexnet::AtomRecord &aj = atoms[jlist[jj] & mask_bits];
-    const double dx = atoms[0].x[0] - aj.x[0], dy = atoms[0].x[1] - aj.x[1], dz = atoms[0].x[2] - aj.x[2];
-    const double radsum = atoms[0].radius + aj.radius;
-    if (dx * dx + dy * dy + dz * dz < radsum * radsum) expected.push_back(jj);
-  }
-  ASSERT_GT(expected.size(), 3u);
-  ASSERT_EQ(count, static_cast<int>(expected.size()));
-  for (int t = 0; t < count; ++t) EXPECT_EQ(out[t], expected[t]);
-  EXPECT_NE(out[0], 0);  // atom 1, at contact distance exactly, does not touch
+  EXPECT_NE(touching[0], 0);  // atom 1, at contact distance exactly, does not touch
+  EXPECT_EQ(near[0], 0);      // but is near
 }

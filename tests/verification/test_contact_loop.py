@@ -51,3 +51,25 @@ def test_unknown_loop_is_an_error_naming_the_keyword(tmp_path):
     errors = " ".join(line for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("ERROR"))
     assert proc.returncode == 1
     assert "pair_style gran: contact_loop must be flexnet or stock, got 'fast'" in errors
+
+
+def test_contact_distance_factor_gives_the_stock_loops_bits(tmp_path):
+    """With neigh_modify contact_distance_factor 1.2, near pairs that do not touch have their
+    tangential springs reset (surfacesClose): 360 grains of two sizes poured from a jittered
+    lattice whose neighbours all start within the factor (tests/verification/decks/
+    in.pour_close, 0.5 s) end in the same restart file on both loops, byte for byte. The resets
+    matter: at a factor of 1 the same pour ends elsewhere (kinetic energy 4.9e-3 against
+    1.1e-3 J, 2026-12-25), so a loop that skipped them would fail here."""
+    exe = os.environ.get("LMP_AUTO", "lmp_auto")
+    deck = ROOT / "tests" / "verification" / "decks" / "in.pour_close"
+    for loop in ("stock", "flexnet"):
+        out = tmp_path / loop
+        out.mkdir()
+        proc = subprocess.run([exe, "-in", str(deck), "-var", "loop", loop, "-var", "out", str(out),
+                               "-log", str(out / "log.liggghts")],
+                              cwd=tmp_path, capture_output=True, text=True, errors="replace", timeout=600)
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
+    log = (tmp_path / "flexnet" / "log.liggghts").read_text().splitlines()
+    last = log[[k for k, line in enumerate(log) if line.startswith("Loop time")][-1] - 1].split()
+    assert int(float(last[2])) > 500  # the grains lie on each other: many contacts at the end
+    assert (tmp_path / "flexnet" / "restart.end").read_bytes() == (tmp_path / "stock" / "restart.end").read_bytes()
