@@ -17,7 +17,9 @@ contact must last at least 10 steps, the restitution averaged over the phases (w
 many impacts sees) must stay within 3 % of the input and each phase's within 6 % (the paper
 gives e = 0.4 to one digit, +-0.05). Measured (1 rank): at 2e-5 s 11-12 steps, mean 0.3902,
 0.3779 to 0.4100; at 1e-5 s 24 steps, 0.3949, 0.3922 to 0.4066; at 5e-6 s 48-49 steps,
-0.3969, 0.3941 to 0.3992 (LIGGGHTS's Hertz damping gives about 0.398 in the limit)."""
+0.3969, 0.3941 to 0.3992 (LIGGGHTS's Hertz damping gives about 0.398 in the limit). With
+real-size grains (the full scale at ampl 1, 20.43 mm) at 2e-5 s: 10-12 steps, mean 0.3892,
+0.3791 to 0.4210: the net particle, not the grain, sets the shortest contact."""
 import math
 from pathlib import Path
 
@@ -70,10 +72,13 @@ def test_restitution_matches_input(tmp_path, pair):
 NET_PARTICLE_R, NET_PARTICLE_RHO, IMPACT_SPEED, PHASES = 0.005, 7650.0, 5.0, 12
 
 
-@pytest.mark.parametrize("deck", ["cases/demo/in.barrier", "cases/full_scale/in.barrier",
-                                  "cases/parametric/in.1-2"])
-def test_barrier_step_resolves_grain_net_impact(tmp_path, deck):
-    values = deck_variables(ROOT / deck)
+# the full scale also with real-size grains (-var ampl 1): the net particle, not the grain,
+# sets the shortest contact, so the 2e-5 s step still resolves it
+@pytest.mark.parametrize("deck, override", [("cases/demo/in.barrier", {}), ("cases/full_scale/in.barrier", {}),
+                                            ("cases/full_scale/in.barrier", {"ampl": "1.0"}),
+                                            ("cases/parametric/in.1-2", {})])
+def test_barrier_step_resolves_grain_net_impact(tmp_path, deck, override):
+    values = dict(deck_variables(ROOT / deck), **override)
     dt = float(values["dt"])
     e_scale = float(values["E_scale"])
     e_net = float(values["e_net"])
@@ -94,7 +99,7 @@ def test_barrier_step_resolves_grain_net_impact(tmp_path, deck):
         durations.append(duration / dt)
         restitutions.append((v_grain - v_net) / IMPACT_SPEED)
     mean = sum(restitutions) / PHASES
-    print(f"{deck}: dt {dt:g} s, contact {min(durations):.0f}-{max(durations):.0f} steps, "
+    print(f"{deck} {override}: dt {dt:g} s, contact {min(durations):.0f}-{max(durations):.0f} steps, "
           f"restitution {mean:.4f} on average, {min(restitutions):.4f} to "
           f"{max(restitutions):.4f} (input {e_net})")
     assert min(durations) >= 10
