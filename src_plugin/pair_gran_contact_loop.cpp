@@ -213,15 +213,18 @@ private:
         const int jj = found_[t];
         const int j = jlist[jj] & NEIGHMASK;
         const double rsq = found_rsq_[t];
-        const double radsum = si.radius + spheres_[j].radius;
-        if (!close_pairs || rsq < radsum * radsum) {
-          add_contact(i, j, rsq, flags[jj], &history[dnum * jj]);
-          continue;
-        }
-        flags[jj] |= CONTACT_NORMAL_MODEL;
-        flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
         double *const shear = &history[dnum * jj];
-        shear[0] = shear[1] = shear[2] = 0.0;
+        if (close_pairs) {
+          // near but apart: the spring reset, no contact
+          const double radsum = si.radius + spheres_[j].radius;
+          if (rsq >= radsum * radsum) {
+            flags[jj] |= CONTACT_NORMAL_MODEL;
+            flags[jj] &= ~CONTACT_TANGENTIAL_MODEL;
+            shear[0] = shear[1] = shear[2] = 0.0;
+            continue;
+          }
+        }
+        add_contact(i, j, rsq, flags[jj], shear);
       }
     }
     flush();
