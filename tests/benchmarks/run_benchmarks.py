@@ -34,6 +34,10 @@ tests/benchmarks/output/ (git-ignored) as a CSV and a Markdown table.
            this extrapolation is a lower bound. With --full-log, the log of a whole run of
            the full-scale deck at its defaults on 2 ranks, its measured loop time is
            reported too, settling and flow apart (the time to solution itself).
+  neighbours the neighbour lists' skin and bin size (cases/common/in.barrier_case: skin,
+           bin_factor): 1000 steps of the full-scale case from --restart on 1 rank with each
+           setting in turn: loop, pair-loop and neighbour-list time per step (LIGGGHTS's
+           timers), builds, neighbour pairs, and the loop time over the default setting's.
 """
 import argparse
 import csv
@@ -328,6 +332,9 @@ def bench_cases(exe, quick, restart=None, full_log=None):
 
 
 PAIR_TIME = re.compile(r"^Pair\s+time \(%\) = ([0-9.eE+-]+)", re.M)
+TIMER = re.compile(r"^(Pair|Neigh|Comm|Outpt|Other)\s+time \(%\) = ([0-9.eE+-]+)", re.M)
+BUILDS = re.compile(r"^Neighbor list builds = (\d+)", re.M)
+NEIGHBOURS = re.compile(r"^Total # of neighbors = (\d+)", re.M)
 
 
 def pair_seconds(log_text):
@@ -336,6 +343,70 @@ def pair_seconds(log_text):
     if not found:
         raise ValueError("no Pair time in the log")
     return float(found[-1])
+
+
+def last_run_breakdown(log_text):
+    """LIGGGHTS's timer breakdown of the log's last run: {Pair, Neigh, Comm, Outpt, Other: s},
+    with its neighbour-list builds and the neighbour pairs at its end."""
+    runs = loop_times(log_text)
+    if not runs:
+        raise ValueError("no run in the log")
+    tail = log_text[log_text.rindex("Loop time of"):]
+    parts = dict((name, float(value)) for name, value in TIMER.findall(tail))
+    builds, pairs = BUILDS.findall(tail), NEIGHBOURS.findall(tail)
+    if len(parts) != 5 or not builds or not pairs:
+        raise ValueError("the log's last run has no timer breakdown or neighbour statistics")
+    return dict(parts, loop=runs[-1][0], steps=runs[-1][2], builds=int(builds[-1]), pairs=int(pairs[-1]))
+
+
+# skin (m) and bin_factor (bins over the lists' reach: 0 LIGGGHTS's default, half its cutoff)
+# of cases/common/in.barrier_case; the first is the decks' default, the others compare with it
+NEIGHBOUR_VARIANTS = ((0.01, 0), (0.01, 1), (0.015, 1), (0.02, 1))
+
+
+def bench_neighbours(exe, quick, repeat=5, restart=None):
+    """The full-scale deck from a restart file of its flow, 1 rank, with each neighbour-list
+    setting of NEIGHBOUR_VARIANTS in turn (a b c d a b c d ...): per step the loop's, the
+    pair loop's and the neighbour lists' time (medians), the builds, the neighbour pairs, and
+    the loop time over the default's (median of the per-round ratios)."""
+    if restart is None:
+        raise ValueError("neighbours: give --restart with a restart file of the full-scale flow")
+    steps = 200 if quick else 1000
+    repeat = 1 if quick else repeat
+    variables = {"resume": 1, "restart_file": str(Path(restart).resolve()), "rest_v": 0, "run_steps": steps,
+                 "out_every": 10 * steps, "thermo_every": 10 * steps, "snap_every": 0, "restart_every": 100 * steps}
+    found = {variant: [] for variant in NEIGHBOUR_VARIANTS}
+    for _ in range(repeat):
+        for skin, factor in NEIGHBOUR_VARIANTS:
+            with tempfile.TemporaryDirectory() as out:
+                _, _, text = run_lmp_log(exe, ["-in", "cases/full_scale/in.barrier", "-var", "out", out],
+                                         dict(variables, skin=skin, bin_factor=factor), 1, ROOT,
+                                         Path(out, "log.liggghts"))
+            found[(skin, factor)].append(last_run_breakdown(text))
+    return neighbour_figures(found)
+
+
+def neighbour_figures(found):
+    """Rows of bench_neighbours from {(skin, bin_factor): [last_run_breakdown, ...]}, the first
+    setting the reference of the ratios (its runs and the others' paired by round)."""
+    variants = list(found)
+    reference = found[variants[0]]
+    rows = []
+    for skin, factor in variants:
+        runs = found[(skin, factor)]
+        name = f"skin {skin:g} m, bins {'LIGGGHTS default' if factor == 0 else f'{factor:g} x reach'}"
+        per_step = {part: median([r[part] / r["steps"] for r in runs]) for part in ("loop", "Pair", "Neigh")}
+        ratio = median([r["loop"] / r["steps"] / (q["loop"] / q["steps"]) for r, q in zip(runs, reference)])
+        rows += [{"figure": f"{name}: loop time per step, 1 rank", "value": per_step["loop"] * 1e3, "unit": "ms"},
+                 {"figure": f"{name}: pair loop (Pair) per step", "value": per_step["Pair"] * 1e3, "unit": "ms"},
+                 {"figure": f"{name}: neighbour lists (Neigh) per step", "value": per_step["Neigh"] * 1e3, "unit": "ms"},
+                 {"figure": f"{name}: neighbour-list builds per 1000 steps",
+                  "value": 1000 * median([r["builds"] / r["steps"] for r in runs]), "unit": "-"},
+                 {"figure": f"{name}: neighbour pairs at the end", "value": median([r["pairs"] for r in runs]),
+                  "unit": "-"},
+                 {"figure": f"{name}: loop time over the default's (median of {len(runs)} rounds)",
+                  "value": ratio, "unit": "x"}]
+    return rows
 
 
 def count_contacts(exe, deck, variables, steps):
@@ -421,16 +492,17 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("benchmarks", nargs="*", default=["net", "rolling", "contacts", "cases"],
-                        choices=["net", "rolling", "contacts", "cases"], help="which benchmarks to run (default: all)")
+                        choices=["net", "rolling", "contacts", "cases", "neighbours"],
+                        help="which benchmarks to run (default: net, rolling, contacts, cases)")
     parser.add_argument("--restart", type=Path,
-                        help="cases: a restart file of cases/full_scale/in.barrier in its flow")
+                        help="cases, contacts, neighbours: a restart file of cases/full_scale/in.barrier in its flow")
     parser.add_argument("--full-log", type=Path,
                         help="cases: log.liggghts of a whole run of cases/full_scale/in.barrier at its "
                              "defaults on 2 ranks (its loop time is the measured time to solution)")
     parser.add_argument("--exe", default=os.environ.get("LMP_AUTO") or shutil.which("lmp_auto"),
                         help="the lmp_auto to time (default: $LMP_AUTO, else lmp_auto on PATH)")
     parser.add_argument("--quick", action="store_true", help="fewer steps (a smoke run)")
-    parser.add_argument("--repeat", type=int, default=5, help="net, rolling, contacts: pairs of runs (default 5)")
+    parser.add_argument("--repeat", type=int, default=5, help="net, rolling, contacts, neighbours: rounds of runs (default 5)")
     parser.add_argument("--outdir", type=Path, default=HERE / "output",
                         help="where the CSV and Markdown tables go")
     args = parser.parse_args(argv)
@@ -443,6 +515,8 @@ def main(argv=None):
             rows = bench_cases(args.exe, args.quick, args.restart, args.full_log)
         elif name == "contacts":
             rows = bench_contacts(args.exe, args.quick, args.repeat, args.restart)
+        elif name == "neighbours":
+            rows = bench_neighbours(args.exe, args.quick, args.repeat, args.restart)
         else:
             rows = {"net": bench_net, "rolling": bench_rolling}[name](args.exe, args.quick, args.repeat)
         print(write_outputs(name, rows, args.outdir))

@@ -2,9 +2,9 @@
 deriving the net's share and the cost per bond (the benchmarks themselves are not run here)."""
 import pytest
 
-from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, median,
-                            net_cost_figures, pair_seconds, particle_steps, time_to_solution,
-                            whole_run_figures)
+from run_benchmarks import (callgrind_total, case_figures, instructions_per_step, last_run_breakdown, median,
+                            neighbour_figures, net_cost_figures, pair_seconds, particle_steps,
+                            time_to_solution, whole_run_figures)
 
 
 def test_net_cost_figures():
@@ -76,3 +76,39 @@ def test_pair_seconds_reads_the_last_runs_breakdown():
     assert pair_seconds(log) == 1.25
     with pytest.raises(ValueError):
         pair_seconds("Loop time of 2.0 on 1 procs for 100 steps with 10 atoms\n")
+
+
+def breakdown_log(loop, pair, neigh, builds=40, pairs=70000, steps=1000):
+    other = loop - pair - neigh - 0.1
+    return (f"Loop time of {loop} on 1 procs for {steps} steps with 34151 atoms\n\n"
+            f"Pair  time (%) = {pair} (40)\nNeigh time (%) = {neigh} (20)\nComm  time (%) = 0.1 (1)\n"
+            f"Outpt time (%) = 0 (0)\nOther time (%) = {other} (39)\n\n"
+            f"Total # of neighbors = {pairs}\nAve neighs/atom = 2.0\nNeighbor list builds = {builds}\n"
+            "Dangerous builds = 0\n")
+
+
+def test_last_run_breakdown_reads_the_last_run_only():
+    log = breakdown_log(9.0, 4.0, 2.0, builds=99) + breakdown_log(4.0, 1.5, 1.0, builds=33, pairs=69284)
+    got = last_run_breakdown(log)
+    assert got["loop"] == 4.0 and got["Pair"] == 1.5 and got["Neigh"] == 1.0 and got["Comm"] == 0.1
+    assert got["builds"] == 33 and got["pairs"] == 69284 and got["steps"] == 1000
+
+
+def test_last_run_breakdown_refuses_a_run_without_statistics():
+    with pytest.raises(ValueError):
+        last_run_breakdown("no run at all\n")
+    # a breakdown of an earlier run does not stand in for the last one's
+    with pytest.raises(ValueError):
+        last_run_breakdown(breakdown_log(9.0, 4.0, 2.0) + "Loop time of 1.0 on 1 procs for 10 steps with 5 atoms\n")
+
+
+def test_neighbour_figures_pair_the_rounds_against_the_first_setting():
+    base = [last_run_breakdown(breakdown_log(t, 1.0, 1.0, builds=30)) for t in (4.0, 8.0, 4.0)]
+    faster = [last_run_breakdown(breakdown_log(t, 1.0, 0.5, builds=15)) for t in (3.0, 6.0, 3.6)]
+    rows = {r["figure"]: r["value"] for r in neighbour_figures({(0.01, 0): base, (0.02, 1): faster})}
+    # per-round ratios 0.75, 0.75, 0.9: the median holds although round 2 ran at half speed
+    assert rows["skin 0.02 m, bins 1 x reach: loop time over the default's (median of 3 rounds)"] == pytest.approx(0.75)
+    assert rows["skin 0.01 m, bins LIGGGHTS default: loop time over the default's (median of 3 rounds)"] == 1.0
+    assert rows["skin 0.02 m, bins 1 x reach: neighbour-list builds per 1000 steps"] == 15
+    assert rows["skin 0.02 m, bins 1 x reach: neighbour lists (Neigh) per step"] == pytest.approx(0.5)
+    assert rows["skin 0.01 m, bins LIGGGHTS default: loop time per step, 1 rank"] == pytest.approx(4.0)
