@@ -71,7 +71,14 @@ public:
       own_ = package;
       ++i;
     }
-    StockLoop::settings(static_cast<int>(rest.size()), rest.empty() ? NULL : &rest[0], hsetup);
+    // LIGGGHTS's settings parser reads a keyword's value without checking the count, so a
+    // keyword left last without its value ("stopLimit") would read past the arguments; an
+    // empty string after them makes that its ERROR naming the keyword instead
+    const int nrest = static_cast<int>(rest.size());
+    static char kNoValue[] = "";
+    rest.push_back(kNoValue);
+    StockLoop::settings(nrest, &rest[0], hsetup);
+    rest.pop_back();
     // settings of the models that the own loop does not have: the stock loop computes them
     static const char *const kStockOnly[] = {"heating_normal_hertz",    "heating_tangential_history",
                                              "heating_tracking",        "computeElasticPotential",
