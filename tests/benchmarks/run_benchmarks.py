@@ -331,7 +331,6 @@ def bench_cases(exe, quick, restart=None, full_log=None):
     return rows
 
 
-PAIR_TIME = re.compile(r"^Pair\s+time \(%\) = ([0-9.eE+-]+)", re.M)
 TIMER = re.compile(r"^(Pair|Neigh|Comm|Outpt|Other)\s+time \(%\) = ([0-9.eE+-]+)", re.M)
 BUILDS = re.compile(r"^Neighbor list builds = (\d+)", re.M)
 NEIGHBOURS = re.compile(r"^Total # of neighbors = (\d+)", re.M)
@@ -339,7 +338,7 @@ NEIGHBOURS = re.compile(r"^Total # of neighbors = (\d+)", re.M)
 
 def pair_seconds(log_text):
     """LIGGGHTS's "Pair time" of the log's last run (s)."""
-    found = PAIR_TIME.findall(log_text)
+    found = [value for name, value in TIMER.findall(log_text) if name == "Pair"]
     if not found:
         raise ValueError("no Pair time in the log")
     return float(found[-1])
@@ -364,6 +363,14 @@ def last_run_breakdown(log_text):
 NEIGHBOUR_VARIANTS = ((0.01, 0), (0.01, 1), (0.015, 1), (0.02, 1))
 
 
+def full_scale_piece(restart, steps):
+    """Deck variables of a piece of the full-scale case from a restart file of its flow:
+    `steps` steps in one run command (rest_v 0: the flow in pieces that end at rest prints no
+    timer breakdown), outputs and restart files too rare to cost anything."""
+    return {"resume": 1, "restart_file": str(Path(restart).resolve()), "rest_v": 0, "run_steps": steps,
+            "out_every": 10 * steps, "thermo_every": 10 * steps, "snap_every": 0, "restart_every": 100 * steps}
+
+
 def bench_neighbours(exe, quick, repeat=5, restart=None):
     """The full-scale deck from a restart file of its flow, 1 rank, with each neighbour-list
     setting of NEIGHBOUR_VARIANTS in turn (a b c d a b c d ...): per step the loop's, the
@@ -373,8 +380,7 @@ def bench_neighbours(exe, quick, repeat=5, restart=None):
         raise ValueError("neighbours: give --restart with a restart file of the full-scale flow")
     steps = 200 if quick else 1000
     repeat = 1 if quick else repeat
-    variables = {"resume": 1, "restart_file": str(Path(restart).resolve()), "rest_v": 0, "run_steps": steps,
-                 "out_every": 10 * steps, "thermo_every": 10 * steps, "snap_every": 0, "restart_every": 100 * steps}
+    variables = full_scale_piece(restart, steps)
     found = {variant: [] for variant in NEIGHBOUR_VARIANTS}
     for _ in range(repeat):
         for skin, factor in NEIGHBOUR_VARIANTS:
@@ -439,13 +445,8 @@ def bench_contacts(exe, quick, repeat=5, restart=None):
                                       "run_steps": 5 * steps, "out_every": 1000, "thermo_every": 5 * steps,
                                       "snap_every": 0, "restart_every": 100 * steps})}
         if restart is not None:
-            pieces["full scale, from the restart file"] = (
-                # rest_v 0: one run command, whose timer breakdown the log then has (the flow
-                # in pieces that end at rest prints none)
-                "cases/full_scale/in.barrier", {"resume": 1, "restart_file": str(Path(restart).resolve()),
-                                                "rest_v": 0, "run_steps": steps, "out_every": 10 * steps,
-                                                "thermo_every": 10 * steps, "snap_every": 0,
-                                                "restart_every": 100 * steps})
+            pieces["full scale, from the restart file"] = ("cases/full_scale/in.barrier",
+                                                           full_scale_piece(restart, steps))
         else:
             print("  full scale: skipped (give --restart with a restart file of its flow)", flush=True)
         return contact_loop_figures(exe, pieces, repeat)
